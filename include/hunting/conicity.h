@@ -1,0 +1,78 @@
+/* libhunting: equivalent-conicity models lam(y).
+ *
+ * Units: the evaluation functions take the lateral displacement y in METRES
+ * and return lam (dimensionless) and its derivatives with respect to y in
+ * metres (1/m, 1/m^2, 1/m^3).  Model DATA follow the paper's fits and usual
+ * conicity tables, in MILLIMETRES: Gaussian centres and widths, and spline
+ * table abscissae, are given in mm.  The conversion is done inside.
+ *
+ * Models: Gaussian sum  lam(y) = sum_i a_i exp(-((Y - c_i)/s_i)^2), Y = 1000 y;
+ * natural cubic spline through a table (y_mm, lam); constant.  The paper's
+ * three fits ship as presets "lma-50k", "lma-100k", "lma-200k". */
+#ifndef HUNTING_CONICITY_H
+#define HUNTING_CONICITY_H
+
+#include <stddef.h>
+#include "export.h"
+
+HUNTING_BEGIN_DECLS
+
+typedef struct hunting_conicity hunting_conicity;
+
+enum hunting_conicity_kind {
+    HUNTING_CONICITY_CONSTANT = 0,
+    HUNTING_CONICITY_GAUSSIAN = 1,
+    HUNTING_CONICITY_SPLINE = 2
+};
+
+/* Extrapolation beyond a spline table's end points. */
+enum hunting_extrapolation {
+    /* Continue with the end value and end slope.  The natural spline has zero
+     * curvature at its ends, so this keeps lam C2 everywhere.  The default. */
+    HUNTING_EXTRAPOLATE_LINEAR = 0,
+    /* Hold the end value (derivatives zero outside the table); lam is then
+     * only C0 at the end points. */
+    HUNTING_EXTRAPOLATE_CONSTANT = 1
+};
+
+/* Constant conicity lam (finite, >= 0). */
+HUNTING_API int hunting_conicity_create_constant(hunting_conicity **out, double lam);
+
+/* Gaussian sum of n >= 1 terms (n == 0 gives HUNTING_EEMPTY).  a: amplitudes,
+ * c_mm: centres [mm], s_mm: widths [mm] (s_mm > 0).  Arrays are copied. */
+HUNTING_API int hunting_conicity_create_gaussian(hunting_conicity **out, size_t n, const double *a,
+                                                 const double *c_mm, const double *s_mm);
+/* Gaussian sum from a text file: one term a line, three numbers "a c_mm s_mm"
+ * separated by blanks or commas; '#' starts a comment; blank lines ignored. */
+HUNTING_API int hunting_conicity_load_gaussian(hunting_conicity **out, const char *path);
+
+/* Natural cubic spline (C2) through n >= 2 points.  y_mm must be strictly
+ * increasing (HUNTING_EUNSORTED otherwise, which includes duplicates); all
+ * values finite.  extrapolation is an enum hunting_extrapolation. */
+HUNTING_API int hunting_conicity_create_spline(hunting_conicity **out, size_t n, const double *y_mm,
+                                               const double *lam, int extrapolation);
+/* Spline from a two-column text/CSV file "y_mm lambda" (blanks, tabs or commas
+ * between columns; '#' comments; one optional non-numeric header line). */
+HUNTING_API int hunting_conicity_load_table(hunting_conicity **out, const char *path,
+                                            int extrapolation);
+
+/* One of the shipped presets by name; HUNTING_EUNKNOWN for another name. */
+HUNTING_API int hunting_conicity_create_preset(hunting_conicity **out, const char *name);
+/* Number of presets, and the name of preset i (NULL when i is out of range). */
+HUNTING_API size_t hunting_conicity_preset_count(void);
+HUNTING_API const char *hunting_conicity_preset_name(size_t i);
+
+HUNTING_API int hunting_conicity_copy(hunting_conicity **out, const hunting_conicity *src);
+/* Release; NULL is accepted and ignored. */
+HUNTING_API void hunting_conicity_free(hunting_conicity *c);
+
+/* enum hunting_conicity_kind of c, or HUNTING_EINVAL when c is NULL. */
+HUNTING_API int hunting_conicity_kind(const hunting_conicity *c);
+
+/* d[0] = lam(y), d[1] = lam'(y), d[2] = lam''(y), d[3] = lam'''(y), y in m.
+ * HUNTING_ENONFINITE for a non-finite y. */
+HUNTING_API int hunting_conicity_eval(const hunting_conicity *c, double y, double d[4]);
+
+HUNTING_END_DECLS
+
+#endif

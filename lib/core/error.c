@@ -1,0 +1,64 @@
+#include <stdarg.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "core/status.h"
+
+#define HX_MSG_LEN 512
+
+static _Thread_local char hx_last_msg[HX_MSG_LEN];
+
+const char *hunting_strerror(int status)
+{
+    switch (status) {
+    case HUNTING_OK: return "success";
+    case HUNTING_ENULL: return "a required pointer or handle is NULL";
+    case HUNTING_ENOMEM: return "out of memory";
+    case HUNTING_ENONFINITE: return "a value is NaN or infinite";
+    case HUNTING_ERANGE: return "a value is outside its allowed range";
+    case HUNTING_EINVAL: return "invalid argument";
+    case HUNTING_EUNKNOWN: return "unknown name";
+    case HUNTING_EEMPTY: return "empty input where at least one element is needed";
+    case HUNTING_EUNSORTED: return "table abscissae are not strictly increasing";
+    case HUNTING_EIO: return "file could not be opened or read";
+    case HUNTING_EPARSE: return "malformed file";
+    case HUNTING_ECONVERGE: return "iteration did not converge";
+    case HUNTING_ESINGULAR: return "matrix is singular to working precision";
+    case HUNTING_ELAPACK: return "LAPACK reported a failure";
+    case HUNTING_ECALLBACK: return "a user callback reported a failure";
+    case HUNTING_ENOTHOPF: return "the point is not a Hopf point";
+    case HUNTING_EDIM: return "dimension is zero or does not match";
+    default: return "unknown status code";
+    }
+}
+
+const char *hunting_last_error(void) { return hx_last_msg; }
+
+void hunting_clear_error(void) { hx_last_msg[0] = '\0'; }
+
+int hx_fail(int code, const char *func, const char *fmt, ...)
+{
+    int k = snprintf(hx_last_msg, sizeof hx_last_msg, "%s: ", func ? func : "hunting");
+    if (k < 0) k = 0;
+    if ((size_t)k < sizeof hx_last_msg) {
+        va_list ap;
+        va_start(ap, fmt);
+        vsnprintf(hx_last_msg + k, sizeof hx_last_msg - (size_t)k, fmt, ap);
+        va_end(ap);
+    }
+    return code;
+}
+
+int hx_check_finite(const char *func, const char *what, double v)
+{
+    if (!isfinite(v)) return hx_fail(HUNTING_ENONFINITE, func, "%s = %g is not finite", what, v);
+    return HUNTING_OK;
+}
+
+int hx_check_finite_vec(const char *func, const char *what, const double *v, size_t n)
+{
+    for (size_t i = 0; i < n; i++)
+        if (!isfinite(v[i]))
+            return hx_fail(HUNTING_ENONFINITE, func, "%s[%zu] = %g is not finite", what, i, v[i]);
+    return HUNTING_OK;
+}

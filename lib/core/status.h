@@ -1,0 +1,30 @@
+/* Internal: recording errors.  Every public function that fails calls
+ * hx_fail() (or one of the check helpers) so the caller gets both a code and a
+ * per-thread detail message. */
+#ifndef HX_STATUS_H
+#define HX_STATUS_H
+
+#include <math.h>
+#include "hunting/error.h"
+
+#if defined(__GNUC__)
+#define HX_PRINTF(a, b) __attribute__((format(printf, a, b)))
+#else
+#define HX_PRINTF(a, b)
+#endif
+
+/* Record "func: message" as the thread's last error and return code. */
+int hx_fail(int code, const char *func, const char *fmt, ...) HX_PRINTF(3, 4);
+
+/* HUNTING_ENULL with a message naming the argument, when p is NULL. */
+#define HX_CHECK_NULL(p)                                                   \
+    do {                                                                   \
+        if ((p) == NULL) return hx_fail(HUNTING_ENULL, __func__, "%s is NULL", #p); \
+    } while (0)
+
+/* HUNTING_ENONFINITE when v is NaN or infinite; `what` names it. */
+int hx_check_finite(const char *func, const char *what, double v);
+/* Check all n values finite; the message names the first bad index. */
+int hx_check_finite_vec(const char *func, const char *what, const double *v, size_t n);
+
+#endif

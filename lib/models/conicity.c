@@ -1,0 +1,2 @@
+/* placeholder: being written */
+typedef int hx_placeholder_conicity;
