@@ -19,8 +19,11 @@
  * Type (the documented rule): c is the sum of three terms T1, T2, T3.  The
  * Hopf point is "degenerate" when |Re c| <= tol * (|T1| + |T2| + |T3|), or
  * when all three vanish, with tol = 1e-9 when all derivatives of order 2 and 3
- * are analytic and tol = 1e-5 when a finite-difference fallback is used;
- * otherwise it is "supercritical" for Re c < 0 and "subcritical" for Re c > 0.
+ * are analytic.  When a finite-difference fallback is used, c is computed
+ * with the documented steps h and again with 2 h, Richardson-extrapolated
+ * ((4 c(h) - c(2h)) / 3), and the point is degenerate when
+ * |Re c| <= 1e-5 (|T1| + |T2| + |T3|) + 2 |c(h) - c(2h)|.  Otherwise it is
+ * "supercritical" for Re c < 0 and "subcritical" for Re c > 0.
  *
  * Amplitude prediction.  With mu'(p) = d Re(lambda)/dp at the Hopf point, the
  * normal form gives a cycle for (p - p_H) mu' / c1_real < 0 with
@@ -58,7 +61,9 @@ HUNTING_API const char *hunting_hopf_type_name(int type);
  * where two eigenvalues sum to zero) is sampled on ngrid equal intervals
  * (ngrid = 0: 64), each sign change is bracketed and refined by the Illinois
  * method to |dp| <= 1e-13 (1 + |p|), and kept when the eigenvalue pair there
- * is imaginary (neutral saddles, real pairs +-k, are dropped).  Two Hopf
+ * is imaginary (neutral saddles, real pairs +-k, are dropped).  With a
+ * finite-difference Jacobian the location is limited by the Jacobian's own
+ * accuracy (about 1e-10 relative).  Two Hopf
  * points closer than a grid interval can be missed.  Each point gets its
  * frequency, eigenvectors, l1 in both conventions, type and amplitude
  * prediction.

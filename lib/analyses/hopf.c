@@ -1,2 +1,573 @@
-/* placeholder: being written */
-typedef int hx_placeholder_hopf;
+/* Hopf points of an equilibrium branch: detection by the bialternate-product
+ * test function, refinement, and the extended-system Newton check. */
+#include <float.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "analyses/analysis.h"
+#include "core/linalg.h"
+#include "core/status.h"
+#include "hunting/hopf.h"
+
+struct hopf_point {
+    double p, omega, l1, c1_real, dmu;
+    int type;
+    size_t unstable;
+    double *x;              /* n */
+    double complex *q, *pv; /* n each */
+};
+
+struct hunting_hopf_list {
+    size_t n, count, cap;
+    struct hopf_point *pts;
+};
+
+void hunting_hopf_list_free(hunting_hopf_list *h)
+{
+    if (!h) return;
+    for (size_t i = 0; i < h->count; i++) {
+        free(h->pts[i].x);
+        free(h->pts[i].q);
+    }
+    free(h->pts);
+    free(h);
+}
+
+/* Workspace of one scan. */
+struct scan {
+    const hunting_system *s;
+    size_t n, m, ipar;
+    double *p;      /* parameter vector (copy) */
+    double *x;      /* current equilibrium */
+    double *jac, *biprod, *nw, *ew, *re, *im;
+    int *ipiv;
+    double scale;
+};
+
+/* 2 A (.) I on pairs (i, j), i > j, in the order (1,0), (2,0), (2,1), ... */
+static void bialternate(size_t n, const double *A, double *M, size_t m)
+{
+#define a(i, j) A[(i) + n * (j)]
+    size_t row = 0;
+    memset(M, 0, m * m * sizeof *M);
+    for (size_t p = 1; p < n; p++)
+        for (size_t q = 0; q < p; q++, row++) {
+            size_t col = 0;
+            for (size_t r = 1; r < n; r++)
+                for (size_t s = 0; s < r; s++, col++) {
+                    double v = 0.0;
+                    if (r == p && s == q) v = a(p, p) + a(q, q);
+                    else if (r == p) v = a(q, s);       /* s != q */
+                    else if (s == q) v = a(p, r);       /* r != p */
+                    else if (r == q) v = -a(p, s);
+                    else if (s == p) v = -a(q, r);
+                    M[row + m * col] = v;
+                }
+        }
+#undef a
+}
+
+/* Equilibrium at parameter value pv (from the current x) and the test
+ * function there. */
+static int test_function(struct scan *sc, double pv, double *tau)
+{
+    sc->p[sc->ipar] = pv;
+    int rc = hx_equilibrium_newton(sc->s, sc->x, sc->p, sc->jac, sc->ipiv, sc->nw);
+    if (rc) return rc;
+    bialternate(sc->n, sc->jac, sc->biprod, sc->m);
+    *tau = hx_det_scaled(sc->m, sc->biprod, sc->ipiv, sc->scale);
+    if (!isfinite(*tau))
+        return hx_fail(HUNTING_ENONFINITE, "hunting_hopf_find", "test function not finite at %s = %g",
+                       sc->s->names[sc->ipar], pv);
+    return HUNTING_OK;
+}
+
+/* Illinois (modified regula falsi) on [a, b] with ta tb < 0; x holds the
+ * equilibrium near a on entry. */
+static int refine_root(struct scan *sc, double a, double ta, double b, double tb, double *root)
+{
+    int side = 0;
+    double c = a, tc;
+    for (int it = 0; it < 200; it++) {
+        c = (a * tb - b * ta) / (tb - ta);
+        if (!(c > fmin(a, b) && c < fmax(a, b))) c = 0.5 * (a + b);
+        int rc = test_function(sc, c, &tc);
+        if (rc) return rc;
+        if (tc == 0.0) break;
+        if ((tc < 0) == (tb < 0)) {
+            b = c;
+            tb = tc;
+            if (side == -1) ta *= 0.5;
+            side = -1;
+        } else {
+            a = c;
+            ta = tc;
+            if (side == 1) tb *= 0.5;
+            side = 1;
+        }
+        if (fabs(b - a) <= 1e-13 * (1.0 + fabs(c))) break;
+    }
+    *root = c;
+    return HUNTING_OK;
+}
+
+static int add_point(hunting_hopf_list *h, struct hopf_point *pt)
+{
+    if (h->count == h->cap) {
+        size_t cap = h->cap ? 2 * h->cap : 4;
+        struct hopf_point *np = realloc(h->pts, cap * sizeof *np);
+        if (!np) return HUNTING_ENOMEM;
+        h->pts = np;
+        h->cap = cap;
+    }
+    h->pts[h->count++] = *pt;
+    return HUNTING_OK;
+}
+
+/* d Re(lambda)/dp along the equilibrium branch by central differences. */
+static int transversality(struct scan *sc, double p0, const double *x0, const struct hopf_point *pt,
+                          double *dmu)
+{
+    size_t n = sc->n;
+    double h = cbrt(DBL_EPSILON) * (1.0 + fabs(p0));
+    double complex acc = 0;
+    for (int sgn = -1; sgn <= 1; sgn += 2) {
+        memcpy(sc->x, x0, n * sizeof *sc->x);
+        sc->p[sc->ipar] = p0 + sgn * h;
+        int rc = hx_equilibrium_newton(sc->s, sc->x, sc->p, sc->jac, sc->ipiv, sc->nw);
+        if (rc) return rc;
+        /* <p, A q> */
+        for (size_t i = 0; i < n; i++) {
+            double complex Aq = 0;
+            for (size_t j = 0; j < n; j++) Aq += sc->jac[i + n * j] * pt->q[j];
+            acc += sgn * conj(pt->pv[i]) * Aq;
+        }
+    }
+    sc->p[sc->ipar] = p0;
+    memcpy(sc->x, x0, n * sizeof *sc->x);
+    *dmu = creal(acc) / (2.0 * h);
+    return HUNTING_OK;
+}
+
+/* Classify the root at pr: Hopf point (added to h) or neutral saddle. */
+static int examine_root(struct scan *sc, double pr, hunting_hopf_list *h)
+{
+    size_t n = sc->n;
+    double tau;
+    int rc = test_function(sc, pr, &tau);
+    if (rc) return rc;
+    memcpy(sc->biprod, sc->jac, n * n * sizeof *sc->biprod);
+    if ((rc = hx_eig(n, sc->biprod, sc->re, sc->im, sc->ew))) return rc;
+    int k = hx_critical_pair(n, sc->re, sc->im);
+    if (k < 0 || fabs(sc->re[k]) > 1e-6 * hypot(sc->re[k], sc->im[k]))
+        return HUNTING_OK; /* neutral saddle (or a root without an imaginary pair) */
+
+    struct hopf_point pt = {0};
+    pt.p = pr;
+    pt.x = malloc(n * sizeof *pt.x);
+    pt.q = malloc(2 * n * sizeof *pt.q);
+    if (!pt.x || !pt.q) {
+        free(pt.x);
+        free(pt.q);
+        return hx_fail(HUNTING_ENOMEM, "hunting_hopf_find", "out of memory");
+    }
+    pt.pv = pt.q + n;
+    memcpy(pt.x, sc->x, n * sizeof *pt.x);
+    pt.unstable = 0;
+    for (size_t i = 0; i < n; i++)
+        if ((int)i != k && (int)i != k + 1 && sc->re[i] > 0.0) pt.unstable++;
+    struct hx_lyap ly;
+    ly.q = pt.q;
+    ly.pv = pt.pv;
+    rc = hx_lyapunov(sc->s, sc->x, sc->p, sc->jac, sc->re[k] + I * sc->im[k], &ly);
+    if (rc == HUNTING_OK) {
+        pt.omega = ly.omega;
+        pt.l1 = ly.l1;
+        pt.c1_real = ly.c1_real;
+        pt.type = ly.type;
+        rc = transversality(sc, pr, pt.x, &pt, &pt.dmu);
+    }
+    if (rc == HUNTING_OK && add_point(h, &pt) != HUNTING_OK)
+        rc = hx_fail(HUNTING_ENOMEM, "hunting_hopf_find", "out of memory");
+    if (rc) {
+        free(pt.x);
+        free(pt.q);
+    }
+    return rc;
+}
+
+int hunting_hopf_find(const hunting_system *s, size_t ipar, double pmin, double pmax,
+                      const double *x0, size_t ngrid, hunting_hopf_list **out)
+{
+    HX_CHECK_NULL(out);
+    *out = NULL;
+    HX_CHECK_NULL(s);
+    const char *func = __func__;
+    if (ipar >= s->np)
+        return hx_fail(HUNTING_EINVAL, func, "parameter index %zu out of range (%zu parameters)",
+                       ipar, s->np);
+    int rc;
+    if ((rc = hx_check_finite(func, "pmin", pmin)) || (rc = hx_check_finite(func, "pmax", pmax)))
+        return rc;
+    if (!(pmin < pmax)) return hx_fail(HUNTING_ERANGE, func, "pmin = %g is not < pmax = %g", pmin, pmax);
+    if ((rc = hx_system_check_param(s, func, ipar, pmin)) ||
+        (rc = hx_system_check_param(s, func, ipar, pmax)))
+        return rc;
+    if (x0 && (rc = hx_check_finite_vec(func, "x0", x0, s->n))) return rc;
+    if (ngrid == 0) ngrid = 64;
+
+    size_t n = s->n, m = n * (n - 1) / 2;
+    hunting_hopf_list *h = calloc(1, sizeof *h);
+    size_t nbuf = s->np + 3 * n + n * n + (m > n ? m * m : n * n) + hx_newton_work(n) +
+                  hx_eig_work(n) + 2 * n;
+    double *buf = calloc(nbuf, sizeof *buf);
+    int *ipiv = malloc((m > n ? m : n) * sizeof *ipiv);
+    if (!h || !buf || !ipiv) {
+        free(h);
+        free(buf);
+        free(ipiv);
+        return hx_fail(HUNTING_ENOMEM, func, "out of memory");
+    }
+    h->n = n;
+    struct scan sc = {s, n, m, ipar, NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL, ipiv, 1.0};
+    sc.p = buf;
+    sc.x = sc.p + s->np;
+    double *xprev = sc.x + n, *xprev2 = xprev + n;
+    sc.jac = xprev2 + n;
+    sc.biprod = sc.jac + n * n;
+    sc.nw = sc.biprod + (m > n ? m * m : n * n);
+    sc.ew = sc.nw + hx_newton_work(n);
+    sc.re = sc.ew + hx_eig_work(n);
+    sc.im = sc.re + n;
+    memcpy(sc.p, s->p, s->np * sizeof *sc.p);
+    if (x0) memcpy(sc.x, x0, n * sizeof *sc.x);
+
+    if (m == 0) goto done; /* a one-dimensional system has no Hopf point */
+    {
+        /* scale the determinant by a typical eigenvalue-sum magnitude */
+        sc.p[ipar] = pmin;
+        if ((rc = hx_equilibrium_newton(s, sc.x, sc.p, sc.jac, ipiv, sc.nw))) goto fail;
+        double nrm = 0.0;
+        for (size_t k = 0; k < n * n; k++) nrm = fmax(nrm, fabs(sc.jac[k]));
+        sc.scale = nrm > 0 ? 2.0 * nrm : 1.0;
+    }
+    double dp = (pmax - pmin) / (double)ngrid, pa = pmin, ta = 0.0;
+    for (size_t k = 0; k <= ngrid; k++) {
+        double pk = (k == ngrid) ? pmax : pmin + (double)k * dp, tk;
+        if (k >= 2) {
+            for (size_t i = 0; i < n; i++) sc.x[i] = 2.0 * xprev[i] - xprev2[i];
+        }
+        if ((rc = test_function(&sc, pk, &tk))) goto fail;
+        memcpy(xprev2, xprev, n * sizeof *xprev);
+        memcpy(xprev, sc.x, n * sizeof *xprev);
+        if (k > 0 && ((ta < 0) != (tk < 0) || tk == 0.0) && ta != 0.0) {
+            double root;
+            if (tk == 0.0) root = pk;
+            else if ((rc = refine_root(&sc, pa, ta, pk, tk, &root))) goto fail;
+            if ((rc = examine_root(&sc, root, h))) goto fail;
+            /* continue the scan from the grid point */
+            memcpy(sc.x, xprev, n * sizeof *sc.x);
+        }
+        pa = pk;
+        ta = tk;
+    }
+done:
+    free(buf);
+    free(ipiv);
+    *out = h;
+    return HUNTING_OK;
+fail:
+    free(buf);
+    free(ipiv);
+    hunting_hopf_list_free(h);
+    return rc;
+}
+
+/* ---- accessors ------------------------------------------------------------------ */
+
+static int get_point(const char *func, const hunting_hopf_list *h, size_t i,
+                     const struct hopf_point **pt)
+{
+    if (!h) return hx_fail(HUNTING_ENULL, func, "h is NULL");
+    if (i >= h->count)
+        return hx_fail(HUNTING_EINVAL, func, "index %zu out of range (%zu Hopf points)", i, h->count);
+    *pt = &h->pts[i];
+    return HUNTING_OK;
+}
+
+#define POINT_OR_RETURN(h, i)                                   \
+    const struct hopf_point *pt = NULL;                         \
+    {                                                           \
+        int rc_ = get_point(__func__, (h), (i), &pt);           \
+        if (rc_) return rc_;                                    \
+    }
+
+size_t hunting_hopf_count(const hunting_hopf_list *h) { return h ? h->count : 0; }
+
+int hunting_hopf_param(const hunting_hopf_list *h, size_t i, double *p)
+{
+    HX_CHECK_NULL(p);
+    POINT_OR_RETURN(h, i);
+    *p = pt->p;
+    return HUNTING_OK;
+}
+
+int hunting_hopf_omega(const hunting_hopf_list *h, size_t i, double *omega)
+{
+    HX_CHECK_NULL(omega);
+    POINT_OR_RETURN(h, i);
+    *omega = pt->omega;
+    return HUNTING_OK;
+}
+
+int hunting_hopf_lyapunov(const hunting_hopf_list *h, size_t i, double *l1, double *c1_real)
+{
+    POINT_OR_RETURN(h, i);
+    if (l1) *l1 = pt->l1;
+    if (c1_real) *c1_real = pt->c1_real;
+    return HUNTING_OK;
+}
+
+int hunting_hopf_type(const hunting_hopf_list *h, size_t i, int *type)
+{
+    HX_CHECK_NULL(type);
+    POINT_OR_RETURN(h, i);
+    *type = pt->type;
+    return HUNTING_OK;
+}
+
+int hunting_hopf_state(const hunting_hopf_list *h, size_t i, double *x)
+{
+    HX_CHECK_NULL(x);
+    POINT_OR_RETURN(h, i);
+    memcpy(x, pt->x, h->n * sizeof *x);
+    return HUNTING_OK;
+}
+
+int hunting_hopf_eigenvectors(const hunting_hopf_list *h, size_t i, double *q_re, double *q_im,
+                              double *p_re, double *p_im)
+{
+    POINT_OR_RETURN(h, i);
+    for (size_t k = 0; k < h->n; k++) {
+        if (q_re) q_re[k] = creal(pt->q[k]);
+        if (q_im) q_im[k] = cimag(pt->q[k]);
+        if (p_re) p_re[k] = creal(pt->pv[k]);
+        if (p_im) p_im[k] = cimag(pt->pv[k]);
+    }
+    return HUNTING_OK;
+}
+
+int hunting_hopf_transversality(const hunting_hopf_list *h, size_t i, double *dmu)
+{
+    HX_CHECK_NULL(dmu);
+    POINT_OR_RETURN(h, i);
+    *dmu = pt->dmu;
+    return HUNTING_OK;
+}
+
+int hunting_hopf_unstable_count(const hunting_hopf_list *h, size_t i, size_t *count)
+{
+    HX_CHECK_NULL(count);
+    POINT_OR_RETURN(h, i);
+    *count = pt->unstable;
+    return HUNTING_OK;
+}
+
+int hunting_hopf_amplitude(const hunting_hopf_list *h, size_t i, size_t k, double *coeff,
+                           double *side)
+{
+    HX_CHECK_NULL(coeff);
+    HX_CHECK_NULL(side);
+    POINT_OR_RETURN(h, i);
+    if (k >= h->n)
+        return hx_fail(HUNTING_EINVAL, __func__, "component %zu out of range (dimension %zu)", k, h->n);
+    if (pt->type == HUNTING_HOPF_DEGENERATE || pt->dmu == 0.0) {
+        *coeff = 0.0;
+        *side = 0.0;
+        return HUNTING_OK;
+    }
+    double ratio = pt->dmu / pt->c1_real;
+    *coeff = 2.0 * cabs(pt->q[k]) * sqrt(fabs(ratio));
+    *side = ratio < 0 ? 1.0 : -1.0;
+    return HUNTING_OK;
+}
+
+/* ---- extended-system Newton ------------------------------------------------------ */
+
+int hunting_hopf_refine(const hunting_system *s, size_t ipar, double *x, double *p, double *omega)
+{
+    HX_CHECK_NULL(s);
+    HX_CHECK_NULL(x);
+    HX_CHECK_NULL(p);
+    HX_CHECK_NULL(omega);
+    const char *func = __func__;
+    if (ipar >= s->np)
+        return hx_fail(HUNTING_EINVAL, func, "parameter index %zu out of range (%zu parameters)",
+                       ipar, s->np);
+    int rc;
+    if ((rc = hx_check_finite_vec(func, "x", x, s->n)) || (rc = hx_check_finite(func, "p", *p)) ||
+        (rc = hx_check_finite(func, "omega", *omega)))
+        return rc;
+    if (!(*omega > 0)) return hx_fail(HUNTING_ERANGE, func, "omega = %g must be > 0", *omega);
+    if ((rc = hx_system_check_param(s, func, ipar, *p))) return rc;
+
+    size_t n = s->n, N = 3 * n + 2;
+    size_t nreal = s->np + N * N + 3 * N + 3 * n * n + 4 * n + hx_eval_work(n);
+    double *buf = calloc(nreal, sizeof *buf);
+    double complex *cq = malloc((n * n + n) * sizeof *cq);
+    int *ipiv = malloc(N * sizeof *ipiv);
+    if (!buf || !cq || !ipiv) {
+        rc = hx_fail(HUNTING_ENOMEM, func, "out of memory");
+        goto done;
+    }
+    double *pp = buf, *D = pp + s->np, *G = D + N * N, *X = G + N, *cv = X + N, *A = cv + N,
+           *Ap = A + n * n, *Am = Ap + n * n, *ej = Am + n * n, *t = ej + n, *fp = t + n,
+           *fm = fp + n, *work = fm + n;
+    memcpy(pp, s->p, s->np * sizeof *pp);
+    pp[ipar] = *p;
+    double w = *omega;
+
+    /* initial eigenvector: null vector of A - i omega I */
+    if ((rc = hx_eval_jac(s, x, pp, A, work))) goto done;
+    {
+        double complex *M = cq, *q = cq + n * n;
+        for (size_t j = 0; j < n; j++)
+            for (size_t i = 0; i < n; i++) M[i + n * j] = A[i + n * j] - (i == j ? I * w : 0);
+        if ((rc = hx_zlu(n, M, ipiv, 1))) goto done;
+        for (size_t k = 0; k < n; k++) q[k] = 1.0 + 0.1 * (double)k;
+        for (int it = 0; it < 3; it++) {
+            if ((rc = hx_zlu_solve(n, M, ipiv, 'N', q))) goto done;
+            double nq = 0;
+            for (size_t k = 0; k < n; k++) nq += creal(q[k] * conj(q[k]));
+            nq = sqrt(nq);
+            for (size_t k = 0; k < n; k++) q[k] /= nq;
+        }
+        for (size_t k = 0; k < n; k++) {
+            X[n + k] = creal(q[k]);
+            X[2 * n + k] = cimag(q[k]);
+            cv[k] = creal(q[k]);     /* c_r */
+            cv[n + k] = cimag(q[k]); /* c_i */
+        }
+    }
+    memcpy(X, x, n * sizeof *X);
+    X[3 * n] = w;
+    X[3 * n + 1] = pp[ipar];
+
+    rc = HUNTING_ECONVERGE;
+    for (int it = 0; it < 30; it++) {
+        const double *xr = X, *qr = X + n, *qi = X + 2 * n, *cr = cv, *ci = cv + n;
+        w = X[3 * n];
+        pp[ipar] = X[3 * n + 1];
+        int rc2;
+        if ((rc2 = hx_system_check_param(s, func, ipar, pp[ipar]))) {
+            rc = hx_fail(HUNTING_ECONVERGE, func, "Newton left the parameter range: %s",
+                         hunting_last_error());
+            goto done;
+        }
+        if ((rc2 = hx_eval_rhs(s, xr, pp, G)) || (rc2 = hx_eval_jac(s, xr, pp, A, work))) {
+            rc = rc2;
+            goto done;
+        }
+        /* residual */
+        hx_matvec(n, A, qr, G + n);
+        hx_matvec(n, A, qi, G + 2 * n);
+        double nr = 0, ni = 0;
+        for (size_t k = 0; k < n; k++) {
+            G[n + k] += w * qi[k];
+            G[2 * n + k] -= w * qr[k];
+            nr += cr[k] * qr[k] + ci[k] * qi[k];
+            ni += cr[k] * qi[k] - ci[k] * qr[k];
+        }
+        G[3 * n] = nr - 1.0;
+        G[3 * n + 1] = ni;
+        /* parameter derivatives by central differences */
+        double h = cbrt(DBL_EPSILON) * (1.0 + fabs(pp[ipar])), p0 = pp[ipar];
+        pp[ipar] = p0 + h;
+        if ((rc2 = hx_eval_rhs(s, xr, pp, fp)) || (rc2 = hx_eval_jac(s, xr, pp, Ap, work))) {
+            rc = rc2;
+            goto done;
+        }
+        pp[ipar] = p0 - h;
+        if ((rc2 = hx_eval_rhs(s, xr, pp, fm)) || (rc2 = hx_eval_jac(s, xr, pp, Am, work))) {
+            rc = rc2;
+            goto done;
+        }
+        pp[ipar] = p0;
+        for (size_t k = 0; k < n * n; k++) Ap[k] = (Ap[k] - Am[k]) / (2.0 * h);
+        /* Jacobian of the extended system */
+        memset(D, 0, N * N * sizeof *D);
+#define DG(i, j) D[(i) + N * (j)]
+        for (size_t j = 0; j < n; j++) {
+            memset(ej, 0, n * sizeof *ej);
+            ej[j] = 1.0;
+            for (size_t i = 0; i < n; i++) {
+                DG(i, j) = A[i + n * j];
+                DG(n + i, n + j) = A[i + n * j];
+                DG(2 * n + i, 2 * n + j) = A[i + n * j];
+            }
+            if ((rc2 = hx_eval_d2(s, xr, pp, qr, ej, t, work))) {
+                rc = rc2;
+                goto done;
+            }
+            for (size_t i = 0; i < n; i++) DG(n + i, j) = t[i];
+            if ((rc2 = hx_eval_d2(s, xr, pp, qi, ej, t, work))) {
+                rc = rc2;
+                goto done;
+            }
+            for (size_t i = 0; i < n; i++) DG(2 * n + i, j) = t[i];
+            DG(n + j, 2 * n + j) = w;
+            DG(2 * n + j, n + j) = -w;
+            DG(3 * n, n + j) = cr[j];
+            DG(3 * n, 2 * n + j) = ci[j];
+            DG(3 * n + 1, n + j) = -ci[j];
+            DG(3 * n + 1, 2 * n + j) = cr[j];
+        }
+        hx_matvec(n, Ap, qr, t);
+        for (size_t i = 0; i < n; i++) {
+            DG(i, 3 * n + 1) = (fp[i] - fm[i]) / (2.0 * h);
+            DG(n + i, 3 * n) = qi[i];
+            DG(2 * n + i, 3 * n) = -qr[i];
+            DG(n + i, 3 * n + 1) = t[i];
+        }
+        hx_matvec(n, Ap, qi, t);
+        for (size_t i = 0; i < n; i++) DG(2 * n + i, 3 * n + 1) = t[i];
+#undef DG
+        if ((rc2 = hx_lu(N, D, ipiv))) {
+            rc = hx_fail(HUNTING_ESINGULAR, func,
+                         "the extended Hopf system is singular at iteration %d (not a regular Hopf point?)", it);
+            goto done;
+        }
+        if ((rc2 = hx_lu_solve(N, D, ipiv, 'N', G))) {
+            rc = rc2;
+            goto done;
+        }
+        double step = 0.0, size = 0.0;
+        for (size_t k = 0; k < N; k++) {
+            X[k] -= G[k];
+            if (!isfinite(X[k])) {
+                rc = hx_fail(HUNTING_ECONVERGE, func, "Newton diverged at iteration %d", it);
+                goto done;
+            }
+            step = fmax(step, fabs(G[k]));
+            size = fmax(size, fabs(X[k]));
+        }
+        if (step <= 1e-12 * (1.0 + size)) {
+            rc = HUNTING_OK;
+            break;
+        }
+    }
+    if (rc == HUNTING_ECONVERGE) {
+        hx_fail(rc, func, "Newton on the extended Hopf system did not converge in 30 iterations");
+        goto done;
+    }
+    if (!(X[3 * n] > 0)) X[3 * n] = -X[3 * n]; /* the conjugate pair: same point */
+    if ((rc = hx_system_check_param(s, func, ipar, X[3 * n + 1]))) goto done;
+    memcpy(x, X, n * sizeof *x);
+    *omega = X[3 * n];
+    *p = X[3 * n + 1];
+done:
+    free(buf);
+    free(cq);
+    free(ipiv);
+    return rc;
+}

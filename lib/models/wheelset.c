@@ -1,2 +1,176 @@
-/* placeholder: being written */
-typedef int hx_placeholder_wheelset;
+/* The built-in single-wheelset system with analytic derivatives of order 1-3.
+ *
+ * With L(y) = s lam(y) (s = lam_scale) and g(y) = L(y) y, the right-hand side
+ * is (x = (y, y', psi, psi'))
+ *   f1 = x2
+ *   f2 = -(C1/v x2 + K1y x1 + (W/b) g(x1) - 2 f22 x3 + Ft(x1)) / m
+ *   f3 = x4
+ *   f4 = -(C2/v x4 + (2 f11 b/r0) g(x1) + K1x b1^2 x3 - W b L(x1) x3) / J
+ * C1 = 2 f22, C2 = 2 f11 b^2.  Only x1 enters nonlinearly, and x1 x3 through
+ * L(x1) x3, which fixes the sparsity of B and C below. */
+#include <stdlib.h>
+#include <string.h>
+
+#include "core/status.h"
+#include "models/models.h"
+#include "systems/system_impl.h"
+#include "hunting/wheelset.h"
+
+struct ws_model {
+    hunting_conicity *con;
+    hunting_flange *fl;
+};
+
+enum { P_V, P_M, P_J, P_R0, P_B, P_B1, P_K1X, P_K1Y, P_F11, P_F22, P_W, P_S };
+
+/* Coefficients of the nonlinear terms at lateral displacement y. */
+struct ws_local {
+    double g[4];   /* g = L y and its derivatives */
+    double L[4];   /* L and its derivatives */
+    double ft[4];  /* flange force and its derivatives */
+};
+
+static void ws_local_eval(const struct ws_model *md, const double *p, double y, struct ws_local *o)
+{
+    double lam[4];
+    hx_conicity_eval4(md->con, y, lam);
+    hx_flange_eval4(md->fl, y, o->ft);
+    for (int k = 0; k < 4; k++) o->L[k] = p[P_S] * lam[k];
+    o->g[0] = o->L[0] * y;
+    o->g[1] = o->L[0] + o->L[1] * y;
+    o->g[2] = 2.0 * o->L[1] + o->L[2] * y;
+    o->g[3] = 3.0 * o->L[2] + o->L[3] * y;
+}
+
+static int ws_rhs(const double *x, const double *p, double *f, void *user)
+{
+    struct ws_local c;
+    ws_local_eval(user, p, x[0], &c);
+    double v = p[P_V], b = p[P_B];
+    f[0] = x[1];
+    f[1] = -(2.0 * p[P_F22] / v * x[1] + p[P_K1Y] * x[0] + p[P_W] / b * c.g[0] -
+             2.0 * p[P_F22] * x[2] + c.ft[0]) / p[P_M];
+    f[2] = x[3];
+    f[3] = -(2.0 * p[P_F11] * b * b / v * x[3] + 2.0 * p[P_F11] * b / p[P_R0] * c.g[0] +
+             p[P_K1X] * p[P_B1] * p[P_B1] * x[2] - p[P_W] * b * c.L[0] * x[2]) / p[P_J];
+    return 0;
+}
+
+static int ws_jac(const double *x, const double *p, double *jac, void *user)
+{
+    struct ws_local c;
+    ws_local_eval(user, p, x[0], &c);
+    double v = p[P_V], b = p[P_B], m = p[P_M], J = p[P_J];
+    memset(jac, 0, 16 * sizeof *jac);
+#define A(i, j) jac[(i) + 4 * (j)]
+    A(0, 1) = 1.0;
+    A(2, 3) = 1.0;
+    A(1, 0) = -(p[P_K1Y] + p[P_W] / b * c.g[1] + c.ft[1]) / m;
+    A(1, 1) = -2.0 * p[P_F22] / (m * v);
+    A(1, 2) = 2.0 * p[P_F22] / m;
+    A(3, 0) = -(2.0 * p[P_F11] * b / p[P_R0] * c.g[1] - p[P_W] * b * c.L[1] * x[2]) / J;
+    A(3, 2) = -(p[P_K1X] * p[P_B1] * p[P_B1] - p[P_W] * b * c.L[0]) / J;
+    A(3, 3) = -2.0 * p[P_F11] * b * b / (J * v);
+#undef A
+    return 0;
+}
+
+static int ws_d2(const double *x, const double *p, const double *u, const double *w, double *out,
+                 void *user)
+{
+    struct ws_local c;
+    ws_local_eval(user, p, x[0], &c);
+    double b = p[P_B];
+    out[0] = 0.0;
+    out[2] = 0.0;
+    out[1] = -(p[P_W] / b * c.g[2] + c.ft[2]) * u[0] * w[0] / p[P_M];
+    out[3] = (-(2.0 * p[P_F11] * b / p[P_R0] * c.g[2] - p[P_W] * b * c.L[2] * x[2]) * u[0] * w[0] +
+              p[P_W] * b * c.L[1] * (u[0] * w[2] + u[2] * w[0])) / p[P_J];
+    return 0;
+}
+
+static int ws_d3(const double *x, const double *p, const double *u, const double *v,
+                 const double *w, double *out, void *user)
+{
+    struct ws_local c;
+    ws_local_eval(user, p, x[0], &c);
+    double b = p[P_B];
+    double uvw = u[0] * v[0] * w[0];
+    out[0] = 0.0;
+    out[2] = 0.0;
+    out[1] = -(p[P_W] / b * c.g[3] + c.ft[3]) * uvw / p[P_M];
+    out[3] = (-(2.0 * p[P_F11] * b / p[P_R0] * c.g[3] - p[P_W] * b * c.L[3] * x[2]) * uvw +
+              p[P_W] * b * c.L[2] * (u[0] * v[0] * w[2] + u[0] * v[2] * w[0] + u[2] * v[0] * w[0])) /
+             p[P_J];
+    return 0;
+}
+
+static int ws_check_param(const char *func, size_t i, double value)
+{
+    if (i == P_V) {
+        if (!(value > 0.0)) return hx_fail(HUNTING_ERANGE, func, "v = %g must be > 0 m/s", value);
+        return HUNTING_OK;
+    }
+    if (i == P_S) {
+        if (!(value >= 0.0))
+            return hx_fail(HUNTING_ERANGE, func, "lam_scale = %g must be >= 0", value);
+        return HUNTING_OK;
+    }
+    return hx_vehicle_check(func, (int)i - 1, value);
+}
+
+static void ws_free(void *user)
+{
+    struct ws_model *md = user;
+    if (!md) return;
+    hunting_conicity_free(md->con);
+    hunting_flange_free(md->fl);
+    free(md);
+}
+
+static void *ws_copy(const void *user)
+{
+    const struct ws_model *src = user;
+    struct ws_model *md = calloc(1, sizeof *md);
+    if (!md) return NULL;
+    if (hunting_conicity_copy(&md->con, src->con) != HUNTING_OK ||
+        hunting_flange_copy(&md->fl, src->fl) != HUNTING_OK) {
+        ws_free(md);
+        return NULL;
+    }
+    return md;
+}
+
+static const struct hx_system_ops ws_ops = {ws_check_param, ws_copy, ws_free};
+
+int hunting_wheelset_create(hunting_system **out, const hunting_vehicle *vehicle,
+                            const hunting_conicity *conicity, const hunting_flange *flange,
+                            double speed)
+{
+    HX_CHECK_NULL(out);
+    *out = NULL;
+    HX_CHECK_NULL(vehicle);
+    HX_CHECK_NULL(conicity);
+    HX_CHECK_NULL(flange);
+    int rc = hx_check_finite(__func__, "speed", speed);
+    if (rc == HUNTING_OK) rc = ws_check_param(__func__, P_V, speed);
+    if (rc != HUNTING_OK) return rc;
+
+    static const char *const names[HUNTING_WHEELSET_NPARAMS] = {
+        "v", "m", "J", "r0", "b", "b1", "K1x", "K1y", "f11", "f22", "W", "lam_scale"};
+    double values[HUNTING_WHEELSET_NPARAMS];
+    const double *vp = hx_vehicle_values(vehicle);
+    values[P_V] = speed;
+    for (int k = 0; k < HUNTING_VEHICLE_NPARAMS; k++) values[k + 1] = vp[k];
+    values[P_S] = 1.0;
+
+    struct ws_model *md = calloc(1, sizeof *md);
+    if (!md) return hx_fail(HUNTING_ENOMEM, __func__, "out of memory");
+    if ((rc = hunting_conicity_copy(&md->con, conicity)) != HUNTING_OK ||
+        (rc = hunting_flange_copy(&md->fl, flange)) != HUNTING_OK) {
+        ws_free(md);
+        return rc;
+    }
+    return hx_system_create_builtin(out, HUNTING_WHEELSET_DIM, HUNTING_WHEELSET_NPARAMS, names,
+                                    values, ws_rhs, ws_jac, ws_d2, ws_d3, md, &ws_ops);
+}
