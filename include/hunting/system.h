@@ -28,8 +28,11 @@
  *   C from B when B is supplied (central, h = eps^(1/3)); else from the
  *     supplied Jacobian (second central difference, h = eps^(1/4)); else from
  *     f alone (eight-point formula, h = eps^(1/5)).
- * Expect about 1e-10, 1e-8 and 1e-6 relative accuracy for those three
- * orders with only f supplied.
+ * The truncation error is h^2 times the next higher derivatives; with only
+ * f supplied, on polynomial test systems with O(1) states the measured errors
+ * are below 1e-9 (Jacobian), 2e-6 (B) and 5e-5 (C) relative to the size of
+ * the derivative (tests/test_system.c).  The Lyapunov coefficient does
+ * better: it Richardson-extrapolates from two step sizes (hopf.h).
  *
  * Thread safety: evaluation and analysis functions take const handles and
  * may be used from several threads on one shared handle at the same time,

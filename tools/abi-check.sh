@@ -1,0 +1,143 @@
+#!/bin/sh
+# tools/abi-check.sh: compare the ABI of libhunting.so with the committed
+# baseline abi/libhunting-<version>.abi (abidw/abidiff from libabigail; Debian
+# package abigail-tools).
+#
+#   sh tools/abi-check.sh                 build build-abi/ (RelWithDebInfo, library
+#                                         only) and compare it with the baseline
+#   sh tools/abi-check.sh --lib PATH      compare PATH instead (the ctest abi_baseline
+#                                         passes the library of its build tree)
+#   sh tools/abi-check.sh --update        (re)write the baseline from the library
+#   options: --baseline FILE (default abi/libhunting-<HUNTING_VERSION_STRING>.abi,
+#            else the newest abi/libhunting-*.abi), --build-dir DIR (default build-abi)
+#
+# The ABI corpus is written with
+#   abidw --headers-dir include/hunting --drop-private-types --load-all-types
+#         --no-corpus-path --no-comp-dir-path --short-locs
+# so it holds the exported functions with their types and also the public
+# enums (their values are part of the ABI), and no paths of the machine.  It
+# is compared with `abidiff -t` (unreachable types too) and ANY non-zero exit
+# status of abidiff fails: its "incompatible change" bit alone misses changes
+# such as an enumerator's value.  Types need DWARF: a library built without -g
+# (CMAKE_BUILD_TYPE=Release) can only be compared symbol by symbol, which the
+# script does with a warning; a baseline is only written from a -g build.
+#
+# Exit status: 0 same ABI; 1 the ABI differs, or an error; 2 bad usage;
+# 77 skipped (abidw/abidiff not installed, or no baseline committed yet).
+set -eu
+
+root=$(cd "$(dirname "$0")/.." && pwd)
+lib=""
+baseline=""
+update=0
+build_dir="$root/build-abi"
+
+usage() {
+    # the comment block at the top of this file
+    awk 'NR == 1 { next } /^#/ { sub(/^# ?/, ""); print; next } { exit }' "$0"
+}
+
+while [ $# -gt 0 ]; do
+    case "$1" in
+        --lib) [ $# -ge 2 ] || { usage >&2; exit 2; }; lib=$2; shift 2 ;;
+        --baseline) [ $# -ge 2 ] || { usage >&2; exit 2; }; baseline=$2; shift 2 ;;
+        --build-dir) [ $# -ge 2 ] || { usage >&2; exit 2; }; build_dir=$2; shift 2 ;;
+        --update) update=1; shift ;;
+        -h|--help) usage; exit 0 ;;
+        *) echo "abi-check: unknown argument '$1'" >&2; usage >&2; exit 2 ;;
+    esac
+done
+
+ABIDW=${ABIDW:-abidw}
+ABIDIFF=${ABIDIFF:-abidiff}
+for tool in "$ABIDW" "$ABIDIFF"; do
+    if ! command -v "$tool" >/dev/null 2>&1; then
+        echo "abi-check: SKIPPED: $tool not found (Debian: apt-get install abigail-tools)"
+        exit 77
+    fi
+done
+
+version=$(sed -n 's/^#define HUNTING_VERSION_STRING "\(.*\)"$/\1/p' "$root/include/hunting/version.h")
+if [ -z "$version" ]; then
+    echo "abi-check: cannot read HUNTING_VERSION_STRING from include/hunting/version.h" >&2
+    exit 1
+fi
+
+if [ -z "$baseline" ]; then
+    baseline="$root/abi/libhunting-$version.abi"
+    if [ ! -f "$baseline" ] && [ "$update" -eq 0 ]; then
+        # shellcheck disable=SC2012  # version sort of a few fixed names
+        newest=$(ls "$root"/abi/libhunting-*.abi 2>/dev/null | sort -V | tail -n 1 || true)
+        if [ -n "$newest" ]; then
+            baseline=$newest
+        fi
+    fi
+fi
+if [ "$update" -eq 0 ] && [ ! -f "$baseline" ]; then
+    echo "abi-check: SKIPPED: no baseline $baseline (create it with: sh tools/abi-check.sh --update)"
+    exit 77
+fi
+
+if [ -z "$lib" ]; then
+    echo "abi-check: building the library with debug info in $build_dir"
+    cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+        -DHUNTING_BUILD_TESTS=OFF -DHUNTING_BUILD_EXAMPLES=OFF \
+        -DHUNTING_BUILD_TOOLS=OFF -DHUNTING_BUILD_BENCH=OFF >/dev/null
+    cmake --build "$build_dir" --target hunting -j "$(nproc 2>/dev/null || echo 2)" >/dev/null
+    lib="$build_dir/lib/libhunting.so"
+fi
+if [ ! -f "$lib" ]; then
+    echo "abi-check: no library at $lib (build it first)" >&2
+    exit 1
+fi
+
+has_dwarf=0
+if LC_ALL=C readelf -S "$lib" 2>/dev/null | grep -q '\.debug_info'; then
+    has_dwarf=1
+fi
+
+current="$(dirname "$lib")/libhunting-current.abi"
+echo "abi-check: abidw $lib -> $current"
+"$ABIDW" --headers-dir "$root/include/hunting" --drop-private-types --load-all-types \
+    --no-corpus-path --no-comp-dir-path --short-locs --out-file "$current" "$lib"
+
+if [ "$update" -eq 1 ]; then
+    if [ "$has_dwarf" -eq 0 ]; then
+        echo "abi-check: $lib has no debug info; a baseline needs types (build with -g," >&2
+        echo "           e.g. run this script without --lib)" >&2
+        exit 1
+    fi
+    mkdir -p "$(dirname "$baseline")"
+    cp "$current" "$baseline"
+    echo "abi-check: wrote baseline $baseline"
+    exit 0
+fi
+
+if [ "$has_dwarf" -eq 1 ]; then
+    diff_opts="-t"
+    echo "abi-check: abidiff -t $baseline $current"
+else
+    diff_opts=""
+    echo "abi-check: WARNING: $lib has no debug info: comparing ELF symbols only."
+    echo "           For the full check run: sh tools/abi-check.sh"
+    echo "abi-check: abidiff $baseline $current"
+fi
+
+set +e
+"$ABIDIFF" $diff_opts "$baseline" "$current"
+rc=$?
+set -e
+if [ "$rc" -ne 0 ]; then
+    echo "abi-check: FAILED: the ABI differs from $(basename "$baseline") (abidiff exit status $rc:"
+    [ $((rc & 1)) -ne 0 ] && echo "           1 = abidiff error"
+    [ $((rc & 2)) -ne 0 ] && echo "           2 = usage error"
+    [ $((rc & 4)) -ne 0 ] && echo "           4 = ABI change"
+    [ $((rc & 8)) -ne 0 ] && echo "           8 = incompatible ABI change"
+    echo "           )"
+    echo "           If the change is intended (and allowed by the ABI policy in"
+    echo "           include/hunting/version.h), regenerate the baseline for the release:"
+    echo "             sh tools/abi-check.sh --update"
+    exit 1
+fi
+echo "abi-check: OK: ABI identical to $(basename "$baseline")"
+exit 0

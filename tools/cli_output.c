@@ -1,0 +1,92 @@
+/* hunting command-line tool: JSON and CSV output helpers. */
+#include "cli_output.h"
+
+#include <math.h>
+#include <stddef.h>
+
+/* Length of the valid UTF-8 sequence starting at s (1..4), or 0 when the
+ * bytes there do not form one (overlong forms, surrogates and code points
+ * above U+10FFFF are invalid). */
+static size_t utf8_sequence_length(const unsigned char *s)
+{
+    unsigned char c = s[0];
+    size_t len, k;
+    unsigned long cp;
+
+    if (c < 0x80) {
+        return 1;
+    }
+    if (c >= 0xC2 && c <= 0xDF) {
+        len = 2;
+        cp = c & 0x1Fu;
+    } else if (c >= 0xE0 && c <= 0xEF) {
+        len = 3;
+        cp = c & 0x0Fu;
+    } else if (c >= 0xF0 && c <= 0xF4) {
+        len = 4;
+        cp = c & 0x07u;
+    } else {
+        return 0;
+    }
+    for (k = 1; k < len; k++) {
+        if ((s[k] & 0xC0u) != 0x80u) { /* also stops at the terminating NUL */
+            return 0;
+        }
+        cp = (cp << 6) | (s[k] & 0x3Fu);
+    }
+    if ((len == 3 && cp < 0x800) || (len == 4 && cp < 0x10000) || cp > 0x10FFFF ||
+        (cp >= 0xD800 && cp <= 0xDFFF)) {
+        return 0;
+    }
+    return len;
+}
+
+void cli_json_string(FILE *out, const char *s)
+{
+    const unsigned char *p = (const unsigned char *)s;
+
+    fputc('"', out);
+    while (p != NULL && *p != '\0') {
+        unsigned char c = *p;
+        size_t len;
+
+        switch (c) {
+        case '"':  fputs("\\\"", out); p++; continue;
+        case '\\': fputs("\\\\", out); p++; continue;
+        case '\b': fputs("\\b", out); p++; continue;
+        case '\f': fputs("\\f", out); p++; continue;
+        case '\n': fputs("\\n", out); p++; continue;
+        case '\r': fputs("\\r", out); p++; continue;
+        case '\t': fputs("\\t", out); p++; continue;
+        default: break;
+        }
+        if (c < 0x20 || c == 0x7F) {
+            fprintf(out, "\\u%04x", (unsigned)c);
+            p++;
+            continue;
+        }
+        len = utf8_sequence_length(p);
+        if (len == 0) {
+            fputs("\\ufffd", out);
+            p++;
+            continue;
+        }
+        fwrite(p, 1, len, out);
+        p += len;
+    }
+    fputc('"', out);
+}
+
+void cli_json_number(FILE *out, double v)
+{
+    if (isfinite(v)) {
+        fprintf(out, "%.17g", v);
+    } else {
+        fputs("null", out);
+    }
+}
+
+void cli_csv_number(FILE *out, double v)
+{
+    fprintf(out, "%.17g", v);
+}
