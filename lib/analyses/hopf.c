@@ -149,6 +149,112 @@ static int transversality(struct scan *sc, double p0, const double *x0, const st
     return HUNTING_OK;
 }
 
+/* The critical pair at a root of the test function, without a full
+ * eigenvalue solve.  The null vector of 2A (.) I is the wedge a ^ b of the
+ * two-dimensional invariant subspace span{a, b} of the pair (lambda, -lambda);
+ * on an orthonormal basis U of it, R = U^T A U is 2 x 2 with eigenvalues
+ * lambda, -lambda.  Sets *is_hopf, *lambda (Im > 0) and *unstable (the count
+ * of other eigenvalues with Re > 0).  Returns 1 when this shortcut does not
+ * apply (the caller then uses a full eigenvalue solve). */
+static int critical_pair_fast(struct scan *sc, int *is_hopf, double complex *lambda,
+                              size_t *unstable)
+{
+    size_t n = sc->n, m = sc->m;
+    double *M = sc->biprod; /* LU factors of 2A (.) I from the last test_function */
+    double amax = sc->scale; /* the scale of 2A (.) I: entries may all be tiny at a root */
+    for (size_t k = 0; k < m * m; k++) amax = fmax(amax, fabs(M[k]));
+    for (size_t k = 0; k < m; k++)
+        if (fabs(M[k + m * k]) < DBL_EPSILON * amax) M[k + m * k] = DBL_EPSILON * amax;
+    /* scratch: v (m values) in the Newton workspace, U (2n) and a column (n)
+     * in the eigenvalue workspace */
+    double *v = sc->nw, *U = sc->ew;
+    if (m > hx_newton_work(n) || 3 * n > hx_eig_work(n)) return 1;
+    for (size_t k = 0; k < m; k++) v[k] = 1.0 + 0.01 * (double)k;
+    for (int it = 0; it < 2; it++) {
+        if (hx_lu_solve(m, M, sc->ipiv, 'N', v)) return 1;
+        double nv = hx_norm_inf(m, v);
+        if (!(nv > 0) || !isfinite(nv)) return 1;
+        for (size_t k = 0; k < m; k++) v[k] /= nv;
+    }
+    /* columns of the antisymmetric V, V[p][q] = v_(p,q) for p > q */
+    size_t best = 0;
+    double bestn = -1;
+    double *col = U + 2 * n;
+    for (size_t j = 0; j < n; j++) {
+        double nn = 0;
+        for (size_t i = 0; i < n; i++) {
+            double vij = 0;
+            if (i > j) vij = v[i * (i - 1) / 2 + j];
+            else if (j > i) vij = -v[j * (j - 1) / 2 + i];
+            nn += vij * vij;
+        }
+        if (nn > bestn) bestn = nn, best = j;
+    }
+    /* u1: column `best`; u2: the column with the largest part orthogonal to u1 */
+    double *u1 = U, *u2 = U + n;
+    for (size_t i = 0; i < n; i++)
+        u1[i] = i > best ? v[i * (i - 1) / 2 + best] : (best > i ? -v[best * (best - 1) / 2 + i] : 0);
+    double n1 = 0;
+    for (size_t i = 0; i < n; i++) n1 += u1[i] * u1[i];
+    n1 = sqrt(n1);
+    if (!(n1 > 0)) return 1;
+    for (size_t i = 0; i < n; i++) u1[i] /= n1;
+    double bestr = -1;
+    for (size_t j = 0; j < n; j++) {
+        if (j == best) continue;
+        double d = 0, nn = 0;
+        for (size_t i = 0; i < n; i++) {
+            col[i] = i > j ? v[i * (i - 1) / 2 + j] : (j > i ? -v[j * (j - 1) / 2 + i] : 0);
+            d += col[i] * u1[i];
+        }
+        for (size_t i = 0; i < n; i++) col[i] -= d * u1[i], nn += col[i] * col[i];
+        if (nn > bestr) {
+            bestr = nn;
+            for (size_t i = 0; i < n; i++) u2[i] = col[i];
+        }
+    }
+    if (!(bestr > 0)) return 1;
+    for (size_t i = 0; i < n; i++) u2[i] /= sqrt(bestr);
+    /* R = U^T A U, with a residual check that span{u1, u2} is invariant */
+    const double *A = sc->jac;
+    double R[4] = {0, 0, 0, 0}, Au1, Au2, res = 0, anorm = 0;
+    for (size_t k = 0; k < n * n; k++) anorm = fmax(anorm, fabs(A[k]));
+    for (int pass = 0; pass < 2; pass++)
+        for (size_t i = 0; i < n; i++) {
+            Au1 = Au2 = 0;
+            for (size_t j = 0; j < n; j++) Au1 += A[i + n * j] * u1[j], Au2 += A[i + n * j] * u2[j];
+            if (pass == 0) {
+                R[0] += u1[i] * Au1;
+                R[1] += u2[i] * Au1;
+                R[2] += u1[i] * Au2;
+                R[3] += u2[i] * Au2;
+            } else {
+                res = fmax(res, fabs(Au1 - (u1[i] * R[0] + u2[i] * R[1])));
+                res = fmax(res, fabs(Au2 - (u1[i] * R[2] + u2[i] * R[3])));
+            }
+        }
+    if (!(res <= 1e-8 * anorm)) return 1;
+    double tr = R[0] + R[3], det = R[0] * R[3] - R[1] * R[2], disc = det - 0.25 * tr * tr;
+    *is_hopf = disc > 0;
+    if (!*is_hopf) return 0;
+    *lambda = 0.5 * tr + I * sqrt(disc);
+    if (n > 4) return 1; /* the other eigenvalues need a full solve */
+    /* n <= 4: the other eigenvalues from trace and determinant of A */
+    *unstable = 0;
+    double trA = 0;
+    for (size_t i = 0; i < n; i++) trA += A[i + n * i];
+    double s2 = trA - tr;
+    if (n == 3 && s2 > 0) *unstable = 1;
+    if (n == 4) {
+        double *lu = sc->nw;
+        memcpy(lu, A, n * n * sizeof *lu);
+        double detA = hx_det_scaled(n, lu, sc->ipiv, 1.0), prod = detA / det;
+        if (prod < 0) *unstable = 1;
+        else if (s2 > 0) *unstable = 2;
+    }
+    return 0;
+}
+
 /* Classify the root at pr: Hopf point (added to h) or neutral saddle. */
 static int examine_root(struct scan *sc, double pr, hunting_hopf_list *h)
 {
@@ -156,10 +262,23 @@ static int examine_root(struct scan *sc, double pr, hunting_hopf_list *h)
     double tau;
     int rc = test_function(sc, pr, &tau);
     if (rc) return rc;
-    memcpy(sc->biprod, sc->jac, n * n * sizeof *sc->biprod);
-    if ((rc = hx_eig(n, sc->biprod, sc->re, sc->im, sc->ew))) return rc;
-    int k = hx_critical_pair(n, sc->re, sc->im);
-    if (k < 0 || fabs(sc->re[k]) > 1e-6 * hypot(sc->re[k], sc->im[k]))
+    int is_hopf = 0;
+    double complex lambda = 0;
+    size_t unstable = 0;
+    if (critical_pair_fast(sc, &is_hopf, &lambda, &unstable) != 0) {
+        /* general case: a full eigenvalue solve */
+        memcpy(sc->biprod, sc->jac, n * n * sizeof *sc->biprod);
+        if ((rc = hx_eig(n, sc->biprod, sc->re, sc->im, sc->ew))) return rc;
+        int k = hx_critical_pair(n, sc->re, sc->im);
+        is_hopf = k >= 0;
+        if (is_hopf) {
+            lambda = sc->re[k] + I * sc->im[k];
+            unstable = 0;
+            for (size_t i = 0; i < n; i++)
+                if ((int)i != k && (int)i != k + 1 && sc->re[i] > 0.0) unstable++;
+        }
+    }
+    if (!is_hopf || fabs(creal(lambda)) > 1e-6 * cabs(lambda))
         return HUNTING_OK; /* neutral saddle (or a root without an imaginary pair) */
 
     struct hopf_point pt = {0};
@@ -173,13 +292,11 @@ static int examine_root(struct scan *sc, double pr, hunting_hopf_list *h)
     }
     pt.pv = pt.q + n;
     memcpy(pt.x, sc->x, n * sizeof *pt.x);
-    pt.unstable = 0;
-    for (size_t i = 0; i < n; i++)
-        if ((int)i != k && (int)i != k + 1 && sc->re[i] > 0.0) pt.unstable++;
+    pt.unstable = unstable;
     struct hx_lyap ly;
     ly.q = pt.q;
     ly.pv = pt.pv;
-    rc = hx_lyapunov(sc->s, sc->x, sc->p, sc->jac, sc->re[k] + I * sc->im[k], &ly);
+    rc = hx_lyapunov(sc->s, sc->x, sc->p, sc->jac, lambda, &ly);
     if (rc == HUNTING_OK) {
         pt.omega = ly.omega;
         pt.l1 = ly.l1;
