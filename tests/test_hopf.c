@@ -234,6 +234,60 @@ static void test_lyapunov_first_direct(void **state)
     hunting_system_free(s);
 }
 
+/* The wheelset's l1 from its analytic derivatives against the same model
+ * given by its right-hand side only (every derivative by finite differences). */
+static int ws_rhs_only(const double *x, const double *p, double *f, void *user)
+{
+    hunting_system *ws = user;
+    int rc = hunting_system_set_param(ws, HUNTING_WHEELSET_V, p[0]);
+    return rc ? rc : hunting_system_rhs(ws, x, f);
+}
+
+static void test_wheelset_l1_analytic_vs_fd(void **state)
+{
+    (void)state;
+    const char *presets[] = {"lma-50k", "lma-100k", "lma-200k"};
+    hunting_vehicle *veh;
+    hunting_flange *f;
+    assert_ok(hunting_vehicle_create(&veh));
+    assert_ok(hunting_flange_create_by_name(&f, "exponential"));
+    for (int k = 0; k < 3; k++) {
+        hunting_conicity *c;
+        hunting_system *ws, *fd;
+        hunting_hopf_list *ha, *hf;
+        assert_ok(hunting_conicity_create_preset(&c, presets[k]));
+        assert_ok(hunting_wheelset_create(&ws, veh, c, f, 50.0));
+        const char *names[] = {"v"};
+        double v0 = 50.0;
+        assert_ok(hunting_system_create(&fd, 4, 1, names, &v0, ws_rhs_only, ws));
+        assert_ok(hunting_hopf_find(ws, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, 0, &ha));
+        assert_ok(hunting_hopf_find(fd, 0, 5.0, 200.0, NULL, 0, &hf));
+        assert_int_equal(hunting_hopf_count(ha), hunting_hopf_count(hf));
+        double la, lf, va, vf;
+        int ta, tf;
+        assert_ok(hunting_hopf_lyapunov(ha, 0, &la, NULL));
+        assert_ok(hunting_hopf_lyapunov(hf, 0, &lf, NULL));
+        assert_ok(hunting_hopf_param(ha, 0, &va));
+        assert_ok(hunting_hopf_param(hf, 0, &vf));
+        assert_ok(hunting_hopf_type(ha, 0, &ta));
+        assert_ok(hunting_hopf_type(hf, 0, &tf));
+        print_message("%s: V_H %.12g / %.12g, l1 analytic %.10g, finite differences %.10g\n",
+                      presets[k], va, vf, la, lf);
+        /* the difference Jacobian steps 6e-6 m in y, which is not small against
+         * the mm-wide conicity features: V_H from it is good to ~1e-6 only */
+        assert_close(vf, va, 1e-5);
+        assert_close(lf, la, 1e-5);
+        assert_int_equal(ta, tf);
+        hunting_hopf_list_free(ha);
+        hunting_hopf_list_free(hf);
+        hunting_system_free(fd);
+        hunting_system_free(ws);
+        hunting_conicity_free(c);
+    }
+    hunting_flange_free(f);
+    hunting_vehicle_free(veh);
+}
+
 /* ---- amplitude prediction against the exact Stuart-Landau cycle --------------- */
 
 static void test_amplitude_prediction(void **state)
@@ -401,6 +455,7 @@ int main(void)
         cmocka_unit_test(test_l1_bautin),
         cmocka_unit_test(test_l1_brusselator),
         cmocka_unit_test(test_lyapunov_first_direct),
+        cmocka_unit_test(test_wheelset_l1_analytic_vs_fd),
         cmocka_unit_test(test_amplitude_prediction),
         cmocka_unit_test(test_neutral_saddle_is_not_hopf),
         cmocka_unit_test(test_none_in_range),

@@ -43,7 +43,11 @@ HUNTING_API int hunting_conicity_create_constant(hunting_conicity **out, double 
 HUNTING_API int hunting_conicity_create_gaussian(hunting_conicity **out, size_t n, const double *a,
                                                  const double *c_mm, const double *s_mm);
 /* Gaussian sum from a text file: one term a line, three numbers "a c_mm s_mm"
- * separated by blanks or commas; '#' starts a comment; blank lines ignored. */
+ * separated by blanks or commas; '#' starts a comment; blank lines ignored;
+ * no header line.  Numbers always use a decimal point, whatever the locale.
+ * Errors: HUNTING_EIO (cannot open/read), HUNTING_EPARSE (malformed line; the
+ * message gives path:line), HUNTING_ENONFINITE (nan, inf or overflow in the
+ * file), HUNTING_EEMPTY (no terms), and the constructor's own checks. */
 HUNTING_API int hunting_conicity_load_gaussian(hunting_conicity **out, const char *path);
 
 /* Natural cubic spline (C2) through n >= 2 points.  y_mm must be strictly
@@ -52,7 +56,9 @@ HUNTING_API int hunting_conicity_load_gaussian(hunting_conicity **out, const cha
 HUNTING_API int hunting_conicity_create_spline(hunting_conicity **out, size_t n, const double *y_mm,
                                                const double *lam, int extrapolation);
 /* Spline from a two-column text/CSV file "y_mm lambda" (blanks, tabs or commas
- * between columns; '#' comments; one optional non-numeric header line). */
+ * between columns; '#' comments; one optional non-numeric header line, only
+ * as the first non-comment line).  Errors as for hunting_conicity_load_gaussian,
+ * plus HUNTING_EUNSORTED for abscissae not strictly increasing. */
 HUNTING_API int hunting_conicity_load_table(hunting_conicity **out, const char *path,
                                             int extrapolation);
 
@@ -70,7 +76,8 @@ HUNTING_API void hunting_conicity_free(hunting_conicity *c);
 HUNTING_API int hunting_conicity_kind(const hunting_conicity *c);
 
 /* d[0] = lam(y), d[1] = lam'(y), d[2] = lam''(y), d[3] = lam'''(y), y in m.
- * HUNTING_ENONFINITE for a non-finite y. */
+ * HUNTING_ENONFINITE for a non-finite y; HUNTING_ERANGE when a result
+ * overflows (linear extrapolation at absurd y). */
 HUNTING_API int hunting_conicity_eval(const hunting_conicity *c, double y, double d[4]);
 
 HUNTING_END_DECLS

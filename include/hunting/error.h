@@ -37,7 +37,9 @@ HUNTING_API const char *hunting_strerror(int status);
 
 /* Detail of the most recent failure in the calling thread (e.g.
  * "hunting_vehicle_set: m = -1 must be > 0"), or "" if none.  Static per-thread
- * storage: valid until the next libhunting call in this thread. */
+ * storage.  It is replaced only by the next failing libhunting call in this
+ * thread (successful calls leave it alone; so do hunting_strerror() and this
+ * function) and emptied by hunting_clear_error(). */
 HUNTING_API const char *hunting_last_error(void);
 
 /* Forget the calling thread's last error detail. */

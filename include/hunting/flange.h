@@ -34,7 +34,8 @@ enum hunting_flange_kind {
 #define HUNTING_FLANGE_DEADBAND_K0 14.6e6     /* N/m */
 #define HUNTING_FLANGE_SMOOTH_EPS 0.5e-3      /* m */
 
-/* Exponential law (finite p1, q1 with p1 q1 > 0, else HUNTING_ERANGE). */
+/* Exponential law: p1, q1 finite (HUNTING_ENONFINITE otherwise) with p1 q1 > 0
+ * (restoring; HUNTING_ERANGE otherwise). */
 HUNTING_API int hunting_flange_create_exponential(hunting_flange **out, double p1, double q1);
 /* Dead-band linear spring: clearance delta >= 0 [m], stiffness k0 >= 0 [N/m]. */
 HUNTING_API int hunting_flange_create_deadband(hunting_flange **out, double delta, double k0);
@@ -58,7 +59,9 @@ HUNTING_API const char *hunting_flange_name(const hunting_flange *f);
 
 /* d[0] = Ft(y), d[1..3] = its first three derivatives; y in m.  For the
  * dead-band law the derivatives at exactly y = +-delta are the one-sided
- * values from outside the band.  HUNTING_ENONFINITE for a non-finite y. */
+ * values from outside the band.  HUNTING_ENONFINITE for a non-finite y;
+ * HUNTING_ERANGE when the force overflows (the exponential law far outside
+ * the flangeway, e.g. y = 1 m). */
 HUNTING_API int hunting_flange_eval(const hunting_flange *f, double y, double d[4]);
 
 HUNTING_END_DECLS

@@ -50,7 +50,8 @@ HUNTING_API const char *hunting_vehicle_param_name(int param);
 /* Identifier of a name, or HUNTING_EUNKNOWN. */
 HUNTING_API int hunting_vehicle_param_from_name(const char *name, int *param);
 /* Allowed range of a parameter: min <= value (or min < value when
- * *min_exclusive is 1) and value <= max.  Any output pointer may be NULL. */
+ * *min_exclusive is 1) and value <= max, where max is DBL_MAX (any finite
+ * value) for every parameter in 0.1.  Any output pointer may be NULL. */
 HUNTING_API int hunting_vehicle_param_bounds(int param, double *min, int *min_exclusive, double *max);
 /* Table 1 default of a parameter. */
 HUNTING_API int hunting_vehicle_param_default(int param, double *value);
