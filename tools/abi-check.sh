@@ -3,24 +3,32 @@
 # baseline abi/libhunting-<version>.abi (abidw/abidiff from libabigail; Debian
 # package abigail-tools).
 #
-#   sh tools/abi-check.sh                 build build-abi/ (RelWithDebInfo, library
-#                                         only) and compare it with the baseline
-#   sh tools/abi-check.sh --lib PATH      compare PATH instead (the ctest abi_baseline
-#                                         passes the library of its build tree)
-#   sh tools/abi-check.sh --update        (re)write the baseline from the library
+#   sh tools/abi-check.sh                 full check: build the library into build-abi/
+#                                         (RelWithDebInfo, -fno-eliminate-unused-debug-types)
+#                                         and compare functions, types and public enums
+#   sh tools/abi-check.sh --lib PATH      check an existing library (the ctest abi_baseline
+#                                         passes the one of its build tree): functions and
+#                                         the types they use; only ELF symbols if PATH
+#                                         has no debug info (a Release build)
+#   sh tools/abi-check.sh --update        (re)write the baseline from a full-check build
 #   options: --baseline FILE (default abi/libhunting-<HUNTING_VERSION_STRING>.abi,
 #            else the newest abi/libhunting-*.abi), --build-dir DIR (default build-abi)
 #
-# The ABI corpus is written with
+# Corpora are written with
 #   abidw --headers-dir include/hunting --drop-private-types --load-all-types
 #         --no-corpus-path --no-comp-dir-path --short-locs
-# so it holds the exported functions with their types and also the public
-# enums (their values are part of the ABI), and no paths of the machine.  It
-# is compared with `abidiff -t` (unreachable types too) and ANY non-zero exit
+# so they hold the exported functions with their types and the public enums
+# (their values are part of the ABI), and no paths of the machine.  The full
+# check compares with `abidiff -t` (types unreachable from functions too: the
+# enums); -fno-eliminate-unused-debug-types makes every public type present in
+# the DWARF whether the library code uses it or not, so the baseline does not
+# depend on internal code.  Types defined outside include/hunting/ (the
+# library's private structs, system headers) and reserved _names are suppressed
+# in the comparison by a suppression file written next to the corpus, so only
+# the public surface counts (abidiff's default filter of harmless changes, such
+# as adding const to a pointed-to parameter type, stays on).  ANY non-zero exit
 # status of abidiff fails: its "incompatible change" bit alone misses changes
-# such as an enumerator's value.  Types need DWARF: a library built without -g
-# (CMAKE_BUILD_TYPE=Release) can only be compared symbol by symbol, which the
-# script does with a warning; a baseline is only written from a -g build.
+# such as an enumerator's value.
 #
 # Exit status: 0 same ABI; 1 the ABI differs, or an error; 2 bad usage;
 # 77 skipped (abidw/abidiff not installed, or no baseline committed yet).
@@ -30,6 +38,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 lib=""
 baseline=""
 update=0
+full=1
 build_dir="$root/build-abi"
 
 usage() {
@@ -39,7 +48,7 @@ usage() {
 
 while [ $# -gt 0 ]; do
     case "$1" in
-        --lib) [ $# -ge 2 ] || { usage >&2; exit 2; }; lib=$2; shift 2 ;;
+        --lib) [ $# -ge 2 ] || { usage >&2; exit 2; }; lib=$2; full=0; shift 2 ;;
         --baseline) [ $# -ge 2 ] || { usage >&2; exit 2; }; baseline=$2; shift 2 ;;
         --build-dir) [ $# -ge 2 ] || { usage >&2; exit 2; }; build_dir=$2; shift 2 ;;
         --update) update=1; shift ;;
@@ -78,9 +87,15 @@ if [ "$update" -eq 0 ] && [ ! -f "$baseline" ]; then
     exit 77
 fi
 
-if [ -z "$lib" ]; then
-    echo "abi-check: building the library with debug info in $build_dir"
+if [ "$update" -eq 1 ] && [ "$full" -eq 0 ]; then
+    echo "abi-check: --update writes the baseline from its own build; drop --lib" >&2
+    exit 2
+fi
+
+if [ "$full" -eq 1 ]; then
+    echo "abi-check: building the library with full debug info in $build_dir"
     cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+        -DCMAKE_C_FLAGS=-fno-eliminate-unused-debug-types -DHUNTING_SANITIZE=OFF \
         -DHUNTING_BUILD_TESTS=OFF -DHUNTING_BUILD_EXAMPLES=OFF \
         -DHUNTING_BUILD_TOOLS=OFF -DHUNTING_BUILD_BENCH=OFF >/dev/null
     cmake --build "$build_dir" --target hunting -j "$(nproc 2>/dev/null || echo 2)" >/dev/null
@@ -103,8 +118,7 @@ echo "abi-check: abidw $lib -> $current"
 
 if [ "$update" -eq 1 ]; then
     if [ "$has_dwarf" -eq 0 ]; then
-        echo "abi-check: $lib has no debug info; a baseline needs types (build with -g," >&2
-        echo "           e.g. run this script without --lib)" >&2
+        echo "abi-check: $lib has no debug info; a baseline needs types" >&2
         exit 1
     fi
     mkdir -p "$(dirname "$baseline")"
@@ -113,9 +127,31 @@ if [ "$update" -eq 1 ]; then
     exit 0
 fi
 
-if [ "$has_dwarf" -eq 1 ]; then
+# Only public types count.  Basic types (double, int) have no location and stay
+# in, so a parameter changing from double to float is still reported.
+suppr="$(dirname "$lib")/libhunting-private-types.suppr"
+public_headers=""
+for h in "$root"/include/hunting/*.h; do
+    public_headers="${public_headers:+$public_headers, }$(basename "$h")"
+done
+cat > "$suppr" <<SUPPR
+# written by tools/abi-check.sh: the private types of libhunting
+[suppress_type]
+  label = types defined outside the public headers include/hunting/
+  source_location_not_in = $public_headers
+[suppress_type]
+  label = reserved names without a location (system headers' internals)
+  name_regexp = ^_
+SUPPR
+
+if [ "$full" -eq 1 ]; then
     diff_opts="-t"
     echo "abi-check: abidiff -t $baseline $current"
+elif [ "$has_dwarf" -eq 1 ]; then
+    diff_opts=""
+    echo "abi-check: comparing functions and the types they use (the public enums"
+    echo "           only in the full check: sh tools/abi-check.sh)"
+    echo "abi-check: abidiff $baseline $current"
 else
     diff_opts=""
     echo "abi-check: WARNING: $lib has no debug info: comparing ELF symbols only."
@@ -124,7 +160,7 @@ else
 fi
 
 set +e
-"$ABIDIFF" $diff_opts "$baseline" "$current"
+"$ABIDIFF" $diff_opts --suppressions "$suppr" "$baseline" "$current"
 rc=$?
 set -e
 if [ "$rc" -ne 0 ]; then
