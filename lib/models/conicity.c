@@ -358,10 +358,14 @@ static void hx_eval_gaussian(const hunting_conicity *c, double Y, double d[4])
     const double *a = c->ga, *cc = c->gc, *is = c->gis;
     double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
     for (size_t i = 0, n = c->n; i < n; i++) {
-        double u = (Y - cc[i]) * is[i];
-        double g = a[i] * exp(-u * u);
-        if (g == 0.0) continue; /* underflow; also guards inf * 0 for huge u */
-        double u2 = u * u, k = is[i];
+        double u = (Y - cc[i]) * is[i], u2 = u * u;
+        /* exp(-708) is the smallest normal double: a farther term contributes
+         * below 1e-307 and would send exp down its slow subnormal path (it
+         * did for the 100k and 200k fits at y = 0, where u^2 ~ 715) */
+        if (u2 > 708.0) continue; /* (a NaN u still propagates) */
+        double g = a[i] * exp(-u2);
+        if (g == 0.0) continue;
+        double k = is[i];
         /* d^k/dY^k of a e^{-u^2} = (-1)^k H_k(u) g / s^k (Hermite polynomials) */
         s0 += g;
         s1 += (-2.0 * u) * k * g;
