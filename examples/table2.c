@@ -128,7 +128,7 @@ int main(void)
            "* V_H reproduces the paper to a few hundredths of a percent.\n"
            "* The paper's l1 column does NOT reproduce from the model it prints, in value or\n"
            "  (100k, 200k) in sign, under any normalisation or unit convention tried (see\n"
-           "  MODEL.md).  Near y = 0 the 100k and 200k conicity fits are almost flat, so the\n"
+           "  the README).  Near y = 0 the 100k and 200k conicity fits are almost flat, so the\n"
            "  local cubic terms are tiny.  The library's l1 is verified independently\n"
            "  (closed-form oracles, analytic vs. finite-difference derivatives).\n"
            "* The paper's V_N column (nonlinear critical speed: -, 44.75, 38.70 m/s) is the\n"
