@@ -14,6 +14,7 @@ set(HUNTING_SOURCES
   analyses/eigen.c
   analyses/hopf.c
   analyses/lyapunov.c
+  analyses/integrate.c
 )
 
 add_library(hunting_objects OBJECT ${HUNTING_SOURCES})

@@ -13,5 +13,6 @@
 #include "wheelset.h"
 #include "stability.h"
 #include "hopf.h"
+#include "integrate.h"
 
 #endif
