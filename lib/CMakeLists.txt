@@ -15,6 +15,7 @@ set(HUNTING_SOURCES
   analyses/hopf.c
   analyses/lyapunov.c
   analyses/integrate.c
+  analyses/cycles.c
 )
 
 add_library(hunting_objects OBJECT ${HUNTING_SOURCES})

@@ -69,8 +69,8 @@ static void test_callback_failure(void **state)
     assert_status(hunting_system_jacobian(s, x, J), HUNTING_ECALLBACK);
     assert_status(hunting_eigenvalues(s, x, re, im), HUNTING_ECALLBACK);
     assert_status(hunting_equilibrium_solve(s, x), HUNTING_ECALLBACK);
-    code = 2; /* recoverable failures are reported too */
-    assert_status(hunting_system_rhs(s, x, f), HUNTING_ECALLBACK);
+    code = 2; /* recoverable failures are reported as a failed iteration */
+    assert_status(hunting_system_rhs(s, x, f), HUNTING_ECONVERGE);
     hunting_system_free(s);
     assert_status(hunting_system_rhs(NULL, x, f), HUNTING_ENULL);
 }

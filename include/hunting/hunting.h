@@ -14,5 +14,6 @@
 #include "stability.h"
 #include "hopf.h"
 #include "integrate.h"
+#include "cycles.h"
 
 #endif

@@ -26,7 +26,8 @@ typedef struct hunting_trajectory hunting_trajectory;
  * (t1 > t0) with tolerances rtol > 0, atol > 0 (rtol >= 1e-13) in at most
  * max_steps accepted steps (0: 1,000,000).  On HUNTING_ECONVERGE (step count
  * exhausted, or the step size fell below 1e-14 |t|) or HUNTING_ECALLBACK,
- * *out still holds the part computed so far; on other errors *out is NULL. */
+ * *out still holds the part computed so far (NULL when not even one step was
+ * completed); on other errors *out is NULL. */
 HUNTING_API int hunting_integrate(const hunting_system *s, const double *x0, double t0, double t1,
                                   double rtol, double atol, size_t max_steps,
                                   hunting_trajectory **out);

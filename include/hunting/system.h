@@ -8,9 +8,9 @@
  *
  * Callback contract (one for all callbacks; user data last): return 0 on
  * success, > 0 for a recoverable failure (e.g. the state is outside the
- * model's domain: an analysis may retry with a smaller step), < 0 for a fatal
- * failure (the analysis stops and returns HUNTING_ECALLBACK).  Outputs must be
- * fully written on success.
+ * model's domain): it is reported as HUNTING_ECONVERGE, and a continuation
+ * retries with a smaller step; < 0 for a fatal failure: the analysis stops
+ * and returns HUNTING_ECALLBACK.  Outputs must be fully written on success.
  *
  * Layouts: vectors have n doubles.  The Jacobian is column-major n x n:
  * jac[i + n * j] = d f_i / d x_j (it goes straight to LAPACK).  B and C are

@@ -30,4 +30,8 @@ int hx_lyapunov(const hunting_system *s, const double *x, const double *p, const
  * smallest |Re| / |lambda|, or -1 when all are real. */
 int hx_critical_pair(size_t n, const double *re, const double *im);
 
+/* State dimension of the system a Hopf list was computed for. */
+struct hunting_hopf_list;
+size_t hx_hopf_list_dim(const struct hunting_hopf_list *h);
+
 #endif

@@ -688,3 +688,5 @@ done:
     free(ipiv);
     return rc;
 }
+
+size_t hx_hopf_list_dim(const hunting_hopf_list *h) { return h ? h->n : 0; }

@@ -6,6 +6,7 @@
 #include "core/linalg.h"
 #include "core/status.h"
 #include "hunting/integrate.h"
+#include "analyses/ode.h"
 #include "systems/system_impl.h"
 
 struct hunting_trajectory {
@@ -60,6 +61,111 @@ static const double E1 = 35.0 / 384 - 5179.0 / 57600, E3 = 500.0 / 1113 - 7571.0
                     E4 = 125.0 / 192 - 393.0 / 640, E5 = -2187.0 / 6784 + 92097.0 / 339200,
                     E6 = 11.0 / 84 - 187.0 / 2100, E7 = -1.0 / 40;
 
+/* ---- the stepper ------------------------------------------------------------- */
+
+int hx_dp5(hx_ode_fn F, hx_ode_observer obs, void *ctx, size_t n, double *y, double t0, double t1,
+           const struct hx_ode_opts *o, double *t_end, size_t *nsteps)
+{
+    const char *func = "hunting_integrate";
+    double *w = malloc(9 * n * sizeof *w);
+    if (!w) return hx_fail(HUNTING_ENOMEM, func, "out of memory");
+    double *x = y, *xn = w, *k1 = xn + n, *k2 = k1 + n, *k3 = k2 + n, *k4 = k3 + n, *k5 = k4 + n,
+           *k6 = k5 + n, *k7 = k6 + n, *xs = k7 + n;
+    size_t ne = o->nerr ? o->nerr : n, steps = 0;
+    double t = t0, h;
+    int rc = F(ctx, x, k1);
+    if (rc) goto done;
+    {
+        /* initial step from the size of the slope */
+        double d0 = 0, d1 = 0;
+        for (size_t i = 0; i < ne; i++) {
+            double sc = o->atol + o->rtol * fabs(x[i]);
+            d0 += (x[i] / sc) * (x[i] / sc);
+            d1 += (k1[i] / sc) * (k1[i] / sc);
+        }
+        d0 = sqrt(d0 / (double)ne);
+        d1 = sqrt(d1 / (double)ne);
+        h = (d0 < 1e-5 || d1 < 1e-5) ? 1e-6 : 0.01 * d0 / d1;
+        h = fmin(h, t1 - t0);
+    }
+    while (t < t1) {
+        if (steps >= o->max_steps) {
+            rc = hx_fail(HUNTING_ECONVERGE, func, "%zu steps taken, t = %.17g < t1 = %g", steps, t, t1);
+            goto done;
+        }
+        if (t + 1.01 * h >= t1) h = t1 - t; /* land on t1 without a sliver step */
+        if (h < 1e-14 * fmax(fabs(t), 1.0)) {
+            rc = hx_fail(HUNTING_ECONVERGE, func, "step size %g too small at t = %.17g", h, t);
+            goto done;
+        }
+#define STAGE(dst, expr)                                            \
+    do {                                                            \
+        for (size_t i = 0; i < n; i++) xs[i] = x[i] + h * (expr);   \
+        if ((rc = F(ctx, xs, dst))) goto done;                      \
+    } while (0)
+        STAGE(k2, A21 * k1[i]);
+        STAGE(k3, A31 * k1[i] + A32 * k2[i]);
+        STAGE(k4, A41 * k1[i] + A42 * k2[i] + A43 * k3[i]);
+        STAGE(k5, A51 * k1[i] + A52 * k2[i] + A53 * k3[i] + A54 * k4[i]);
+        STAGE(k6, A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i] + A65 * k5[i]);
+#undef STAGE
+        for (size_t i = 0; i < n; i++)
+            xn[i] = x[i] + h * (B1 * k1[i] + B3 * k3[i] + B4 * k4[i] + B5 * k5[i] + B6 * k6[i]);
+        if ((rc = F(ctx, xn, k7))) goto done;
+        double err = 0;
+        int finite = 1;
+        for (size_t i = 0; i < n; i++) {
+            if (!isfinite(xn[i])) finite = 0;
+            if (i >= ne) continue;
+            double e = h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
+            double sc = o->atol + o->rtol * fmax(fabs(x[i]), fabs(xn[i]));
+            err += (e / sc) * (e / sc);
+        }
+        err = finite ? sqrt(err / (double)ne) : INFINITY;
+        if (err <= 1.0) {
+            double tn = (h == t1 - t) ? t1 : t + h;
+            if (obs && (rc = obs(ctx, t, x, k1, tn, xn, k7))) goto done;
+            t = tn;
+            memcpy(x, xn, n * sizeof *x);
+            memcpy(k1, k7, n * sizeof *k1); /* first same as last */
+            steps++;
+            h *= err > 0 ? fmin(5.0, fmax(0.2, 0.9 * pow(err, -0.2))) : 5.0;
+        } else {
+            h *= isfinite(err) ? fmax(0.2, 0.9 * pow(err, -0.2)) : 0.1;
+        }
+    }
+done:
+    free(w);
+    if (t_end) *t_end = t;
+    if (nsteps) *nsteps = steps;
+    return rc;
+}
+
+/* ---- the public integrator --------------------------------------------------- */
+
+struct integ_ctx {
+    const hunting_system *s;
+    hunting_trajectory *tr;
+};
+
+static int integ_rhs(void *ctx, const double *y, double *dy)
+{
+    const struct integ_ctx *c = ctx;
+    return hx_eval_rhs(c->s, y, c->s->p, dy);
+}
+
+static int integ_record(void *ctx, double t0, const double *y0, const double *f0, double t1,
+                        const double *y1, const double *f1)
+{
+    struct integ_ctx *c = ctx;
+    (void)y0;
+    if (c->tr->count == 0 && push(c->tr, t0, y0, f0)) goto nomem;
+    if (push(c->tr, t1, y1, f1)) goto nomem;
+    return HUNTING_OK;
+nomem:
+    return hx_fail(HUNTING_ENOMEM, "hunting_integrate", "out of memory");
+}
+
 int hunting_integrate(const hunting_system *s, const double *x0, double t0, double t1,
                       double rtol, double atol, size_t max_steps, hunting_trajectory **out)
 {
@@ -76,96 +182,27 @@ int hunting_integrate(const hunting_system *s, const double *x0, double t0, doub
     if (!(t1 > t0)) return hx_fail(HUNTING_ERANGE, func, "t1 = %g is not > t0 = %g", t1, t0);
     if (!(rtol >= 1e-13)) return hx_fail(HUNTING_ERANGE, func, "rtol = %g must be >= 1e-13", rtol);
     if (!(atol > 0)) return hx_fail(HUNTING_ERANGE, func, "atol = %g must be > 0", atol);
-    if (max_steps == 0) max_steps = 1000000;
 
     size_t n = s->n;
     hunting_trajectory *tr = calloc(1, sizeof *tr);
-    double *w = calloc(10 * n, sizeof *w);
-    if (!tr || !w) {
+    double *x = malloc(n * sizeof *x);
+    if (!tr || !x) {
         free(tr);
-        free(w);
+        free(x);
         return hx_fail(HUNTING_ENOMEM, func, "out of memory");
     }
     tr->n = n;
-    double *x = w, *xn = x + n, *k1 = xn + n, *k2 = k1 + n, *k3 = k2 + n, *k4 = k3 + n,
-           *k5 = k4 + n, *k6 = k5 + n, *k7 = k6 + n, *xs = k7 + n;
     memcpy(x, x0, n * sizeof *x);
-    const double *p = s->p;
-    double t = t0;
-    if ((rc = hx_eval_rhs(s, x, p, k1))) goto fail;
-    if (push(tr, t, x, k1)) goto nomem;
-    /* initial step from the size of the slope */
-    double h;
-    {
-        double d0 = 0, d1 = 0;
-        for (size_t i = 0; i < n; i++) {
-            double sc = atol + rtol * fabs(x[i]);
-            d0 += (x[i] / sc) * (x[i] / sc);
-            d1 += (k1[i] / sc) * (k1[i] / sc);
-        }
-        d0 = sqrt(d0 / (double)n);
-        d1 = sqrt(d1 / (double)n);
-        h = (d0 < 1e-5 || d1 < 1e-5) ? 1e-6 : 0.01 * d0 / d1;
-        h = fmin(h, t1 - t0);
+    struct integ_ctx c = {s, tr};
+    struct hx_ode_opts o = {rtol, atol, max_steps ? max_steps : 1000000, 0};
+    rc = hx_dp5(integ_rhs, integ_record, &c, n, x, t0, t1, &o, NULL, NULL);
+    free(x);
+    if (rc && tr->count == 0) {
+        /* failed before the first step: nothing computed */
+        hunting_trajectory_free(tr);
+        return rc;
     }
-    size_t steps = 0;
-    while (t < t1) {
-        if (steps >= max_steps) {
-            rc = hx_fail(HUNTING_ECONVERGE, func, "%zu steps taken, t = %.17g < t1 = %g", steps, t, t1);
-            goto partial;
-        }
-        if (t + 1.01 * h >= t1) h = t1 - t; /* land on t1 without a sliver step */
-        if (h < 1e-14 * fmax(fabs(t), 1.0)) {
-            rc = hx_fail(HUNTING_ECONVERGE, func, "step size %g too small at t = %.17g", h, t);
-            goto partial;
-        }
-#define STAGE(dst, expr)                                            \
-    do {                                                            \
-        for (size_t i = 0; i < n; i++) xs[i] = x[i] + h * (expr);   \
-        if ((rc = hx_eval_rhs(s, xs, p, dst))) goto partial;        \
-    } while (0)
-        STAGE(k2, A21 * k1[i]);
-        STAGE(k3, A31 * k1[i] + A32 * k2[i]);
-        STAGE(k4, A41 * k1[i] + A42 * k2[i] + A43 * k3[i]);
-        STAGE(k5, A51 * k1[i] + A52 * k2[i] + A53 * k3[i] + A54 * k4[i]);
-        STAGE(k6, A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i] + A65 * k5[i]);
-#undef STAGE
-        for (size_t i = 0; i < n; i++)
-            xn[i] = x[i] + h * (B1 * k1[i] + B3 * k3[i] + B4 * k4[i] + B5 * k5[i] + B6 * k6[i]);
-        if ((rc = hx_eval_rhs(s, xn, p, k7))) goto partial;
-        double err = 0;
-        int finite = 1;
-        for (size_t i = 0; i < n; i++) {
-            double e = h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
-            double sc = atol + rtol * fmax(fabs(x[i]), fabs(xn[i]));
-            err += (e / sc) * (e / sc);
-            if (!isfinite(xn[i])) finite = 0;
-        }
-        err = finite ? sqrt(err / (double)n) : INFINITY;
-        if (err <= 1.0) {
-            t = (h == t1 - t) ? t1 : t + h;
-            memcpy(x, xn, n * sizeof *x);
-            memcpy(k1, k7, n * sizeof *k1); /* first same as last */
-            if (push(tr, t, x, k1)) goto nomem;
-            steps++;
-            h *= err > 0 ? fmin(5.0, fmax(0.2, 0.9 * pow(err, -0.2))) : 5.0;
-        } else {
-            h *= isfinite(err) ? fmax(0.2, 0.9 * pow(err, -0.2)) : 0.1;
-        }
-    }
-    free(w);
     *out = tr;
-    return HUNTING_OK;
-partial:
-    free(w);
-    *out = tr;
-    return rc;
-nomem:
-    rc = hx_fail(HUNTING_ENOMEM, func, "out of memory");
-    goto partial;
-fail:
-    free(w);
-    hunting_trajectory_free(tr);
     return rc;
 }
 

@@ -10,8 +10,13 @@
 
 size_t hx_eval_work(size_t n) { return 2 * n * n + 6 * n; }
 
+/* < 0: fatal (HUNTING_ECALLBACK); > 0: recoverable, reported as
+ * HUNTING_ECONVERGE so that iterations retry with a smaller step. */
 static int callback_failed(const char *which, int rc)
 {
+    if (rc > 0)
+        return hx_fail(HUNTING_ECONVERGE, "hunting_system",
+                       "the %s callback returned %d (recoverable)", which, rc);
     return hx_fail(HUNTING_ECALLBACK, "hunting_system", "the %s callback returned %d", which, rc);
 }
 
