@@ -173,6 +173,9 @@ struct shoot {
     double *aug;            /* n + n*n + n: x, Phi, psi */
     double *jac, *fp, *fm, *ew;
     double *D;              /* N x N Newton matrix */
+    double *Dsave;          /* its rows at the last converged point */
+    double *Xtry;           /* N: chord iterate */
+    int have_jac;
     double *G;              /* N */
     int *ipiv;
     double *mono, *tmpm;    /* n x n */
@@ -331,36 +334,83 @@ static int shoot_eval(struct shoot *sh, const double *X, double *G, double *D)
     return HUNTING_OK;
 }
 
-/* Newton on the shooting system plus the last row sh->row . X = sh->rhs_last.
- * On success X is the solution and sh->D holds the factored matrix of the
- * last iteration, sh->mono its monodromy matrix. */
-static int shoot_newton(struct shoot *sh, double *X, int *iters)
+/* Apply the factored Newton matrix to the residual at X (last row from
+ * sh->row); returns the scaled size of the step taken. */
+static int newton_update(struct shoot *sh, double *X, double *step)
 {
     size_t N = sh->N, n = sh->n, M = sh->M;
+    double last = -sh->rhs_last;
+    for (size_t k = 0; k < N; k++) last += sh->row[k] * X[k];
+    sh->G[N - 1] = last;
+    int rc = hx_lu_solve(N, sh->D, sh->ipiv, 'N', sh->G);
+    if (rc) return rc;
+    double st = 0;
+    for (size_t k = 0; k < N; k++) {
+        X[k] -= sh->G[k];
+        if (!isfinite(X[k])) return hx_fail(HUNTING_ECONVERGE, "hunting_cycles", "Newton diverged");
+        double sc = k < n * M ? sh->sigma[k % n] : (k == n * M ? sh->T_hopf : sh->psc);
+        st = fmax(st, fabs(sh->G[k]) / sc);
+    }
+    *step = st;
+    return HUNTING_OK;
+}
+
+/* Factor sh->D after putting sh->row in its last row. */
+static int factor_with_row(struct shoot *sh)
+{
+    size_t N = sh->N;
+    for (size_t k = 0; k < N; k++) sh->D[N - 1 + N * k] = sh->row[k];
+    if (hx_lu(N, sh->D, sh->ipiv))
+        return hx_fail(HUNTING_ECONVERGE, "hunting_cycles", "singular shooting matrix");
+    return HUNTING_OK;
+}
+
+/* The converged point's Jacobian, monodromy matrix and a saved copy of the
+ * matrix rows (for the tangent and the next chord iterations). */
+static int finish_point(struct shoot *sh, const double *X)
+{
+    int rc = shoot_eval(sh, X, sh->G, sh->D);
+    if (rc) return rc;
+    memcpy(sh->Dsave, sh->D, sh->N * sh->N * sizeof *sh->D);
+    sh->have_jac = 1;
+    return HUNTING_OK;
+}
+
+/* Solve the shooting system plus the last row sh->row . X = sh->rhs_last from
+ * the guess in X.  First chord iterations with the matrix of the previous
+ * point (only the flow, no variational equations, per iteration); if they
+ * do not converge quickly, Newton's method.  On success sh->D holds the
+ * (unfactored) rows of the Jacobian at X, sh->mono its monodromy matrix. */
+static int shoot_newton(struct shoot *sh, double *X, int *iters)
+{
+    size_t N = sh->N;
     int rc;
+    double step, prev = INFINITY;
+    if (sh->have_jac) {
+        memcpy(sh->Xtry, X, N * sizeof *X);
+        memcpy(sh->D, sh->Dsave, N * N * sizeof *sh->D);
+        int ok = factor_with_row(sh) == HUNTING_OK;
+        for (int it = 0; ok && it < 12; it++) {
+            rc = shoot_eval(sh, sh->Xtry, sh->G, NULL);
+            if (rc == HUNTING_ECALLBACK) return rc;
+            if (rc || newton_update(sh, sh->Xtry, &step)) break;
+            if (step <= 1e-11) { /* linear convergence: a tighter stop than Newton's */
+                memcpy(X, sh->Xtry, N * sizeof *X);
+                if (iters) *iters = it <= 5 ? 1 : 4;
+                return finish_point(sh, X);
+            }
+            if (it > 0 && step > 0.5 * prev) break; /* too slow: use Newton */
+            prev = step;
+        }
+        hunting_clear_error();
+    }
     for (int it = 0; it < 10; it++) {
         if ((rc = shoot_eval(sh, X, sh->G, sh->D))) return rc;
-        double last = -sh->rhs_last;
-        for (size_t k = 0; k < N; k++) {
-            sh->D[N - 1 + N * k] = sh->row[k];
-            last += sh->row[k] * X[k];
-        }
-        sh->G[N - 1] = last;
-        if ((rc = hx_lu(N, sh->D, sh->ipiv)))
-            return hx_fail(HUNTING_ECONVERGE, "hunting_cycles", "singular shooting matrix");
-        if ((rc = hx_lu_solve(N, sh->D, sh->ipiv, 'N', sh->G))) return rc;
-        double step = 0;
-        for (size_t k = 0; k < N; k++) {
-            X[k] -= sh->G[k];
-            if (!isfinite(X[k])) return hx_fail(HUNTING_ECONVERGE, "hunting_cycles", "Newton diverged");
-            double sc = k < n * M ? sh->sigma[k % n] : (k == n * M ? sh->T_hopf : sh->psc);
-            step = fmax(step, fabs(sh->G[k]) / sc);
-        }
+        if ((rc = factor_with_row(sh))) return rc;
+        if ((rc = newton_update(sh, X, &step))) return rc;
         if (step <= 1e-9) {
-            if (iters) *iters = it + 1;
-            /* one more evaluation so that D, mono and the tangent belong to X */
-            if ((rc = shoot_eval(sh, X, sh->G, sh->D))) return rc;
-            return HUNTING_OK;
+            if (iters) *iters = it + 2; /* Newton was needed */
+            return finish_point(sh, X);
         }
     }
     return hx_fail(HUNTING_ECONVERGE, "hunting_cycles", "Newton did not converge in 10 iterations");
@@ -608,7 +658,7 @@ static int run(const hunting_system *s, size_t ipar, const struct hopf_data *hd,
     r.opt = opt;
     hunting_cycle_branch *b = calloc(1, sizeof *b);
     size_t nd = s->np + (n + n * n + n) + 3 * n * n + 4 * n + hx_eval_work(n) + hx_eig_work(n) +
-                N * N + 9 * N + 3 * n;
+                2 * N * N + 10 * N + 3 * n;
     double *buf = calloc(nd, sizeof *buf);
     int *ipiv = malloc(N * sizeof *ipiv);
     if (!b || !buf || !ipiv) {
@@ -650,6 +700,8 @@ static int run(const hunting_system *s, size_t ipar, const struct hopf_data *hd,
     sh->fref = w, w += n;
     sh->ew = w, w += hx_eval_work(n) + hx_eig_work(n);
     sh->D = w, w += N * N;
+    sh->Dsave = w, w += N * N;
+    sh->Xtry = w, w += N;
     sh->G = w, w += N;
     r.X = w, w += N;
     r.Xn = w, w += N;
@@ -724,8 +776,6 @@ static int run(const hunting_system *s, size_t ipar, const struct hopf_data *hd,
         if (rc == HUNTING_ECALLBACK) goto out_partial;
         if (rc) continue;
         if ((rc = shoot_tangent(sh, r.dir, r.tau))) continue;
-        /* shoot_tangent factored D: refill it with the point's data */
-        if ((rc = shoot_eval(sh, r.X, sh->G, sh->D))) continue;
         started = 1;
     }
     if (!started) {
@@ -776,9 +826,7 @@ static int run(const hunting_system *s, size_t ipar, const struct hopf_data *hd,
                 goto out_partial;
             }
         }
-        /* refill D and mono for the new point (the tangent solve factored D) */
-        if ((rc = shoot_eval(sh, r.Xn, sh->G, sh->D))) goto out_partial;
-        if ((rc = floquet_of(sh, &fl_new))) goto out_partial;
+        if ((rc = floquet_of(sh, &fl_new))) goto out_partial; /* mono belongs to Xn */
         g_new[0] = r.taun[N - 1];
         g_new[1] = fl_new.psi_pd;
         g_new[2] = fl_new.psi_ns;

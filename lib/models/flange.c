@@ -163,8 +163,19 @@ void hx_flange_eval4(const hunting_flange *f, double y, double d[4])
 {
     switch (f->kind) {
     case HUNTING_FLANGE_EXPONENTIAL: {
-        double x = f->q1 * y;
-        double sh = sinh(x), ch = cosh(x);
+        /* sinh and cosh from one expm1, e = expm1(|x|): for |x| < ln 2 as
+         * e (e + 2) / (2 (e + 1)) and 1 + e^2 / (2 (e + 1)) (no cancellation
+         * near 0), above from E = e + 1 = exp|x| as (E -+ 1/E) / 2 */
+        double x = f->q1 * y, e = expm1(fabs(x)), sh, ch;
+        if (e < 1.0) {
+            sh = e * (e + 2.0) / (2.0 * (e + 1.0));
+            ch = 1.0 + e * e / (2.0 * (e + 1.0));
+        } else {
+            double E = e + 1.0;
+            sh = 0.5 * (E - 1.0 / E);
+            ch = 0.5 * (E + 1.0 / E);
+        }
+        if (x < 0) sh = -sh;
         double c1 = 2.0 * f->p1 * f->q1;
         d[0] = 2.0 * f->p1 * sh;
         d[1] = c1 * ch;
