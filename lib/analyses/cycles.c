@@ -396,7 +396,7 @@ static int shoot_newton(struct shoot *sh, double *X, int *iters)
             if (rc || newton_update(sh, sh->Xtry, &step)) break;
             if (step <= 1e-11) { /* linear convergence: a tighter stop than Newton's */
                 memcpy(X, sh->Xtry, N * sizeof *X);
-                if (iters) *iters = it <= 5 ? 1 : 4;
+                if (iters) *iters = it <= 8 ? 1 : 4; /* up to 9 cheap flow evaluations: easy */
                 return finish_point(sh, X);
             }
             if (it > 0 && step > 0.5 * prev) break; /* too slow: use Newton */
