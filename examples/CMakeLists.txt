@@ -6,6 +6,8 @@ set(HUNTING_EXAMPLES
   lyapunov
   conicity_table
   brusselator
+  cycles
+  hysteresis
 )
 
 foreach(name ${HUNTING_EXAMPLES})

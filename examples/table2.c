@@ -5,23 +5,36 @@
  * running loses stability (a Hopf bifurcation), its frequency, and the first
  * Lyapunov coefficient l1 that says whether the loss is gentle
  * (supercritical: a small stable hunting cycle grows) or a jump (subcritical).
- * Then set the results beside the paper's printed values.
+ * Then follow the branch of hunting cycles born at V_H up to 15 mm of
+ * lateral amplitude: where it reaches below V_H, its lowest speed is the
+ * nonlinear critical speed V_N (hysteresis between V_N and V_H).  Finally set
+ * the results beside the paper's printed values.
  *
  * Run: ./build/examples/table2 (exit status 0, or 1 when a call fails). */
 #include <hunting/hunting.h>
 
+#include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 struct paper_row {
     const char *preset, *mileage;
     double v_h, l1;        /* the paper's Table 2 */
-    const char *type, *v_n;
+    const char *type;
+    double v_n;            /* 0: "-", none */
 };
 
 static const struct paper_row paper[] = {
-    {"lma-50k", "50,000 km", 86.92, -1.75, "supercritical", "-"},
-    {"lma-100k", "100,000 km", 45.37, 0.52, "subcritical", "44.75"},
-    {"lma-200k", "200,000 km", 40.10, 0.70, "subcritical", "38.70"},
+    {"lma-50k", "50,000 km", 86.92, -1.75, "supercritical", 0.0},
+    {"lma-100k", "100,000 km", 45.37, 0.52, "subcritical", 44.75},
+    {"lma-200k", "200,000 km", 40.10, 0.70, "subcritical", 38.70},
+};
+
+/* What the library finds about V_N, for the notes. */
+struct vn_result {
+    int ok, found, at_fold;
+    double v_n, amp;       /* amp: max |y| at V_N [m] */
+    char special[256];     /* the special points along the branch, as text */
 };
 
 /* Run one library call; on failure say which one and why, and leave. */
@@ -36,17 +49,20 @@ static const struct paper_row paper[] = {
     } while (0)
 
 /* Analyse one preset and print its table row.  Returns 0 or 1. */
-static int analyse(const struct paper_row *row)
+static int analyse(const struct paper_row *row, struct vn_result *vn)
 {
     hunting_vehicle *veh = NULL;
     hunting_conicity *con = NULL;
     hunting_flange *fl = NULL;
     hunting_system *sys = NULL;
     hunting_hopf_list *hopf = NULL;
+    hunting_cycle_options *opt = NULL;
+    hunting_cycle_branch *br = NULL;
     double v_h = 0, omega = 0, l1 = 0, c1 = 0, a_y = 0, side = 0;
-    size_t i, n, unstable = 1;
+    size_t i, j, n, unstable = 1;
     int type = 0, rc = 1;
     const char *type_name;
+    char vn_text[16] = "?", paper_vn[16] = "-";
 
     /* 1. The model: Table 1 vehicle, the preset's Gaussian conicity fit, the
      *    paper's exponential flange force, at a starting speed of 5 m/s. */
@@ -86,12 +102,53 @@ static int analyse(const struct paper_row *row)
     TRY(hunting_hopf_amplitude(hopf, i, HUNTING_WHEELSET_Y, &a_y, &side), "amplitude");
     type_name = hunting_hopf_type_name(type);
 
-    printf("%-10s %7.2f %6.2f %+7.3f%% %7.3f %11.4g %10.4g %-13s %7.4g |%6.2f %-13s %5s\n",
+    /* 5. The cycles born there: continue the branch over 5..200 m/s up to
+     *    15 mm of lateral amplitude, measuring the amplitude in y with 1 mm
+     *    and 1 m/s as the units of arclength (tutorial ./cycles). */
+    TRY(hunting_cycle_options_create(&opt), "cycle options");
+    TRY(hunting_cycle_options_set(opt, HUNTING_CYCLE_PMIN, 5.0), "PMIN");
+    TRY(hunting_cycle_options_set(opt, HUNTING_CYCLE_PMAX, 200.0), "PMAX");
+    TRY(hunting_cycle_options_set(opt, HUNTING_CYCLE_MAX_AMPLITUDE, 15e-3), "MAX_AMPLITUDE");
+    TRY(hunting_cycle_options_set(opt, HUNTING_CYCLE_AMPLITUDE_COMPONENT, HUNTING_WHEELSET_Y),
+        "AMPLITUDE_COMPONENT");
+    TRY(hunting_cycle_options_set(opt, HUNTING_CYCLE_AMPLITUDE_SCALE, 1e-3), "AMPLITUDE_SCALE");
+    TRY(hunting_cycle_options_set(opt, HUNTING_CYCLE_PARAM_SCALE, 1.0), "PARAM_SCALE");
+    TRY(hunting_cycles_from_hopf(sys, HUNTING_WHEELSET_V, hopf, i, opt, &br), "cycle branch");
+    TRY(hunting_cycle_nonlinear_critical(br, &vn->found, &vn->v_n, &vn->amp, &vn->at_fold), "V_N");
+    /* For the notes: every special point along the branch (folds LPC,
+     * period doublings PD, tori NS), as "LPC 46.83 (11.0 mm)". */
+    for (j = 0; j < hunting_cycle_special_count(br); j++) {
+        int t;
+        double p, amp;
+        size_t len = strlen(vn->special);
+        const char *nl = strrchr(vn->special, '\n');
+        size_t line = nl != NULL ? (size_t)(vn->special + len - nl) : len;
+        TRY(hunting_cycle_special(br, j, &t, &p, NULL, &amp, NULL), "special point");
+        snprintf(vn->special + len, sizeof vn->special - len, "%s%s %.2f (%.1f mm)",
+                 j == 0 ? "" : line > 30 ? ",\n        " : ", ", hunting_cycle_special_name(t), p,
+                 1000.0 * amp);
+    }
+    vn->ok = 1;
+    if (vn->found) {
+        snprintf(vn_text, sizeof vn_text, "%.2f%s", vn->v_n, vn->at_fold ? "" : "*");
+    } else {
+        snprintf(vn_text, sizeof vn_text, "-");
+    }
+
+    if (row->v_n > 0) {
+        snprintf(paper_vn, sizeof paper_vn, "%.2f", row->v_n);
+    }
+
+    printf("%-10s %7.2f %6.2f %+7.3f%% %7.3f %11.4g %10.4g %-13s %7.4g %6s %-4s |%6.2f "
+           "%-13s %5s\n",
            row->mileage, v_h, row->v_h, 100.0 * (v_h - row->v_h) / row->v_h, omega, l1, c1,
-           type_name != NULL ? type_name : "?", 1000.0 * a_y, row->l1, row->type, row->v_n);
+           type_name != NULL ? type_name : "?", 1000.0 * a_y, vn_text, vn->found ? "yes" : "no",
+           row->l1, row->type, paper_vn);
     rc = 0;
 
 done:
+    hunting_cycle_branch_free(br);
+    hunting_cycle_options_free(opt);
     hunting_hopf_list_free(hopf);
     hunting_system_free(sys);
     hunting_flange_free(fl);
@@ -100,19 +157,48 @@ done:
     return rc;
 }
 
+/* The note on V_N for one preset: what the library found, beside the paper. */
+static void vn_note(const struct paper_row *row, const struct vn_result *vn)
+{
+    printf("  - %s: ", row->mileage);
+    if (!vn->ok) {
+        printf("the cycle branch could not be computed (see the error above).\n");
+        return;
+    }
+    if (!vn->found) {
+        printf("the branch never goes below V_H: no hysteresis, %s.\n",
+               row->v_n > 0 ? "but the paper has a V_N: the two DISAGREE" : "as in the paper");
+    } else {
+        printf("V_N = %.3f m/s (%s, max|y| = %.2f mm)", vn->v_n,
+               vn->at_fold ? "a fold" : "end of the computed branch, not a fold",
+               1000.0 * vn->amp);
+        if (row->v_n > 0) {
+            double d = 100.0 * (vn->v_n - row->v_n) / row->v_n;
+            printf(";\n      paper %.2f: %s by %+.1f %%.\n", row->v_n,
+                   fabs(d) <= 0.5 ? "agrees to within 0.5 %, off" : "does NOT reproduce, off", d);
+        } else {
+            printf(";\n      the paper has none: the two DISAGREE.\n");
+        }
+    }
+    printf("      Along the branch: %s.\n",
+           vn->special[0] != '\0' ? vn->special : "no special point");
+}
+
 int main(void)
 {
+    struct vn_result vn[sizeof paper / sizeof paper[0]];
     size_t k;
     int rc = 0;
 
     printf("Table 2 of the paper, recomputed with libhunting %s\n\n", hunting_version());
-    printf("%-10s %7s %6s %8s %7s %11s %10s %-13s %7s |%6s %-13s %5s\n", "", "V_H", "V_H", "",
-           "omega", "l1", "c1_real", "", "a_y", "l1", "type", "V_N");
-    printf("%-10s %7s %6s %8s %7s %11s %10s %-13s %7s |%6s %-13s %5s\n", "mileage", "[m/s]",
-           "paper", "diff", "[rad/s]", "Kuznetsov", "MatCont", "type", "[1]", "paper", "paper",
-           "paper");
+    printf("%-10s %7s %6s %8s %7s %11s %10s %-13s %7s %6s %-4s |%6s %-13s %5s\n", "", "V_H",
+           "V_H", "", "omega", "l1", "c1_real", "", "a_y", "V_N", "hyst", "l1", "type", "V_N");
+    printf("%-10s %7s %6s %8s %7s %11s %10s %-13s %7s %6s %-4s |%6s %-13s %5s\n", "mileage",
+           "[m/s]", "paper", "diff", "[rad/s]", "Kuznetsov", "MatCont", "type", "[1]", "[m/s]",
+           "[2]", "paper", "paper", "paper");
     for (k = 0; k < sizeof paper / sizeof paper[0]; k++) {
-        rc |= analyse(&paper[k]);
+        memset(&vn[k], 0, sizeof vn[k]);
+        rc |= analyse(&paper[k], &vn[k]);
     }
 
     printf("\nLeft of '|': computed by libhunting; right: printed in the paper.\n"
@@ -123,6 +209,11 @@ int main(void)
            "[1] a_y [mm per sqrt(m/s)]: predicted cycle amplitude of y is a_y sqrt(|v - V_H|).\n"
            "    A huge a_y (tiny l1) means the onset is gentle only in a vanishingly small\n"
            "    speed range: the amplitude rises steeply to flange contact (./lyapunov).\n"
+           "V_N: nonlinear critical speed, the lowest speed of a hunting cycle on the branch\n"
+           "    born at V_H (continued up to 15 mm of amplitude in [5, 200] m/s), when it is\n"
+           "    below V_H; '*' when that is the end of the computed branch, not a fold.\n"
+           "[2] hysteresis: V_N found; between V_N and V_H straight running is stable, but a\n"
+           "    large disturbance starts hunting (./cycles, ./hysteresis).\n"
            "\n"
            "Notes.\n"
            "* V_H reproduces the paper to a few hundredths of a percent.\n"
@@ -131,8 +222,11 @@ int main(void)
            "  the README).  Near y = 0 the 100k and 200k conicity fits are almost flat, so the\n"
            "  local cubic terms are tiny.  The library's l1 is verified independently\n"
            "  (closed-form oracles, analytic vs. finite-difference derivatives).\n"
-           "* The paper's V_N column (nonlinear critical speed: -, 44.75, 38.70 m/s) is the\n"
-           "  fold of the limit-cycle branch; it needs limit-cycle continuation, which is not\n"
-           "  yet in libhunting 0.1.\n");
+           "* Nonlinear critical speed, computed against printed (LPC: fold of cycles,\n"
+           "  where stability changes; PD: period doubling; ./cycles PRESET gives the\n"
+           "  stability of every computed cycle):\n");
+    for (k = 0; k < sizeof paper / sizeof paper[0]; k++) {
+        vn_note(&paper[k], &vn[k]);
+    }
     return rc;
 }

@@ -25,7 +25,7 @@ endfunction()
 
 # --- success -------------------------------------------------------------
 hunting_cli_add_test(version 0 STDOUT "^hunting ${PROJECT_VERSION}" ARGS --version)
-hunting_cli_add_test(help 0 STDOUT "Usage: hunting COMMAND.*hopf.*eig" ARGS --help)
+hunting_cli_add_test(help 0 STDOUT "Usage: hunting COMMAND.*hopf.*eig.*cycles.*simulate" ARGS --help)
 hunting_cli_add_test(hopf_help 0 STDOUT "--vmin.*--vmax.*lma-100k" ARGS hopf --help)
 hunting_cli_add_test(eig_help 0 STDOUT "--speed" ARGS eig --help)
 
@@ -59,6 +59,37 @@ hunting_cli_add_test(eig_json 0 STDOUT "\"speed\": 40,.*\"eigenvalues\": .\n +.\
 hunting_cli_add_test(eig_stable 0 STDOUT "\nstable" ARGS eig --speed 40)
 hunting_cli_add_test(eig_unstable 0 STDOUT "\nunstable" ARGS eig --speed 50)
 hunting_cli_add_test(eig_csv 0 STDOUT "^re,im\n" ARGS eig --speed 40 --format csv)
+
+# cycles: the limit-cycle branch from the first Hopf point.  Exit 1 would
+# mean the continuation failed part way; the 100k preset must go through.
+hunting_cli_add_test(cycles_help 0 STDOUT "--max-amplitude.*--plot" ARGS cycles --help)
+hunting_cli_add_test(cycles_json 0
+  STDOUT "\"hopf\": .\n +.\"speed\": 45\\.3[78].*\"branch\": .\n +.\"speed\": 45\\.3[78][0-9]*, \"amplitude_mm\": 0,.*\"stable\": (true|false), \"multipliers\": .{\"re\": .*\"folds\": .*\"special\": .*\"nonlinear_critical_speed\": (null|[0-9.e+-]+),\n  \"nonlinear_critical_at_fold\": (true|false),\n  \"nonlinear_critical_note\": \".+\",\n  \"stop_reason\": \"(amplitude|parameter|points|period)\""
+  ARGS cycles --preset lma-100k --format json)
+hunting_cli_add_test(cycles_text 0
+  STDOUT "v .m/s.   A_y .mm.  A_psi .mrad.     T .s.  stable.*\n   0    45\\.3[78][0-9]*     0\\.0000.*\nV_H = 45\\.3[78].*\nl1 = .*\nV_N.*\nfolds: [0-9]+.*\nstop: parameter"
+  ARGS cycles --vmax 60)
+hunting_cli_add_test(cycles_csv 0
+  STDOUT "^speed,amplitude_mm,psi_amplitude_mrad,period,stable,mu1_re,mu1_im,mu2_re,mu2_im,mu3_re,mu3_im,mu4_re,mu4_im\n45\\.3[78][0-9]*,0,0,0\\.15[0-9]*,[01],"
+  ARGS cycles --vmax 60 --format csv)
+# No Hopf point in range: no cycles, not an error.
+hunting_cli_add_test(cycles_none 0
+  STDOUT "\"hopf\": \\[\\],.*\"branch\": \\[\\],.*\"nonlinear_critical_speed\": null,.*\"stop_reason\": null"
+  ARGS cycles --vmin 5 --vmax 20 --format json)
+
+# simulate: a time integration at one speed.
+hunting_cli_add_test(simulate_help 0 STDOUT "--y0.*--psi0.*--t1.*--samples" ARGS simulate --help)
+hunting_cli_add_test(simulate_csv 0 STDOUT "^t,y_mm,dy,psi_mrad,dpsi\n0,1,0,0,0\n"
+  ARGS simulate --speed 40 --t1 0.5 --format csv)
+hunting_cli_add_test(simulate_samples 0 STDOUT "^t,y_mm,dy,psi_mrad,dpsi\n0,[^\n]*\n0\\.25,[^\n]*\n0\\.5,[^\n]*\n$"
+  ARGS simulate --speed 40 --t1 0.5 --samples 3 --y0 2 --psi0 -1 --format csv)
+hunting_cli_add_test(simulate_text 0
+  STDOUT "Simulation at v = 40 m/s.*t .s.       y .mm.*\namplitude of y over the last 20 % of the run \\(t in .0\\.4, 0\\.5. s\\): "
+  ARGS simulate --speed 40 --t1 0.5 --samples 11)
+# Above V_H a disturbance grows into hunting; far below it dies out.
+hunting_cli_add_test(simulate_json 0
+  STDOUT "\"speed\": 60,.*\"samples\": .\n +.\"t\": 0, \"y_mm\": 1, .*\"amplitude_y_mm\": 1[0-9]\\."
+  ARGS simulate --speed 60 --t1 4 --samples 5 --format json)
 
 # --- usage and input errors: status 2, stderr names the culprit -----------
 hunting_cli_add_test(no_arguments 2 STDERR "Usage")
@@ -100,6 +131,25 @@ hunting_cli_add_test(eig_speed_abc 2 STDERR "--speed: \"abc\"" ARGS eig --speed 
 hunting_cli_add_test(eig_speed_zero 2 STDERR "--speed" ARGS eig --speed 0)
 hunting_cli_add_test(eig_rejects_vmin 2 STDERR "--vmin" ARGS eig --speed 40 --vmin 5)
 hunting_cli_add_test(hopf_rejects_speed 2 STDERR "--speed" ARGS hopf --speed 40)
+hunting_cli_add_test(hopf_rejects_plot 2 STDERR "--plot" ARGS hopf --plot x.svg)
+hunting_cli_add_test(cycles_max_amplitude_negative 2 STDERR "--max-amplitude: -3 must be > 0"
+  ARGS cycles --max-amplitude -3)
+hunting_cli_add_test(cycles_max_amplitude_abc 2 STDERR "--max-amplitude: \"abc\""
+  ARGS cycles --max-amplitude abc)
+hunting_cli_add_test(cycles_vmax_below_vmin 2 STDERR "--vmax" ARGS cycles --vmin 50 --vmax 10)
+hunting_cli_add_test(cycles_rejects_speed 2 STDERR "--speed" ARGS cycles --speed 40)
+hunting_cli_add_test(cycles_plot_unwritable 2 STDERR "--plot: cannot open \"/nonexistent/dir/x\\.svg\""
+  ARGS cycles --plot /nonexistent/dir/x.svg)
+hunting_cli_add_test(cycles_plot_empty 2 STDERR "--plot" ARGS cycles --plot=)
+hunting_cli_add_test(simulate_no_speed 2 STDERR "--speed" ARGS simulate)
+hunting_cli_add_test(simulate_speed_negative 2 STDERR "--speed" ARGS simulate --speed -1)
+hunting_cli_add_test(simulate_rejects_vmin 2 STDERR "--vmin" ARGS simulate --speed 40 --vmin 5)
+hunting_cli_add_test(simulate_t1_zero 2 STDERR "--t1" ARGS simulate --speed 40 --t1 0)
+hunting_cli_add_test(simulate_rtol_bad 2 STDERR "--rtol" ARGS simulate --speed 40 --rtol 0)
+hunting_cli_add_test(simulate_samples_one 2 STDERR "--samples" ARGS simulate --speed 40 --samples 1)
+hunting_cli_add_test(simulate_samples_fraction 2 STDERR "--samples"
+  ARGS simulate --speed 40 --samples 2.5)
+hunting_cli_add_test(simulate_y0_bad 2 STDERR "--y0: \"x\"" ARGS simulate --speed 40 --y0 x)
 
 # --- JSON validity (optional: only when python3 is around) ----------------
 find_program(HUNTING_PYTHON3 NAMES python3)
@@ -115,4 +165,18 @@ if(HUNTING_PYTHON3)
   hunting_cli_add_json_test(hopf_50k hopf --preset lma-50k --format json)
   hunting_cli_add_json_test(hopf_empty hopf --vmin 5 --vmax 20 --format json)
   hunting_cli_add_json_test(eig eig --speed 40 --format json)
+  hunting_cli_add_json_test(cycles cycles --vmax 60 --format json)
+  hunting_cli_add_json_test(cycles_50k cycles --preset lma-50k --vmax 120 --format json)
+  hunting_cli_add_json_test(cycles_empty cycles --vmin 5 --vmax 20 --format json)
+  hunting_cli_add_json_test(simulate simulate --speed 50 --t1 1 --samples 50 --format json)
 endif()
+
+# --- the bifurcation diagram: an SVG file, well-formed when xmllint is around
+find_program(HUNTING_XMLLINT NAMES xmllint)
+add_test(NAME cli_cycles_plot
+  COMMAND ${CMAKE_COMMAND} -DFILE=${CMAKE_CURRENT_BINARY_DIR}/cli_cycles_plot.svg
+          "-DXMLLINT=${HUNTING_XMLLINT}"
+          -P ${HUNTING_CLI_TEST_DIR}/plot_check.cmake
+          -- $<TARGET_FILE:hunting_cli> cycles --preset lma-100k
+             --plot ${CMAKE_CURRENT_BINARY_DIR}/cli_cycles_plot.svg)
+set_tests_properties(cli_cycles_plot PROPERTIES TIMEOUT 60 LABELS cli)

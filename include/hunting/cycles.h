@@ -30,8 +30,9 @@
  * multiplier has |mu| - 1 <= 1e-8).
  *
  * The nonlinear critical parameter (V_N for the wheelset) is the lowest
- * parameter value of a cycle on the computed branch, when that is below the
- * Hopf point; otherwise there is none (the onset has no hysteresis). */
+ * parameter value of a stable cycle on the computed branch, when that is
+ * below the Hopf point; otherwise there is none (no hysteresis on the
+ * computed branch). */
 #ifndef HUNTING_CYCLES_H
 #define HUNTING_CYCLES_H
 
@@ -129,14 +130,22 @@ HUNTING_API int hunting_cycle_special(const hunting_cycle_branch *b, size_t j, i
 /* "LPC", "PD", "NS", or NULL. */
 HUNTING_API const char *hunting_cycle_special_name(int type);
 
-/* The nonlinear critical parameter: *found = 1 and *p = the lowest parameter
- * value of a cycle on the branch when it lies below the Hopf point, with
- * *at_fold = 1 when that minimum is a located fold (0: the end of the
- * computed branch, so the true minimum may be lower); *found = 0 when the
- * branch never goes below the Hopf point.  Any output but found may be NULL;
- * *amplitude as in hunting_cycle_special. */
+/* The nonlinear critical parameter (V_N): *found = 1 and *p = the lowest
+ * parameter value of a STABLE cycle on the computed branch, when that lies
+ * below the Hopf point -- taking a located special point (fold, PD, NS) as the
+ * limit of the stable cycles next to it.  Below V_N no stable cycle of the
+ * branch exists; between V_N and the Hopf point the equilibrium and a hunting
+ * cycle coexist (hysteresis).  *at_fold = 1 when V_N is a located fold of
+ * cycles (0: a computed point at the end of the branch, or a PD / NS point);
+ * *found = 0 when no stable cycle lies below the Hopf point.  Any output but
+ * found may be NULL; *amplitude as in hunting_cycle_special. */
 HUNTING_API int hunting_cycle_nonlinear_critical(const hunting_cycle_branch *b, int *found,
                                                  double *p, double *amplitude, int *at_fold);
+/* The lowest parameter value of ANY cycle of the branch (stable or not),
+ * when below the Hopf point; *stable tells whether that cycle (or a cycle
+ * next to that special point) is stable. */
+HUNTING_API int hunting_cycle_lowest(const hunting_cycle_branch *b, int *found, double *p,
+                                     double *amplitude, int *stable);
 
 HUNTING_END_DECLS
 

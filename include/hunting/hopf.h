@@ -109,6 +109,21 @@ HUNTING_API int hunting_hopf_amplitude(const hunting_hopf_list *h, size_t i, siz
 HUNTING_API int hunting_lyapunov_first(const hunting_system *s, const double *x, double *omega,
                                        double *l1, double *c1_real);
 
+/* Second Lyapunov coefficient at an equilibrium x of s (current parameters)
+ * that is a generalised Hopf (Bautin) point or near one: eigenvalues +-i omega
+ * as for hunting_lyapunov_first.  With the same eigenvectors and the normal
+ * form z' = i omega z + c1 z|z|^2 + c2 z|z|^4 (computed with the c1-terms of
+ * the third-order normalisation kept, so the value is meaningful only where
+ * l1 = 0), two conventions are reported, named as for l1:
+ *   l2 = Re(c2) / omega   (Kuznetsov)     c2_real = Re(c2)   (MatCont)
+ * For the Bautin form w' = (beta1 + i) w + beta2 w|w|^2 + s w|w|^4 at
+ * beta1 = beta2 = 0 both equal 4 s.  The fourth and fifth derivatives are
+ * central differences of the third derivative C (h = eps^(1/3) and eps^(1/4)
+ * scaled as in system.h), so expect about 1e-7 relative accuracy with an
+ * analytic C.  Any output pointer may be NULL; l1 is returned as well. */
+HUNTING_API int hunting_lyapunov_second(const hunting_system *s, const double *x, double *omega,
+                                        double *l1, double *l2, double *c2_real);
+
 /* Refine a Hopf point by Newton's method on the extended system
  * f(x, p) = 0, (A - i omega I) q = 0, <r, q> = 1 (an independent check of
  * hunting_hopf_find).  x (n values), *p and *omega hold the guess on entry and

@@ -15,5 +15,6 @@
 #include "hopf.h"
 #include "integrate.h"
 #include "cycles.h"
+#include "twopar.h"
 
 #endif

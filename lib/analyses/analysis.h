@@ -25,10 +25,39 @@ struct hx_lyap {
 };
 int hx_lyapunov(const hunting_system *s, const double *x, const double *p, const double *A,
                 double complex lambda, struct hx_lyap *out);
+/* The same at x with the handle's parameters s->p: writes the Jacobian to A
+ * (n*n), picks the critical pair and refuses (HUNTING_ENOTHOPF, messages
+ * naming func) as hunting_lyapunov_first documents.  ly->q, ly->pv: n each. */
+int hx_lyapunov_at(const hunting_system *s, const double *x, const char *func, double *A,
+                   struct hx_lyap *ly);
 
 /* Index of the complex eigenvalue (positive imaginary part) with the
  * smallest |Re| / |lambda|, or -1 when all are real. */
 int hx_critical_pair(size_t n, const double *re, const double *im);
+
+/* The extended Hopf system (hopfext.c). */
+struct hx_hopf_ext {
+    const hunting_system *s;
+    size_t n, nfree, N;  /* N = 3n + 1 + nfree unknowns, 3n + 2 equations */
+    double *par;         /* full parameter vector, free entries follow Y */
+    double *c;           /* 2n: normalisation vector (cr, ci) */
+    double *A, *Ap, *Am, *ej, *t, *fp, *fm, *work;
+    double *buf, *cbuf;
+};
+int hx_hopf_ext_alloc(struct hx_hopf_ext *e, const hunting_system *s, size_t nfree);
+void hx_hopf_ext_free(struct hx_hopf_ext *e);
+/* Eigenvector guess for Y (x and omega set, parameters in e->par) and c. */
+int hx_hopf_ext_start(struct hx_hopf_ext *e, double *Y);
+void hx_hopf_ext_set_q(struct hx_hopf_ext *e, double *Y, const double complex *q);
+/* c := the current eigenvector of Y (keeps the normalisation well posed). */
+void hx_hopf_ext_renormalise(struct hx_hopf_ext *e, const double *Y);
+/* Residual G (3n+2) and Jacobian rows into D (leading dimension ld, N columns). */
+int hx_hopf_ext_eval(struct hx_hopf_ext *e, const size_t *ip, const double *Y, double *G, double *D,
+                     size_t ld);
+/* Newton; with row != NULL the last row of the N x N system is row . Y = rhs.
+ * D (N*N), G (N), ipiv (N) are workspace; on return D holds the LU factors. */
+int hx_hopf_newton(struct hx_hopf_ext *e, const size_t *ip, double *Y, const double *row,
+                   double rhs, int *iters, double *D, double *G, int *ipiv, int maxit);
 
 /* State dimension of the system a Hopf list was computed for. */
 struct hunting_hopf_list;

@@ -1094,28 +1094,57 @@ const char *hunting_cycle_special_name(int type)
     }
 }
 
+/* Lowest parameter below the Hopf point over the branch's cycles (stable
+ * ones only when stable_only), including located special points; a special
+ * point counts for stable_only when a stable cycle is next to it. */
+static void lowest_cycle(const hunting_cycle_branch *b, int stable_only, int *found, double *p,
+                         double *amp, int *at_fold, int *stable)
+{
+    double best = b->p_hopf, a = 0;
+    int fold = 0, st = 0;
+    for (size_t i = 1; i < b->count; i++) {
+        const struct cycle_pt *pt = &b->pts[i];
+        if (stable_only && !pt->stable) continue;
+        if (pt->p < best) {
+            best = pt->p;
+            a = amplitude_of(b, pt->xmin, pt->xmax);
+            fold = 0;
+            st = pt->stable;
+        }
+    }
+    for (size_t j = 0; j < b->nspec; j++) {
+        const struct special_pt *sp = &b->spec[j];
+        size_t k = sp->after;
+        int next_stable = (k < b->count && b->pts[k].stable) || (k >= 2 && b->pts[k - 1].stable);
+        if (stable_only && !next_stable) continue;
+        if (sp->p <= best) {
+            best = sp->p;
+            a = sp->amp;
+            fold = sp->type == HUNTING_CYCLE_LPC;
+            st = next_stable;
+        }
+    }
+    *found = best < b->p_hopf - 1e-12 * (1.0 + fabs(b->p_hopf));
+    if (p) *p = *found ? best : NAN;
+    if (amp) *amp = *found ? a : NAN;
+    if (at_fold) *at_fold = *found ? fold : 0;
+    if (stable) *stable = *found ? st : 0;
+}
+
 int hunting_cycle_nonlinear_critical(const hunting_cycle_branch *b, int *found, double *p,
                                      double *amplitude, int *at_fold)
 {
     HX_CHECK_NULL(b);
     HX_CHECK_NULL(found);
-    double best = b->p_hopf, amp = 0;
-    int fold = 0;
-    for (size_t i = 0; i < b->count; i++)
-        if (b->pts[i].p < best) {
-            best = b->pts[i].p;
-            amp = amplitude_of(b, b->pts[i].xmin, b->pts[i].xmax);
-            fold = 0;
-        }
-    for (size_t j = 0; j < b->nspec; j++)
-        if (b->spec[j].type == HUNTING_CYCLE_LPC && b->spec[j].p <= best) {
-            best = b->spec[j].p;
-            amp = b->spec[j].amp;
-            fold = 1;
-        }
-    *found = best < b->p_hopf - 1e-12 * (1.0 + fabs(b->p_hopf));
-    if (p) *p = *found ? best : NAN;
-    if (amplitude) *amplitude = *found ? amp : NAN;
-    if (at_fold) *at_fold = *found ? fold : 0;
+    lowest_cycle(b, 1, found, p, amplitude, at_fold, NULL);
+    return HUNTING_OK;
+}
+
+int hunting_cycle_lowest(const hunting_cycle_branch *b, int *found, double *p, double *amplitude,
+                         int *stable)
+{
+    HX_CHECK_NULL(b);
+    HX_CHECK_NULL(found);
+    lowest_cycle(b, 0, found, p, amplitude, NULL, stable);
     return HUNTING_OK;
 }

@@ -202,6 +202,33 @@ const char *hunting_hopf_type_name(int type)
     }
 }
 
+int hx_lyapunov_at(const hunting_system *s, const double *x, const char *func, double *A,
+                   struct hx_lyap *ly)
+{
+    size_t n = s->n;
+    int rc;
+    double *buf = malloc((n * n + 2 * n + hx_eig_work(n)) * sizeof *buf);
+    if (!buf) return hx_fail(HUNTING_ENOMEM, func, "out of memory");
+    double *a = buf, *re = a + n * n, *im = re + n, *ew = im + n;
+    if ((rc = hunting_system_jacobian(s, x, A))) goto done;
+    memcpy(a, A, n * n * sizeof *a);
+    if ((rc = hx_eig(n, a, re, im, ew))) goto done;
+    int k = hx_critical_pair(n, re, im);
+    if (k < 0 || fabs(re[k]) > 1e-6 * hypot(re[k], im[k])) {
+        if (k < 0)
+            rc = hx_fail(HUNTING_ENOTHOPF, func, "the Jacobian has no complex eigenvalue pair");
+        else
+            rc = hx_fail(HUNTING_ENOTHOPF, func,
+                         "no imaginary eigenvalue pair: the closest has Re/|lambda| = %.3g",
+                         fabs(re[k]) / hypot(re[k], im[k]));
+        goto done;
+    }
+    rc = hx_lyapunov(s, x, s->p, A, re[k] + I * im[k], ly);
+done:
+    free(buf);
+    return rc;
+}
+
 int hunting_lyapunov_first(const hunting_system *s, const double *x, double *omega, double *l1,
                            double *c1_real)
 {
@@ -210,30 +237,16 @@ int hunting_lyapunov_first(const hunting_system *s, const double *x, double *ome
     int rc = hx_check_finite_vec(__func__, "x", x, s->n);
     if (rc) return rc;
     size_t n = s->n;
-    double *buf = malloc((2 * n * n + 2 * n + hx_eig_work(n)) * sizeof *buf);
+    double *A = malloc(n * n * sizeof *A);
     double complex *qp = malloc(2 * n * sizeof *qp);
-    if (!buf || !qp) {
+    if (!A || !qp) {
         rc = hx_fail(HUNTING_ENOMEM, __func__, "out of memory");
-        goto done;
-    }
-    double *A = buf, *a = A + n * n, *re = a + n * n, *im = re + n, *ew = im + n;
-    if ((rc = hunting_system_jacobian(s, x, A))) goto done;
-    memcpy(a, A, n * n * sizeof *a);
-    if ((rc = hx_eig(n, a, re, im, ew))) goto done;
-    int k = hx_critical_pair(n, re, im);
-    if (k < 0 || fabs(re[k]) > 1e-6 * hypot(re[k], im[k])) {
-        if (k < 0)
-            rc = hx_fail(HUNTING_ENOTHOPF, __func__, "the Jacobian has no complex eigenvalue pair");
-        else
-            rc = hx_fail(HUNTING_ENOTHOPF, __func__,
-                         "no imaginary eigenvalue pair: the closest has Re/|lambda| = %.3g",
-                         fabs(re[k]) / hypot(re[k], im[k]));
         goto done;
     }
     struct hx_lyap ly;
     ly.q = qp;
     ly.pv = qp + n;
-    if ((rc = hx_lyapunov(s, x, s->p, A, re[k] + I * im[k], &ly))) goto done;
+    if ((rc = hx_lyapunov_at(s, x, __func__, A, &ly))) goto done;
     if (!isfinite(ly.l1)) {
         rc = hx_fail(HUNTING_ENONFINITE, __func__, "l1 is not finite");
         goto done;
@@ -242,7 +255,7 @@ int hunting_lyapunov_first(const hunting_system *s, const double *x, double *ome
     if (l1) *l1 = ly.l1;
     if (c1_real) *c1_real = ly.c1_real;
 done:
-    free(buf);
+    free(A);
     free(qp);
     return rc;
 }

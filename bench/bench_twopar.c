@@ -1,0 +1,77 @@
+/* Benchmark of the two-parameter analysis on the 100k wheelset: a 256 x 256
+ * map of V_H and l1 over (K1x, K1y), one Hopf curve of 200 points in
+ * (v, K1x), one critical line in (K1x, K1y).  Usage: bench_twopar [n]. */
+#define _POSIX_C_SOURCE 199309L
+#include <stdio.h>
+#include <stdlib.h>
+#include <time.h>
+
+#include "hunting/hunting.h"
+
+static double now(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static void check(int rc, const char *what)
+{
+    if (rc) {
+        fprintf(stderr, "bench_twopar: %s: %s (%s)\n", what, hunting_strerror(rc), hunting_last_error());
+        exit(1);
+    }
+}
+
+int main(int argc, char **argv)
+{
+    size_t n = argc > 1 ? (size_t)atoi(argv[1]) : 256;
+    hunting_vehicle *veh;
+    hunting_conicity *con;
+    hunting_flange *fl;
+    hunting_system *sys;
+    check(hunting_vehicle_create(&veh), "vehicle");
+    check(hunting_conicity_create_preset(&con, "lma-100k"), "preset");
+    check(hunting_flange_create_by_name(&fl, "exponential"), "flange");
+    check(hunting_wheelset_create(&sys, veh, con, fl, 40.0), "wheelset");
+    printf("libhunting %s two-parameter benchmark, lma-100k, exponential flange\n", hunting_version());
+
+    double *v = malloc(n * n * sizeof *v), *l1 = malloc(n * n * sizeof *l1);
+    if (!v || !l1) return 1;
+    for (size_t threads = 1; threads <= 2; threads++) {
+        double t0 = now();
+        check(hunting_map(sys, HUNTING_WHEELSET_V, HUNTING_WHEELSET_K1X, HUNTING_WHEELSET_K1Y, 5.0,
+                          300.0, NULL, 0.5e6, 8e6, n, 0.5e6, 8e6, n, threads, v, l1), "map");
+        double t = now() - t0;
+        size_t none = 0, sub = 0;
+        for (size_t k = 0; k < n * n; k++) {
+            if (v[k] != v[k]) none++;
+            else if (l1[k] > 0) sub++;
+        }
+        printf("  map %zu x %zu of V_H and l1 over (K1x, K1y), %zu thread(s): %8.1f ms "
+               "(%.1f us per point; %zu without Hopf point, %zu subcritical)\n",
+               n, n, threads, 1e3 * t, 1e6 * t * (double)threads / (double)(n * n), none, sub);
+    }
+    free(v);
+    free(l1);
+
+    hunting_curve *c;
+    double t0 = now();
+    check(hunting_hopf_curve(sys, HUNTING_WHEELSET_V, HUNTING_WHEELSET_K1X, 5.0, 1000.0, NULL, 0.5e6,
+                             1e9, 10.0, 5e6, 200, &c), "hopf curve");
+    double t = now() - t0;
+    printf("  Hopf curve in (v, K1x), %zu points with l1: %.1f ms (%zu special points)\n",
+           hunting_curve_count(c), 1e3 * t, hunting_curve_special_count(c));
+    hunting_curve_free(c);
+    t0 = now();
+    check(hunting_critical_line(sys, HUNTING_WHEELSET_V, HUNTING_WHEELSET_K1X, HUNTING_WHEELSET_K1Y,
+                                5.0, 300.0, NULL, 0.5e6, 8e6, 0.5e6, 8e6, 2e6, 0, &c), "critical line");
+    t = now() - t0;
+    printf("  critical line in (K1x, K1y), %zu points: %.1f ms\n", hunting_curve_count(c), 1e3 * t);
+    hunting_curve_free(c);
+    hunting_system_free(sys);
+    hunting_flange_free(fl);
+    hunting_conicity_free(con);
+    hunting_vehicle_free(veh);
+    return 0;
+}

@@ -1,0 +1,110 @@
+/* libhunting: two-parameter analysis: Hopf curves, generalised Hopf points,
+ * the bifurcation-type critical line, and maps of V_H and l1.
+ *
+ * Parameters are named by index (hunting_system_param_index).  p1 is the
+ * primary parameter in which Hopf points are sought (the speed for the
+ * wheelset), p2 and p3 are the other parameters of a plane.  Hopf points in
+ * p1 are found as by hunting_hopf_find, following the equilibrium from the
+ * guess x0 (NULL: the origin) at p1min.
+ *
+ * Hopf curve: the set of (p1, p2) where the equilibrium has eigenvalues
+ * +-i omega, continued by pseudo-arclength on the extended system
+ *   f(x, p) = 0, A qr + omega qi = 0, A qi - omega qr = 0, <c, q> = 1
+ * (unknowns x, q = qr + i qi, omega, p1, p2; Newton with the analytic or
+ * finite-difference derivatives of system.h, parameter derivatives by
+ * central differences), in the arclength of the plane scaled by scale1 and
+ * scale2 (dp1/scale1, dp2/scale2).  At every point l1 is computed in both
+ * conventions (hopf.h).  Generalised Hopf points (l1 = 0) are located by a
+ * secant search until |l1| <= 1e-10 (1 + the l1 scale of the curve), and
+ * their second Lyapunov coefficient is computed (hunting_lyapunov_second).
+ * Bogdanov-Takens (omega -> 0), zero-Hopf (a real eigenvalue crosses 0) and
+ * double-Hopf (a second pair crosses the imaginary axis) points are detected
+ * between consecutive points and reported at the first point after them.
+ *
+ * Critical line: the curve in (p2, p3) of generalised Hopf points, with p1
+ * solved at every point; continued by pseudo-arclength on the implicit curve
+ * l1(p2, p3) = 0 (each evaluation solves the Hopf point in p1 by Newton on
+ * the extended system from the previous one), gradient by central
+ * differences. */
+#ifndef HUNTING_TWOPAR_H
+#define HUNTING_TWOPAR_H
+
+#include <stddef.h>
+#include "export.h"
+#include "system.h"
+
+HUNTING_BEGIN_DECLS
+
+typedef struct hunting_curve hunting_curve;
+
+/* Kinds of special points on a curve. */
+enum hunting_curve_special {
+    HUNTING_CURVE_GH = 0, /* generalised Hopf (Bautin): l1 = 0 */
+    HUNTING_CURVE_BT = 1, /* Bogdanov-Takens: omega -> 0 */
+    HUNTING_CURVE_ZH = 2, /* zero-Hopf: a real eigenvalue crosses 0 */
+    HUNTING_CURVE_HH = 3, /* double Hopf: a second pair crosses the imaginary axis */
+    HUNTING_CURVE_END = 4 /* the end point of a curve at the requested parameter value */
+};
+/* "GH", "BT", "ZH", "HH", "end", or NULL. */
+HUNTING_API const char *hunting_curve_special_name(int type);
+
+/* Continue the Hopf curve in (p1 = parameter ip1, p2 = parameter ip2) from
+ * the first (lowest p1) Hopf point in p1 in [p1min, p1max] at p2 = p2_from
+ * (the system's other parameters as set), towards p2_to, until p2 reaches
+ * p2_to (the last point then lies exactly there), p1 leaves [p1min, p1max],
+ * or max_points (0: 1000) are computed.  scale1, scale2 > 0 set the
+ * arclength metric and step (the first step is 0.02 in the scaled plane,
+ * adapted between 1e-8 and 0.2).  No Hopf point at p2_from gives
+ * HUNTING_ENOTHOPF.  On a failure during continuation *out keeps the part
+ * computed (HUNTING_ECONVERGE). */
+HUNTING_API int hunting_hopf_curve(const hunting_system *s, size_t ip1, size_t ip2, double p1min,
+                                   double p1max, const double *x0, double p2_from, double p2_to,
+                                   double scale1, double scale2, size_t max_points,
+                                   hunting_curve **out);
+
+/* The critical line in (p2 = ip2, p3 = ip3), p1 = ip1 solved in
+ * [p1min, p1max]: started from the generalised Hopf point found on the Hopf
+ * curve in (p1, p2) at p3 = p3_from (p2 scanned over [p2min, p2max]), then
+ * continued in both directions while p2 stays in [p2min, p2max] and p3 in
+ * [p3min, p3max] (p3_from inside it).  When the Hopf curve has no
+ * generalised Hopf point in [p2min, p2max] at p3 = p3_from, the result is an
+ * empty curve (hunting_curve_count = 0) and HUNTING_OK: the plane has no
+ * critical line there. */
+HUNTING_API int hunting_critical_line(const hunting_system *s, size_t ip1, size_t ip2, size_t ip3,
+                                      double p1min, double p1max, const double *x0,
+                                      double p2min, double p2max,
+                                      double p3min, double p3max, double p3_from,
+                                      size_t max_points, hunting_curve **out);
+
+HUNTING_API void hunting_curve_free(hunting_curve *c);
+/* Number of points, in order along the curve. */
+HUNTING_API size_t hunting_curve_count(const hunting_curve *c);
+/* Parameters of point i: p1 (the Hopf value, e.g. the speed), p2 and, for a
+ * critical line, p3 (0 on a Hopf curve); omega, l1, c1_real (hopf.h); any
+ * output may be NULL. */
+HUNTING_API int hunting_curve_point(const hunting_curve *c, size_t i, double *p1, double *p2,
+                                    double *p3, double *omega, double *l1, double *c1_real);
+/* Special points: type, point values as above plus l2 and c2_real (at GH
+ * points; NaN otherwise), and the index of the curve point after which it
+ * lies. */
+HUNTING_API size_t hunting_curve_special_count(const hunting_curve *c);
+HUNTING_API int hunting_curve_special(const hunting_curve *c, size_t j, int *type, double *p1,
+                                      double *p2, double *l2, double *c2_real, size_t *after);
+
+/* Map: for every grid point (p2_i, p3_j), i < n2, j < n3, on the closed
+ * ranges [p2a, p2b] x [p3a, p3b] (n2, n3 >= 1; a single point sits at the
+ * lower end), the lowest Hopf point in p1 in [p1min, p1max] (hopf.h, default
+ * grid): p1_out[i + n2 j] = its p1 and l1_out[...] = its l1 (Kuznetsov), both
+ * NaN where there is none.  Runs on nthreads threads (0: all cores); each
+ * thread works on its own copy of the system, so s is only read; the values
+ * do not depend on the number of threads (bit for bit).  User callbacks of s
+ * must be thread-safe. */
+HUNTING_API int hunting_map(const hunting_system *s, size_t ip1, size_t ip2, size_t ip3, double p1min,
+                            double p1max, const double *x0, double p2a, double p2b, size_t n2,
+                            double p3a,
+                            double p3b, size_t n3, size_t nthreads, double *p1_out,
+                            double *l1_out);
+
+HUNTING_END_DECLS
+
+#endif

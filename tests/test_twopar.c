@@ -1,0 +1,212 @@
+/* Two-parameter analysis: the Brusselator's Hopf curve, the Bautin GH point,
+ * the wheelset's Hopf curves and critical line against one-parameter solves,
+ * and maps independent of the thread count. */
+#include <stdlib.h>
+#include <string.h>
+
+#include "testutil.h"
+#include "oracles.h"
+#include "hunting/hunting.h"
+
+static void test_brusselator_hopf_curve(void **state)
+{
+    (void)state;
+    double pv[2] = {1.0, 1.5}, x0[2] = {1.0, 1.0};
+    hunting_system *s;
+    assert_ok(oracle_make(&s, ORACLE_BRUSSELATOR, 3, pv));
+    hunting_curve *c;
+    /* p1 = B (index 1), p2 = A (index 0), from A = 1 to 3 */
+    assert_ok(hunting_hopf_curve(s, 1, 0, 0.5, 20.0, x0, 1.0, 3.0, 1.0, 1.0, 0, &c));
+    size_t n = hunting_curve_count(c);
+    assert_true(n > 10);
+    for (size_t i = 0; i < n; i++) {
+        double B, A, w, l1, c1;
+        assert_ok(hunting_curve_point(c, i, &B, &A, NULL, &w, &l1, &c1));
+        assert_close(B, 1 + A * A, 1e-10);
+        assert_close(w, A, 1e-10);
+        assert_close(l1, bru_l1(A), 1e-9);
+        assert_close(c1, bru_l1(A) * A, 1e-9);
+    }
+    double A_end;
+    assert_ok(hunting_curve_point(c, n - 1, NULL, &A_end, NULL, NULL, NULL, NULL));
+    assert_true(A_end == 3.0);
+    assert_int_equal(hunting_curve_special_count(c), 1);
+    int type;
+    assert_ok(hunting_curve_special(c, 0, &type, NULL, NULL, NULL, NULL, NULL));
+    assert_int_equal(type, HUNTING_CURVE_END);
+    hunting_curve_free(c);
+    hunting_system_free(s);
+}
+
+/* Bautin: Hopf at beta1 = 0 for every beta2, l1 = 2 beta2: the GH point is
+ * beta2 = 0, with l2 = c2_real = 4 s. */
+static void test_bautin_gh(void **state)
+{
+    (void)state;
+    const double svals[2] = {-1.0, 0.75};
+    for (int k = 0; k < 2; k++) {
+        double pv[3] = {0.0, -0.3, svals[k]};
+        hunting_system *s;
+        assert_ok(oracle_make(&s, ORACLE_BAUTIN, 3, pv));
+        hunting_curve *c;
+        assert_ok(hunting_hopf_curve(s, 0, 1, -1.0, 1.0, NULL, -0.3, 0.4, 1.0, 1.0, 0, &c));
+        size_t ngh = 0;
+        for (size_t j = 0; j < hunting_curve_special_count(c); j++) {
+            int type;
+            double b1, b2, l2, c2;
+            assert_ok(hunting_curve_special(c, j, &type, &b1, &b2, &l2, &c2, NULL));
+            if (type != HUNTING_CURVE_GH) continue;
+            ngh++;
+            assert_near(b2, 0.0, 1e-10);
+            assert_near(b1, 0.0, 1e-12);
+            assert_close(l2, 4 * svals[k], 1e-6);
+            assert_close(c2, 4 * svals[k], 1e-6);
+        }
+        assert_int_equal(ngh, 1);
+        hunting_curve_free(c);
+        hunting_system_free(s);
+    }
+}
+
+static hunting_system *wheelset(const char *preset)
+{
+    hunting_vehicle *v;
+    hunting_conicity *c;
+    hunting_flange *f;
+    hunting_system *s;
+    assert_ok(hunting_vehicle_create(&v));
+    assert_ok(hunting_conicity_create_preset(&c, preset));
+    assert_ok(hunting_flange_create_by_name(&f, "exponential"));
+    assert_ok(hunting_wheelset_create(&s, v, c, f, 40.0));
+    hunting_vehicle_free(v);
+    hunting_conicity_free(c);
+    hunting_flange_free(f);
+    return s;
+}
+
+/* one-parameter solve: the lowest Hopf speed and its l1 at the given values */
+static void one_param(hunting_system *s, size_t ip2, double p2, size_t ip3, double p3, double *v,
+                      double *l1)
+{
+    hunting_system *w;
+    hunting_hopf_list *h;
+    assert_ok(hunting_system_copy(&w, s));
+    assert_ok(hunting_system_set_param(w, ip2, p2));
+    if (ip3 != ip2) assert_ok(hunting_system_set_param(w, ip3, p3));
+    assert_ok(hunting_hopf_find(w, HUNTING_WHEELSET_V, 5.0, 300.0, NULL, 0, &h));
+    assert_true(hunting_hopf_count(h) >= 1);
+    assert_ok(hunting_hopf_param(h, 0, v));
+    assert_ok(hunting_hopf_lyapunov(h, 0, l1, NULL));
+    hunting_hopf_list_free(h);
+    hunting_system_free(w);
+}
+
+static void test_wheelset_hopf_curve(void **state)
+{
+    (void)state;
+    hunting_system *s = wheelset("lma-100k");
+    hunting_curve *c;
+    assert_ok(hunting_hopf_curve(s, HUNTING_WHEELSET_V, HUNTING_WHEELSET_K1X, 5.0, 300.0, NULL,
+                                 1e6, 6e6, 10.0, 5e6, 0, &c));
+    size_t n = hunting_curve_count(c);
+    assert_true(n > 20);
+    for (size_t i = 0; i < n; i += 7) {
+        double v, k1x, l1, v1, l11;
+        assert_ok(hunting_curve_point(c, i, &v, &k1x, NULL, NULL, &l1, NULL));
+        one_param(s, HUNTING_WHEELSET_K1X, k1x, HUNTING_WHEELSET_K1X, 0, &v1, &l11);
+        assert_close(v, v1, 1e-9);
+        assert_close(l1, l11, 1e-7);
+    }
+    /* the generalised Hopf point: l1 from one-parameter solves changes sign
+     * across it */
+    size_t ngh = 0;
+    for (size_t j = 0; j < hunting_curve_special_count(c); j++) {
+        int type;
+        double v, k1x, va, la, vb, lb;
+        assert_ok(hunting_curve_special(c, j, &type, &v, &k1x, NULL, NULL, NULL));
+        if (type != HUNTING_CURVE_GH) continue;
+        ngh++;
+        one_param(s, HUNTING_WHEELSET_K1X, k1x * (1 - 1e-6), HUNTING_WHEELSET_K1X, 0, &va, &la);
+        one_param(s, HUNTING_WHEELSET_K1X, k1x * (1 + 1e-6), HUNTING_WHEELSET_K1X, 0, &vb, &lb);
+        print_message("GH at K1x = %.10g N/m, v = %.10f m/s; l1 %.3g / %.3g on either side\n", k1x, v, la, lb);
+        assert_true((la < 0) != (lb < 0));
+        assert_close(v, 0.5 * (va + vb), 1e-6);
+    }
+    assert_int_equal(ngh, 1);
+    hunting_curve_free(c);
+    hunting_system_free(s);
+}
+
+static void test_critical_line(void **state)
+{
+    (void)state;
+    hunting_system *s = wheelset("lma-100k");
+    hunting_curve *c;
+    assert_ok(hunting_critical_line(s, HUNTING_WHEELSET_V, HUNTING_WHEELSET_K1X, HUNTING_WHEELSET_K1Y,
+                                    5.0, 300.0, NULL, 0.5e6, 8e6, 0.5e6, 8e6, 2e6, 0, &c));
+    size_t n = hunting_curve_count(c);
+    assert_true(n > 10);
+    for (size_t i = 0; i < n; i += 5) {
+        double v, kx, ky, va, la, vb, lb;
+        assert_ok(hunting_curve_point(c, i, &v, &kx, &ky, NULL, NULL, NULL));
+        one_param(s, HUNTING_WHEELSET_K1X, kx * (1 - 1e-5), HUNTING_WHEELSET_K1Y, ky, &va, &la);
+        one_param(s, HUNTING_WHEELSET_K1X, kx * (1 + 1e-5), HUNTING_WHEELSET_K1Y, ky, &vb, &lb);
+        assert_true((la < 0) != (lb < 0));
+        assert_close(v, 0.5 * (va + vb), 1e-5);
+    }
+    hunting_curve_free(c);
+    /* a plane without a critical line in range: an empty curve, no error */
+    hunting_system *s50 = wheelset("lma-50k");
+    assert_ok(hunting_critical_line(s50, HUNTING_WHEELSET_V, HUNTING_WHEELSET_W, HUNTING_WHEELSET_M,
+                                    5.0, 300.0, NULL, 6e4, 8e4, 1700, 1900, 1780, 0, &c));
+    assert_int_equal(hunting_curve_count(c), 0);
+    hunting_curve_free(c);
+    hunting_system_free(s50);
+    hunting_system_free(s);
+}
+
+static void test_map_threads(void **state)
+{
+    (void)state;
+    hunting_system *s = wheelset("lma-200k");
+    enum { N2 = 9, N3 = 7 };
+    double v1[N2 * N3], l1[N2 * N3], v2[N2 * N3], l2[N2 * N3];
+    assert_ok(hunting_map(s, HUNTING_WHEELSET_V, HUNTING_WHEELSET_K1X, HUNTING_WHEELSET_F11, 5.0,
+                          300.0, NULL, 1e6, 5e6, N2, 0.5e6, 3e6, N3, 1, v1, l1));
+    assert_ok(hunting_map(s, HUNTING_WHEELSET_V, HUNTING_WHEELSET_K1X, HUNTING_WHEELSET_F11, 5.0,
+                          300.0, NULL, 1e6, 5e6, N2, 0.5e6, 3e6, N3, 2, v2, l2));
+    assert_memory_equal(v1, v2, sizeof v1);
+    assert_memory_equal(l1, l2, sizeof l1);
+    /* spot check against one-parameter solves */
+    double v, l;
+    one_param(s, HUNTING_WHEELSET_K1X, 1e6 + 4 * 0.5e6, HUNTING_WHEELSET_F11, 0.5e6 + 3 * (2.5e6 / 6), &v, &l);
+    assert_true(v == v1[4 + N2 * 3]);
+    assert_true(l == l1[4 + N2 * 3]);
+    /* bad input */
+    assert_status(hunting_map(s, 0, 6, 6, 5.0, 300.0, NULL, 1, 2, 2, 1, 2, 2, 1, v1, l1), HUNTING_EINVAL);
+    assert_status(hunting_map(s, 0, 6, 8, 5.0, 300.0, NULL, 1, 2, 0, 1, 2, 2, 1, v1, l1), HUNTING_EEMPTY);
+    assert_status(hunting_map(s, 0, 6, 8, 300.0, 5.0, NULL, 1, 2, 2, 1, 2, 2, 1, v1, l1), HUNTING_ERANGE);
+    assert_status(hunting_map(s, 0, 6, 8, 5.0, 300.0, NULL, 1, 2, 2, 1, 2, 2, 1, NULL, l1), HUNTING_ENULL);
+    hunting_curve *c = NULL;
+    assert_status(hunting_hopf_curve(s, 0, 0, 5.0, 300.0, NULL, 1, 2, 1, 1, 0, &c), HUNTING_EINVAL);
+    assert_status(hunting_hopf_curve(s, 0, 6, 5.0, 300.0, NULL, 1e6, 2e6, 0, 1, 0, &c), HUNTING_ERANGE);
+    assert_status(hunting_hopf_curve(s, 0, 6, 5.0, 300.0, NULL, 1e6, NAN, 1, 1, 0, &c), HUNTING_ENONFINITE);
+    assert_status(hunting_hopf_curve(s, 0, 6, 5.0, 20.0, NULL, 1e6, 2e6, 1, 1, 0, &c), HUNTING_ENOTHOPF);
+    assert_null(c);
+    hunting_curve_free(NULL);
+    assert_int_equal(hunting_curve_count(NULL), 0);
+    assert_string_equal(hunting_curve_special_name(HUNTING_CURVE_GH), "GH");
+    hunting_system_free(s);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_brusselator_hopf_curve),
+        cmocka_unit_test(test_bautin_gh),
+        cmocka_unit_test(test_wheelset_hopf_curve),
+        cmocka_unit_test(test_critical_line),
+        cmocka_unit_test(test_map_threads),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
