@@ -26,7 +26,7 @@ static void check(int rc, const char *what)
 
 int main(int argc, char **argv)
 {
-    double pmax = argc > 1 ? atof(argv[1]) : 100.0;
+    double pmax = argc > 1 ? atof(argv[1]) : 200.0;
     const char *presets[] = {"lma-50k", "lma-100k", "lma-200k"};
     printf("libhunting %s: cycle branches from the Hopf point to 15 mm or %.0f m/s\n",
            hunting_version(), pmax);
@@ -75,6 +75,6 @@ int main(int argc, char **argv)
         hunting_conicity_free(con);
         hunting_vehicle_free(veh);
     }
-    printf("(* = end of the computed branch, not a fold)\n");
+    printf("(* = not a fold: a period doubling or the end of the computed branch)\n");
     return 0;
 }

@@ -108,7 +108,7 @@ int main(int argc, char **argv)
         printf("  none\n");
     }
 
-    /* 6. Why the continuation stopped, and V_N: the lowest speed of a cycle
+    /* 6. Why the continuation stopped, and V_N: the lowest speed of a stable cycle
      *    on the branch, if that is below V_H. */
     TRY(hunting_cycle_stop_reason(br, &reason));
     printf("\nStopped because: %s\n",
@@ -122,7 +122,7 @@ int main(int argc, char **argv)
         printf("V_N: none, the branch never goes below V_H: no hysteresis.\n");
     } else {
         printf("V_N = %.4f m/s (%s), max|y| = %.3f mm there.\n", v_n,
-               at_fold ? "a fold of cycles" : "the end of the computed branch, not a fold", 1e3 * a_n);
+               at_fold ? "a fold of cycles" : "not a fold: a period doubling or the branch end", 1e3 * a_n);
         printf("Between V_N and V_H (%.2f m/s wide) straight running is stable but a large\n"
                "disturbance leads to hunting: see ./hysteresis for a simulation.\n", v_h - v_n);
     }

@@ -170,7 +170,7 @@ static void vn_note(const struct paper_row *row, const struct vn_result *vn)
                row->v_n > 0 ? "but the paper has a V_N: the two DISAGREE" : "as in the paper");
     } else {
         printf("V_N = %.3f m/s (%s, max|y| = %.2f mm)", vn->v_n,
-               vn->at_fold ? "a fold" : "end of the computed branch, not a fold",
+               vn->at_fold ? "a fold" : "not a fold: a period doubling or the branch end",
                1000.0 * vn->amp);
         if (row->v_n > 0) {
             double d = 100.0 * (vn->v_n - row->v_n) / row->v_n;
@@ -209,9 +209,10 @@ int main(void)
            "[1] a_y [mm per sqrt(m/s)]: predicted cycle amplitude of y is a_y sqrt(|v - V_H|).\n"
            "    A huge a_y (tiny l1) means the onset is gentle only in a vanishingly small\n"
            "    speed range: the amplitude rises steeply to flange contact (./lyapunov).\n"
-           "V_N: nonlinear critical speed, the lowest speed of a hunting cycle on the branch\n"
-           "    born at V_H (continued up to 15 mm of amplitude in [5, 200] m/s), when it is\n"
-           "    below V_H; '*' when that is the end of the computed branch, not a fold.\n"
+           "V_N: nonlinear critical speed, the lowest speed of a STABLE hunting cycle on the\n"
+           "    branch born at V_H (continued up to 15 mm of amplitude in [5, 200] m/s), when\n"
+           "    it is below V_H; '*' when that is not a fold but a period doubling (the\n"
+           "    period-2 cycles born there are not followed) or the end of the branch.\n"
            "[2] hysteresis: V_N found; between V_N and V_H straight running is stable, but a\n"
            "    large disturbance starts hunting (./cycles, ./hysteresis).\n"
            "\n"
