@@ -68,6 +68,52 @@ static void test_bautin_gh(void **state)
     }
 }
 
+/* Bautin: the fold-of-cycles curve from the GH point is beta1 = beta2^2/(4 s)
+ * with |w|^2 = -beta2 / (2 s) (MODEL.md). */
+static void test_bautin_fold_curve(void **state)
+{
+    (void)state;
+    double pv[3] = {0.0, -0.3, -1.0};
+    hunting_system *s;
+    assert_ok(oracle_make(&s, ORACLE_BAUTIN, 3, pv));
+    hunting_curve *hc, *fc;
+    assert_ok(hunting_hopf_curve(s, 0, 1, -1.0, 1.0, NULL, -0.3, 0.4, 1.0, 1.0, 0, &hc));
+    size_t igh = 99;
+    for (size_t j = 0; j < hunting_curve_special_count(hc); j++) {
+        int type;
+        assert_ok(hunting_curve_special(hc, j, &type, NULL, NULL, NULL, NULL, NULL));
+        if (type == HUNTING_CURVE_GH) igh = j;
+    }
+    assert_true(igh != 99);
+    hunting_cycle_options *o;
+    assert_ok(hunting_cycle_options_create(&o));
+    assert_ok(hunting_cycle_options_set(o, HUNTING_CYCLE_RTOL, 1e-12));
+    assert_ok(hunting_fold_curve(s, 0, 1, -1.0, 1.0, NULL, hc, igh, 0.5, 5, o, &fc));
+    assert_int_equal(hunting_curve_count(fc), 6);
+    for (size_t i = 0; i < 6; i++) {
+        double b1, b2, amp, w;
+        assert_ok(hunting_curve_point(fc, i, &b1, &b2, NULL, &w, NULL, NULL));
+        assert_ok(hunting_curve_amplitude(fc, i, &amp));
+        if (i == 0) {
+            assert_near(b1, 0.0, 1e-10);
+            assert_near(b2, 0.0, 1e-10);
+            continue;
+        }
+        assert_close(b1, b2 * b2 / (4 * pv[2]), 1e-8);
+        assert_close(amp, sqrt(-b2 / (2 * pv[2])), 1e-6);
+        assert_close(w, 1.0, 1e-8);
+    }
+    /* towards the supercritical side there is no fold: the curve ends at once */
+    hunting_curve_free(fc);
+    assert_ok(hunting_fold_curve(s, 0, 1, -1.0, 1.0, NULL, hc, igh, -0.2, 3, o, &fc));
+    assert_int_equal(hunting_curve_count(fc), 1);
+    hunting_curve_free(fc);
+    assert_status(hunting_fold_curve(s, 0, 1, -1.0, 1.0, NULL, hc, 99, 0.5, 3, o, &fc), HUNTING_EINVAL);
+    hunting_cycle_options_free(o);
+    hunting_curve_free(hc);
+    hunting_system_free(s);
+}
+
 static hunting_system *wheelset(const char *preset)
 {
     hunting_vehicle *v;
@@ -204,6 +250,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_brusselator_hopf_curve),
         cmocka_unit_test(test_bautin_gh),
+        cmocka_unit_test(test_bautin_fold_curve),
         cmocka_unit_test(test_wheelset_hopf_curve),
         cmocka_unit_test(test_critical_line),
         cmocka_unit_test(test_map_threads),

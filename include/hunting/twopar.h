@@ -32,6 +32,7 @@
 #include <stddef.h>
 #include "export.h"
 #include "system.h"
+#include "cycles.h"
 
 HUNTING_BEGIN_DECLS
 
@@ -75,6 +76,27 @@ HUNTING_API int hunting_critical_line(const hunting_system *s, size_t ip1, size_
                                       double p2min, double p2max,
                                       double p3min, double p3max, double p3_from,
                                       size_t max_points, hunting_curve **out);
+
+/* The curve of folds of cycles (LPC) that starts at a generalised Hopf
+ * point: branch switching from GH point igh (its index among the special
+ * points of hopf_curve, which must be of type HUNTING_CURVE_GH) of a Hopf
+ * curve in (p1, p2), towards p2_to, at npts >= 2 equally spaced values of p2
+ * after the GH point.  At each value the cycle branch from the Hopf point
+ * (cycles.h, options opt, which may be NULL; its PMIN/PMAX are replaced by
+ * [p1min, p1max]) is continued to its first fold; the curve's points give
+ * p1 = the fold's parameter (V_N where that fold is the nonlinear critical
+ * speed), p2, the fold cycle's frequency 2 pi / T as omega and its
+ * amplitude (hunting_curve_amplitude); the first point is the GH point
+ * itself (amplitude 0).  A value of p2 without a fold (the supercritical
+ * side) ends the curve there.  Between the curve and the Hopf curve the
+ * equilibrium and a cycle coexist: the hysteresis region. */
+HUNTING_API int hunting_fold_curve(const hunting_system *s, size_t ip1, size_t ip2, double p1min,
+                                   double p1max, const double *x0, const hunting_curve *hopf_curve,
+                                   size_t igh, double p2_to, size_t npts,
+                                   const hunting_cycle_options *opt, hunting_curve **out);
+/* Amplitude of point i of a fold curve (max|x_k - x_eq,k|, k the options'
+ * AMPLITUDE_COMPONENT); NaN on other curves. */
+HUNTING_API int hunting_curve_amplitude(const hunting_curve *c, size_t i, double *amplitude);
 
 HUNTING_API void hunting_curve_free(hunting_curve *c);
 /* Number of points, in order along the curve. */

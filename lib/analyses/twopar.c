@@ -12,10 +12,14 @@
 #include "hunting/hopf.h"
 #include "hunting/twopar.h"
 
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
 /* ---- the curve object -------------------------------------------------------------- */
 
 struct curve_pt {
-    double p1, p2, p3, omega, l1, c1;
+    double p1, p2, p3, omega, l1, c1, amp;
 };
 
 struct curve_sp {
@@ -93,6 +97,16 @@ int hunting_curve_point(const hunting_curve *c, size_t i, double *p1, double *p2
     if (omega) *omega = pt->omega;
     if (l1) *l1 = pt->l1;
     if (c1_real) *c1_real = pt->c1;
+    return HUNTING_OK;
+}
+
+int hunting_curve_amplitude(const hunting_curve *c, size_t i, double *amplitude)
+{
+    HX_CHECK_NULL(c);
+    HX_CHECK_NULL(amplitude);
+    if (i >= c->count)
+        return hx_fail(HUNTING_EINVAL, __func__, "index %zu out of range (%zu points)", i, c->count);
+    *amplitude = c->pts[i].amp;
     return HUNTING_OK;
 }
 
@@ -241,7 +255,7 @@ static int add_curve_point(hunting_curve *c, const struct hc *h, const double *Y
 {
     size_t n = h->n;
     struct curve_pt pt = {Y[3 * n + 1], h->nfree > 1 ? Y[3 * n + 2] : h->e.par[h->ip[1]], p3,
-                          f->omega, f->l1, f->c1};
+                          f->omega, f->l1, f->c1, NAN};
     return curve_push(c, &pt);
 }
 
@@ -615,7 +629,7 @@ int hunting_critical_line(const hunting_system *s, size_t ip1, size_t ip2, size_
     }
     memcpy(Pstart, P, sizeof P);
     memcpy(Ystart, c.Y, N * sizeof *Ystart);
-    struct curve_pt pt0 = {c.Y[3 * n + 1], P[0], P[1], c.f.omega, c.f.l1, c.f.c1};
+    struct curve_pt pt0 = {c.Y[3 * n + 1], P[0], P[1], c.f.omega, c.f.l1, c.f.c1, NAN};
     /* two directions from the start; the first is stored reversed */
     for (int dirn = -1; dirn <= 1; dirn += 2) {
         memcpy(P, Pstart, sizeof P);
@@ -646,7 +660,7 @@ int hunting_critical_line(const hunting_system *s, size_t ip1, size_t ip2, size_
             }
             if (!ok) break;
             if (Pn[0] < p2min || Pn[0] > p2max || Pn[1] < p3min || Pn[1] > p3max) break;
-            struct curve_pt pt = {c.Y[3 * n + 1], Pn[0], Pn[1], c.f.omega, c.f.l1, c.f.c1};
+            struct curve_pt pt = {c.Y[3 * n + 1], Pn[0], Pn[1], c.f.omega, c.f.l1, c.f.c1, NAN};
             if (dirn == -1) {
                 struct curve_pt *nf = realloc(first, (nfirst + 1) * sizeof *nf);
                 if (!nf) {
@@ -790,4 +804,103 @@ int hunting_map(const hunting_system *s, size_t ip1, size_t ip2, size_t ip3, dou
     free(running);
     if (rc) return hx_fail(rc, func, "a worker failed: %s", hunting_strerror(rc));
     return HUNTING_OK;
+}
+
+/* ---- the fold-of-cycles curve from a GH point ------------------------------------------ */
+
+int hunting_fold_curve(const hunting_system *s, size_t ip1, size_t ip2, double p1min, double p1max,
+                       const double *x0, const hunting_curve *hopf_curve, size_t igh, double p2_to,
+                       size_t npts, const hunting_cycle_options *opt, hunting_curve **out)
+{
+    HX_CHECK_NULL(out);
+    *out = NULL;
+    HX_CHECK_NULL(s);
+    HX_CHECK_NULL(hopf_curve);
+    const char *func = __func__;
+    int rc;
+    if (ip1 >= s->np || ip2 >= s->np || ip1 == ip2)
+        return hx_fail(HUNTING_EINVAL, func, "parameter indices %zu, %zu must differ and be < %zu",
+                       ip1, ip2, s->np);
+    if (igh >= hopf_curve->nsp || hopf_curve->sp[igh].type != HUNTING_CURVE_GH)
+        return hx_fail(HUNTING_EINVAL, func, "special point %zu of the Hopf curve is not a GH point", igh);
+    if ((rc = hx_check_finite(func, "p2_to", p2_to)) || (rc = hx_check_finite(func, "p1min", p1min)) ||
+        (rc = hx_check_finite(func, "p1max", p1max)))
+        return rc;
+    if (!(p1min < p1max)) return hx_fail(HUNTING_ERANGE, func, "p1min = %g is not < p1max = %g", p1min, p1max);
+    if (npts < 2) return hx_fail(HUNTING_ERANGE, func, "npts = %zu must be >= 2", npts);
+    const struct curve_sp *gh = &hopf_curve->sp[igh];
+    if (p2_to == gh->p2) return hx_fail(HUNTING_ERANGE, func, "p2_to equals the GH point's p2");
+
+    hunting_curve *c = calloc(1, sizeof *c);
+    hunting_system *w = NULL;
+    hunting_cycle_options *o = NULL;
+    if (!c) return hx_fail(HUNTING_ENOMEM, func, "out of memory");
+    if ((rc = hunting_system_copy(&w, s)) || (rc = hunting_cycle_options_create(&o))) goto fail;
+    for (int k = 0; opt && k < HUNTING_CYCLE_NOPTIONS; k++) {
+        double v;
+        hunting_cycle_options_get(opt, k, &v);
+        hunting_cycle_options_set(o, k, v);
+    }
+    hunting_cycle_options_set(o, HUNTING_CYCLE_PMIN, p1min);
+    hunting_cycle_options_set(o, HUNTING_CYCLE_PMAX, p1max);
+    {
+        struct curve_pt pt = {gh->p1, gh->p2, 0.0, NAN, 0.0, 0.0, 0.0};
+        /* the frequency at the GH point: from the nearest Hopf-curve point */
+        size_t k = gh->after < hopf_curve->count ? gh->after : hopf_curve->count - 1;
+        pt.omega = hopf_curve->pts[k].omega;
+        if ((rc = curve_push(c, &pt))) goto fail;
+    }
+    for (size_t k = 1; k <= npts; k++) {
+        double p2 = gh->p2 + (p2_to - gh->p2) * (double)k / (double)npts;
+        hunting_hopf_list *h = NULL;
+        hunting_cycle_branch *b = NULL;
+        if ((rc = hunting_system_set_param(w, ip2, p2))) goto fail;
+        rc = hunting_hopf_find(w, ip1, p1min, p1max, x0, 0, &h);
+        if (rc || hunting_hopf_count(h) == 0) {
+            hunting_hopf_list_free(h);
+            if (rc) goto fail;
+            break; /* no Hopf point: the curve ends */
+        }
+        /* the Hopf point nearest the previous fold */
+        size_t best = 0;
+        double prev = c->pts[c->count - 1].p1;
+        for (size_t j = 1; j < hunting_hopf_count(h); j++) {
+            double pj, pb;
+            hunting_hopf_param(h, j, &pj);
+            hunting_hopf_param(h, best, &pb);
+            if (fabs(pj - prev) < fabs(pb - prev)) best = j;
+        }
+        rc = hunting_cycles_from_hopf(w, ip1, h, best, o, &b);
+        hunting_hopf_list_free(h);
+        int found = 0;
+        for (size_t j = 0; b && j < hunting_cycle_special_count(b); j++) {
+            int type;
+            double p1, T, amp;
+            hunting_cycle_special(b, j, &type, &p1, &T, &amp, NULL);
+            if (type != HUNTING_CYCLE_LPC) continue;
+            struct curve_pt pt = {p1, p2, 0.0, 2.0 * M_PI / T, NAN, NAN, amp};
+            if (curve_push(c, &pt)) {
+                hunting_cycle_branch_free(b);
+                rc = HUNTING_ENOMEM;
+                goto fail;
+            }
+            found = 1;
+            break;
+        }
+        hunting_cycle_branch_free(b);
+        if (rc == HUNTING_ECALLBACK) goto partial;
+        rc = HUNTING_OK;
+        hunting_clear_error();
+        if (!found) break; /* no fold at this p2: the supercritical side */
+    }
+partial:
+    hunting_cycle_options_free(o);
+    hunting_system_free(w);
+    *out = c;
+    return rc;
+fail:
+    hunting_cycle_options_free(o);
+    hunting_system_free(w);
+    hunting_curve_free(c);
+    return rc;
 }
