@@ -114,6 +114,71 @@ static void test_bautin_fold_curve(void **state)
     hunting_system_free(s);
 }
 
+/* codimension-two points detected on Hopf curves:
+ *  BT: the Brusselator's curve B = 1 + A^2 has omega = A -> 0 as A -> 0;
+ *  ZH: a Stuart-Landau block (mu = p1) with x3' = p2 x3;
+ *  HH: a Stuart-Landau block (mu = p1) with a second one (mu = p2, w = 2.3). */
+static int zh_rhs(const double *x, const double *p, double *f, void *user)
+{
+    (void)user;
+    double slp[4] = {p[0], 1.0, -1.0, 0.0};
+    sl_rhs(x, slp, f, NULL);
+    f[2] = p[1] * x[2] + x[0] * x[0];
+    return 0;
+}
+
+static int hh_rhs(const double *x, const double *p, double *f, void *user)
+{
+    (void)user;
+    double a[4] = {p[0], 1.0, -1.0, 0.0}, b[4] = {p[1], 2.3, -1.0, 0.0};
+    sl_rhs(x, a, f, NULL);
+    sl_rhs(x + 2, b, f + 2, NULL);
+    return 0;
+}
+
+static int first_special(const hunting_curve *c, int type, double *p1, double *p2)
+{
+    for (size_t j = 0; j < hunting_curve_special_count(c); j++) {
+        int t;
+        assert_ok(hunting_curve_special(c, j, &t, p1, p2, NULL, NULL, NULL));
+        if (t == type) return 1;
+    }
+    return 0;
+}
+
+static void test_codim2_detection(void **state)
+{
+    (void)state;
+    double pv[2] = {1.0, 2.0}, x0[2] = {1.0, 2.0}, p1, p2;
+    hunting_system *s;
+    hunting_curve *c;
+    assert_ok(oracle_make(&s, ORACLE_BRUSSELATOR, 3, pv));
+    assert_ok(hunting_hopf_curve(s, 1, 0, 0.5, 5.0, x0, 1.0, 1e-6, 1.0, 1.0, 0, &c));
+    assert_true(first_special(c, HUNTING_CURVE_BT, &p1, &p2));
+    assert_true(p2 < 1e-3 && p2 > 0);
+    assert_close(p1, 1.0, 1e-5);
+    hunting_curve_free(c);
+    hunting_system_free(s);
+
+    const char *names[] = {"p1", "p2"};
+    double q[2] = {0.0, -1.0};
+    assert_ok(hunting_system_create(&s, 3, 2, names, q, zh_rhs, NULL));
+    assert_ok(hunting_hopf_curve(s, 0, 1, -1.0, 1.0, NULL, -1.0, 1.0, 1.0, 1.0, 0, &c));
+    assert_true(first_special(c, HUNTING_CURVE_ZH, &p1, &p2));
+    assert_true(p2 > 0 && p2 < 0.2); /* reported at the first point after p2 = 0 */
+    assert_false(first_special(c, HUNTING_CURVE_HH, NULL, NULL));
+    hunting_curve_free(c);
+    hunting_system_free(s);
+
+    assert_ok(hunting_system_create(&s, 4, 2, names, q, hh_rhs, NULL));
+    assert_ok(hunting_hopf_curve(s, 0, 1, -1.0, 1.0, NULL, -1.0, 1.0, 1.0, 1.0, 0, &c));
+    assert_true(first_special(c, HUNTING_CURVE_HH, &p1, &p2));
+    assert_true(p2 > 0 && p2 < 0.2);
+    assert_false(first_special(c, HUNTING_CURVE_ZH, NULL, NULL));
+    hunting_curve_free(c);
+    hunting_system_free(s);
+}
+
 static hunting_system *wheelset(const char *preset)
 {
     hunting_vehicle *v;
@@ -251,6 +316,7 @@ int main(void)
         cmocka_unit_test(test_brusselator_hopf_curve),
         cmocka_unit_test(test_bautin_gh),
         cmocka_unit_test(test_bautin_fold_curve),
+        cmocka_unit_test(test_codim2_detection),
         cmocka_unit_test(test_wheelset_hopf_curve),
         cmocka_unit_test(test_critical_line),
         cmocka_unit_test(test_map_threads),
