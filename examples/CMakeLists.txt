@@ -8,6 +8,7 @@ set(HUNTING_EXAMPLES
   brusselator
   cycles
   hysteresis
+  planes
 )
 
 foreach(name ${HUNTING_EXAMPLES})
@@ -20,3 +21,8 @@ endforeach()
 # unless a path is given on its command line.
 target_compile_definitions(example_conicity_table PRIVATE
   HUNTING_EXAMPLES_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+# planes draws its pictures (docs/planes/) with the hunting tool's SVG writer.
+target_sources(example_planes PRIVATE
+  ${PROJECT_SOURCE_DIR}/tools/cli_plot.c ${PROJECT_SOURCE_DIR}/tools/cli_output.c)
+target_include_directories(example_planes PRIVATE ${PROJECT_SOURCE_DIR}/tools)

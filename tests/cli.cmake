@@ -91,6 +91,69 @@ hunting_cli_add_test(simulate_json 0
   STDOUT "\"speed\": 60,.*\"samples\": .\n +.\"t\": 0, \"y_mm\": 1, .*\"amplitude_y_mm\": 1[0-9]\\."
   ARGS simulate --speed 60 --t1 4 --samples 5 --format json)
 
+# Two-parameter commands.  The 100k Hopf curve in K1x has one generalised
+# Hopf point at K1x = 3.575 MN/m (v = 91.08 m/s); the critical line in
+# (K1x, K1y) passes through it (K1y = 2e6 there, the model's value).
+hunting_cli_add_test(hopf_curve_help 0 STDOUT "--param.*--from.*--to.*--scale.*--vmax V .*default 300"
+  ARGS hopf-curve --help)
+hunting_cli_add_test(critical_line_help 0 STDOUT "--params.*--range1.*--range2.*--from"
+  ARGS critical-line --help)
+hunting_cli_add_test(map_help 0 STDOUT "--params.*--grid.*--threads.*--critical-line"
+  ARGS map --help)
+hunting_cli_add_test(help_lists_twopar 0 STDOUT "hopf-curve.*critical-line.*map" ARGS --help)
+hunting_cli_add_test(hopf_curve_json 0
+  STDOUT "\"parameter\": \"K1x\",.*\"points\": .\n +.\"K1x\": 1000000, \"speed\": 35\\.7[0-9]*, \"omega\": [0-9.]+, \"l1\": -[0-9.e-]+, \"c1_real\": -.*\"gh\": .\n +.\"K1x\": 357[0-9][0-9][0-9][0-9]\\.[0-9]*, \"speed\": 91\\.0[0-9]*, \"l2\": [0-9.e-]+, \"c2_real\": .*\"special\": .\n +.\"type\": \"GH\", \"K1x\": 357"
+  ARGS hopf-curve --param K1x --from 1e6 --to 6e6 --preset lma-100k --format json)
+hunting_cli_add_test(hopf_curve_text 0
+  STDOUT "K1x  V_H .m/s.*\nspecial points:\n  GH  at K1x = 357[0-9]*\\.[0-9]*, V_H = 91\\.0.*l1 < 0 .supercritical. for K1x from 1e.06 to 3\\.57.*l1 > 0 .subcritical."
+  ARGS hopf-curve --param K1x --from 1e6 --to 6e6)
+hunting_cli_add_test(hopf_curve_csv 0 STDOUT "^K1x,speed,omega,l1,c1_real\n1000000,35\\.7"
+  ARGS hopf-curve --param K1x --from 1e6 --to 6e6 --format csv)
+# Going down in K1y to the end value: the curve ends exactly there.
+hunting_cli_add_test(hopf_curve_reaches_end 0
+  STDOUT "\"type\": \"end\", \"K1y\": 1000000,.*\"note\": \"the curve reached K1y = 1e.06"
+  ARGS hopf-curve --param K1y --from 2e6 --to 1e6 --format json)
+# No Hopf point at the start: an empty curve, not an error.
+hunting_cli_add_test(hopf_curve_none 0
+  STDOUT "\"points\": \\[\\],\n  \"gh\": \\[\\],\n  \"special\": \\[\\],\n  \"note\": \"no Hopf point in .5, 20. m/s at K1x = 1e.06"
+  ARGS hopf-curve --param K1x --from 1e6 --to 2e6 --vmax 20 --format json)
+hunting_cli_add_test(critical_line_json 0
+  STDOUT "\"parameters\": .\"K1x\", \"K1y\".,.*\"from\": 2000000,\n  \"points\": .\n +.\"K1x\": [0-9.e+]+, \"K1y\": [0-9.e+]+, \"speed\": [0-9.]+, \"omega\": .*\"K1y\": 2000000, \"speed\": 91\\.0.*\"supercritical_side\": .\"K1x\": \"smaller\", \"K1y\": \"larger\".,.*\"note\": \"the critical line"
+  ARGS critical-line --params K1x,K1y --preset lma-100k --format json)
+hunting_cli_add_test(critical_line_text 0
+  STDOUT "critical line: [0-9]+ points; K1x from .*critical .GH. speed from .*supercritical onset .l1 < 0. on the side of smaller K1x and larger K1y"
+  ARGS critical-line --params K1x,K1y)
+hunting_cli_add_test(critical_line_csv 0 STDOUT "^K1x,K1y,speed,omega\n[0-9]"
+  ARGS critical-line --params K1x,K1y --format csv)
+# The 50k wheels have l1 < 0 throughout: no line, exit 0, a note.
+hunting_cli_add_test(critical_line_empty 0
+  STDOUT "\"points\": \\[\\],\n  \"supercritical_side\": null,.*\"note\": \"No critical line found in the range"
+  ARGS critical-line --params K1x,K1y --preset lma-50k --format json)
+# Above 300 m/s the line in (K1x, f11) would leave the speed range: the
+# library stops it there, so no point is outside.
+hunting_cli_add_test(critical_line_speed_range 0
+  STDOUT "\"points_outside_speed_range\": 0,"
+  ARGS critical-line --params K1x,f11 --format json)
+add_test(NAME cli_map_csv_rows
+  COMMAND ${CMAKE_COMMAND} -DROWS=12 -DFIELDS=4 "-DHEADER=^K1x,K1y,speed,l1$"
+          -P ${HUNTING_CLI_TEST_DIR}/csv_rows.cmake
+          -- $<TARGET_FILE:hunting_cli> map --params K1x,K1y --range1 1e6:4e6
+             --range2 1e6:4e6 --grid 4x3 --format csv)
+set_tests_properties(cli_map_csv_rows PROPERTIES TIMEOUT 60 LABELS cli)
+# No Hopf point below 300 m/s at K1x = 4e6, K1y = 1e6: an empty CSV field,
+# null in JSON; the same values on one thread.
+hunting_cli_add_test(map_csv_empty_fields 0 STDOUT "\n4000000,1000000,,\n"
+  ARGS map --params K1x,K1y --range1 1e6:4e6 --range2 1e6:4e6 --grid 4x3 --format csv)
+hunting_cli_add_test(map_json 0
+  STDOUT "\"parameters\": .\"K1x\", \"K1y\".,\n  \"grid\": .4, 3.,.*\"points\": .\n +.\"K1x\": 1000000, \"K1y\": 1000000, \"speed\": 30\\.9.*\"K1x\": 4000000, \"K1y\": 1000000, \"speed\": null, \"l1\": null.*\"counts\": .\"supercritical\": 10, \"subcritical\": 1, \"degenerate\": 0, \"none\": 1."
+  ARGS map --params K1x,K1y --range1 1e6:4e6 --range2 1e6:4e6 --grid 4x3 --threads 1 --format json)
+hunting_cli_add_test(map_text 0
+  STDOUT "12 points: 10 supercritical .l1 < 0., 1 subcritical .l1 > 0., 1 without a Hopf point.*\n +4e.06 .----.\n +2\\.5e.06 .---\\+.\n +1e.06 .---\\..\n"
+  ARGS map --params K1x,K1y --range1 1e6:4e6 --range2 1e6:4e6 --grid 4x3)
+hunting_cli_add_test(map_critical_line 0
+  STDOUT "\"critical_line\": .\n    \"from\": 2000000,\n    \"points\": .\n +.\"K1x\""
+  ARGS map --params K1x,K1y --grid 6x6 --critical-line --format json)
+
 # --- usage and input errors: status 2, stderr names the culprit -----------
 hunting_cli_add_test(no_arguments 2 STDERR "Usage")
 hunting_cli_add_test(unknown_command 2 STDERR "frobnicate" ARGS frobnicate)
@@ -150,6 +213,47 @@ hunting_cli_add_test(simulate_samples_one 2 STDERR "--samples" ARGS simulate --s
 hunting_cli_add_test(simulate_samples_fraction 2 STDERR "--samples"
   ARGS simulate --speed 40 --samples 2.5)
 hunting_cli_add_test(simulate_y0_bad 2 STDERR "--y0: \"x\"" ARGS simulate --speed 40 --y0 x)
+hunting_cli_add_test(hopf_curve_unknown_param 2 STDERR "--param: unknown parameter \"nope\""
+  ARGS hopf-curve --param nope --from 1e6 --to 2e6)
+hunting_cli_add_test(hopf_curve_param_speed 2 STDERR "--param: \"v\" is the speed"
+  ARGS hopf-curve --param v --from 10 --to 20)
+hunting_cli_add_test(hopf_curve_no_param 2 STDERR "--param" ARGS hopf-curve --from 1 --to 2)
+hunting_cli_add_test(hopf_curve_no_to 2 STDERR "--to is required" ARGS hopf-curve --param K1x --from 1e6)
+hunting_cli_add_test(hopf_curve_same_ends 2 STDERR "--to" ARGS hopf-curve --param K1x --from 1e6 --to 1e6)
+hunting_cli_add_test(hopf_curve_from_negative 2 STDERR "--from: K1x = -1"
+  ARGS hopf-curve --param K1x --from -1 --to 1e6)
+hunting_cli_add_test(hopf_curve_scale_zero 2 STDERR "--scale"
+  ARGS hopf-curve --param K1x --from 1e6 --to 2e6 --scale 0)
+hunting_cli_add_test(hopf_curve_rejects_grid 2 STDERR "--grid"
+  ARGS hopf-curve --param K1x --from 1e6 --to 2e6 --grid 2x2)
+hunting_cli_add_test(map_grid_zero 2 STDERR "--grid: 0x3"
+  ARGS map --params K1x,K1y --range1 1e6:4e6 --range2 1e6:4e6 --grid 0x3)
+hunting_cli_add_test(map_grid_malformed 2 STDERR "--grid: \"4\" is not of the form NxM"
+  ARGS map --params K1x,K1y --grid 4)
+hunting_cli_add_test(map_grid_fraction 2 STDERR "--grid" ARGS map --params K1x,K1y --grid 2.5x3)
+hunting_cli_add_test(map_range_empty 2 STDERR "--range1: the range 5:1 is empty"
+  ARGS map --params K1x,K1y --range1 5:1 --range2 1e6:4e6 --grid 4x3)
+hunting_cli_add_test(map_range_malformed 2 STDERR "--range2: \"1e6\" is not a range A:B"
+  ARGS map --params K1x,K1y --range2 1e6)
+hunting_cli_add_test(map_range_not_number 2 STDERR "--range1: \"a\" is not a number"
+  ARGS map --params K1x,K1y --range1 a:2)
+hunting_cli_add_test(map_one_param 2 STDERR "--params: \"K1x\" is not two parameter names"
+  ARGS map --params K1x --range1 1e6:4e6 --range2 1e6:4e6 --grid 4x3)
+hunting_cli_add_test(map_same_param 2 STDERR "--params: K1x,K1x names the same parameter twice"
+  ARGS map --params K1x,K1x)
+hunting_cli_add_test(map_unknown_param 2 STDERR "--params: unknown parameter \"nope\""
+  ARGS map --params K1x,nope)
+hunting_cli_add_test(map_no_params 2 STDERR "--params P1,P2 is required" ARGS map)
+hunting_cli_add_test(map_threads_bad 2 STDERR "--threads" ARGS map --params K1x,K1y --threads x)
+hunting_cli_add_test(map_rejects_from 2 STDERR "--from" ARGS map --params K1x,K1y --from 2e6)
+hunting_cli_add_test(critical_line_one_param 2 STDERR "--params" ARGS critical-line --params K1x)
+hunting_cli_add_test(critical_line_from_outside 2 STDERR "--from: K1y = 1e.09 .given. is outside --range2"
+  ARGS critical-line --params K1x,K1y --from 1e9)
+hunting_cli_add_test(critical_line_default_from_outside 2 STDERR "--from: .*model's value.*give --from"
+  ARGS critical-line --params K1x,K1y --range2 3e6:4e6)
+hunting_cli_add_test(critical_line_plot_unwritable 2
+  STDERR "--plot: cannot open \"/nonexistent/dir/x\\.svg\""
+  ARGS critical-line --params K1x,K1y --plot /nonexistent/dir/x.svg)
 
 # --- JSON validity (optional: only when python3 is around) ----------------
 find_program(HUNTING_PYTHON3 NAMES python3)
@@ -169,6 +273,14 @@ if(HUNTING_PYTHON3)
   hunting_cli_add_json_test(cycles_50k cycles --preset lma-50k --vmax 120 --format json)
   hunting_cli_add_json_test(cycles_empty cycles --vmin 5 --vmax 20 --format json)
   hunting_cli_add_json_test(simulate simulate --speed 50 --t1 1 --samples 50 --format json)
+  hunting_cli_add_json_test(hopf_curve hopf-curve --param K1x --from 1e6 --to 6e6 --format json)
+  hunting_cli_add_json_test(hopf_curve_none hopf-curve --param K1x --from 1e6 --to 2e6 --vmax 20
+                            --format json)
+  hunting_cli_add_json_test(critical_line critical-line --params K1x,K1y --format json)
+  hunting_cli_add_json_test(critical_line_empty critical-line --params K1x,K1y --preset lma-50k
+                            --format json)
+  hunting_cli_add_json_test(map map --params K1x,K1y --range1 1e6:4e6 --range2 1e6:4e6
+                            --grid 4x3 --critical-line --format json)
 endif()
 
 # --- the bifurcation diagram: an SVG file, well-formed when xmllint is around
@@ -180,3 +292,18 @@ add_test(NAME cli_cycles_plot
           -- $<TARGET_FILE:hunting_cli> cycles --preset lma-100k
              --plot ${CMAKE_CURRENT_BINARY_DIR}/cli_cycles_plot.svg)
 set_tests_properties(cli_cycles_plot PROPERTIES TIMEOUT 60 LABELS cli)
+
+# --- the two-parameter pictures ------------------------------------------
+function(hunting_cli_add_plot_test name)
+  add_test(NAME cli_${name}_plot
+    COMMAND ${CMAKE_COMMAND} -DFILE=${CMAKE_CURRENT_BINARY_DIR}/cli_${name}_plot.svg
+            "-DXMLLINT=${HUNTING_XMLLINT}"
+            -P ${HUNTING_CLI_TEST_DIR}/plot_check.cmake
+            -- $<TARGET_FILE:hunting_cli> ${ARGN}
+               --plot ${CMAKE_CURRENT_BINARY_DIR}/cli_${name}_plot.svg)
+  set_tests_properties(cli_${name}_plot PROPERTIES TIMEOUT 60 LABELS cli)
+endfunction()
+hunting_cli_add_plot_test(hopf_curve hopf-curve --param K1x --from 1e6 --to 6e6)
+hunting_cli_add_plot_test(critical_line critical-line --params K1x,K1y)
+hunting_cli_add_plot_test(critical_line_empty critical-line --params K1x,K1y --preset lma-50k)
+hunting_cli_add_plot_test(map map --params K1x,K1y --grid 16x12 --critical-line)

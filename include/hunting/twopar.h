@@ -66,8 +66,9 @@ HUNTING_API int hunting_hopf_curve(const hunting_system *s, size_t ip1, size_t i
 /* The critical line in (p2 = ip2, p3 = ip3), p1 = ip1 solved in
  * [p1min, p1max]: started from the generalised Hopf point found on the Hopf
  * curve in (p1, p2) at p3 = p3_from (p2 scanned over [p2min, p2max]), then
- * continued in both directions while p2 stays in [p2min, p2max] and p3 in
- * [p3min, p3max] (p3_from inside it).  When the Hopf curve has no
+ * continued in both directions while p2 stays in [p2min, p2max], p3 in
+ * [p3min, p3max] (p3_from inside it) and the solved p1 in [p1min, p1max]; a
+ * line that leaves the rectangle ends with a point exactly on its edge.  When the Hopf curve has no
  * generalised Hopf point in [p2min, p2max] at p3 = p3_from, the result is an
  * empty curve (hunting_curve_count = 0) and HUNTING_OK: the plane has no
  * critical line there. */
@@ -107,8 +108,8 @@ HUNTING_API size_t hunting_curve_count(const hunting_curve *c);
 HUNTING_API int hunting_curve_point(const hunting_curve *c, size_t i, double *p1, double *p2,
                                     double *p3, double *omega, double *l1, double *c1_real);
 /* Special points: type, point values as above plus l2 and c2_real (at GH
- * points; NaN otherwise), and the index of the curve point after which it
- * lies. */
+ * points; NaN otherwise), and *after: the special point lies between curve
+ * points after - 1 and after (ZH, HH and BT are reported at point after). */
 HUNTING_API size_t hunting_curve_special_count(const hunting_curve *c);
 HUNTING_API int hunting_curve_special(const hunting_curve *c, size_t j, int *type, double *p1,
                                       double *p2, double *l2, double *c2_real, size_t *after);

@@ -659,7 +659,27 @@ int hunting_critical_line(const hunting_system *s, size_t ip1, size_t ip2, size_
                 ds *= 0.5;
             }
             if (!ok) break;
-            if (Pn[0] < p2min || Pn[0] > p2max || Pn[1] < p3min || Pn[1] > p3max) break;
+            /* the speed of the line must stay in [p1min, p1max] */
+            if (c.Y[3 * n + 1] < p1min || c.Y[3 * n + 1] > p1max) break;
+            int last = 0;
+            if (Pn[0] < p2min || Pn[0] > p2max || Pn[1] < p3min || Pn[1] > p3max) {
+                /* land on the edge of the rectangle that the step crossed first */
+                const double lo[2] = {p2min, p3min}, hi[2] = {p2max, p3max};
+                double frac = 1.0;
+                int kk = 0;
+                for (int k2 = 0; k2 < 2; k2++) {
+                    double edge = Pn[k2] < lo[k2] ? lo[k2] : Pn[k2] > hi[k2] ? hi[k2] : NAN;
+                    if (isnan(edge) || Pn[k2] == P[k2]) continue;
+                    double fk = (edge - P[k2]) / (Pn[k2] - P[k2]);
+                    if (fk < frac) frac = fk, kk = k2;
+                }
+                double e[2] = {0, 0}, edge = Pn[kk] < lo[kk] ? lo[kk] : hi[kk];
+                e[kk] = 1.0;
+                for (int k2 = 0; k2 < 2; k2++) Pn[k2] = P[k2] + frac * (Pn[k2] - P[k2]);
+                if (cl_correct(&c, P, e, (edge - P[kk]) / sc[kk], sc, Pn) != HUNTING_OK) break;
+                if (c.Y[3 * n + 1] < p1min || c.Y[3 * n + 1] > p1max) break;
+                last = 1;
+            }
             struct curve_pt pt = {c.Y[3 * n + 1], Pn[0], Pn[1], c.f.omega, c.f.l1, c.f.c1, NAN};
             if (dirn == -1) {
                 struct curve_pt *nf = realloc(first, (nfirst + 1) * sizeof *nf);
@@ -672,11 +692,12 @@ int hunting_critical_line(const hunting_system *s, size_t ip1, size_t ip2, size_
             } else if ((rc = curve_push(line, &pt))) {
                 goto fail;
             }
+            if (last) break;
             P[0] = Pn[0];
             P[1] = Pn[1];
             tprev[0] = t[0];
             tprev[1] = t[1];
-            ds = fmin(ds * 1.5, 0.05);
+            ds = fmin(ds * 1.5, 0.02);
         }
         rc = HUNTING_OK;
         if (dirn == -1) {
