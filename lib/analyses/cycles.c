@@ -512,7 +512,6 @@ static int floquet_of(struct shoot *sh, struct floquet *fl)
 struct runner {
     struct shoot sh;
     hunting_cycle_branch *b;
-    const double *opt;
     double *X, *Xn, *tau, *taun, *row, *dir, *Xs, *taus;
 };
 
@@ -655,7 +654,6 @@ static int run(const hunting_system *s, size_t ipar, const struct hopf_data *hd,
     struct runner r;
     memset(&r, 0, sizeof r);
     struct shoot *sh = &r.sh;
-    r.opt = opt;
     hunting_cycle_branch *b = calloc(1, sizeof *b);
     size_t nd = s->np + (n + n * n + n) + 3 * n * n + 4 * n + hx_eval_work(n) + hx_eig_work(n) +
                 2 * N * N + 10 * N + 3 * n;

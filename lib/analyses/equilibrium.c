@@ -10,14 +10,13 @@
 #define NEWTON_MAXIT 50
 #define NEWTON_TOL 1e-12
 
-size_t hx_newton_work(size_t n) { return 2 * n + hx_eval_work(n); }
+size_t hx_newton_work(size_t n) { return n + hx_eval_work(n); }
 
 int hx_equilibrium_newton(const hunting_system *s, double *x, const double *p, double *jac,
                           int *ipiv, double *work)
 {
     size_t n = s->n;
-    double *f = work, *lu = work + n, *ew = work + 2 * n;
-    (void)lu;
+    double *f = work, *ew = work + n;
     for (int it = 0; it <= NEWTON_MAXIT; it++) {
         int rc = hx_eval_rhs(s, x, p, f);
         if (rc) return rc;

@@ -158,7 +158,6 @@ static int integ_record(void *ctx, double t0, const double *y0, const double *f0
                         const double *y1, const double *f1)
 {
     struct integ_ctx *c = ctx;
-    (void)y0;
     if (c->tr->count == 0 && push(c->tr, t0, y0, f0)) goto nomem;
     if (push(c->tr, t1, y1, f1)) goto nomem;
     return HUNTING_OK;
