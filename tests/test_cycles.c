@@ -218,6 +218,58 @@ static void test_vn_refinement(void **state)
     hunting_system_free(s);
 }
 
+/* A torus (Neimark-Sacker) point with a closed form: two oscillators,
+ *   z1' = (mu + i w1) z1 - z1 |z1|^2,  z2' = (nu + a |z1|^2 + i w2) z2 - z2 |z2|^2.
+ * On the cycle |z1|^2 = mu, z2 = 0 (period 2 pi / w1) the z2 multipliers are
+ * exp((nu + a mu) T +- i w2 T): a complex pair crossing the unit circle at
+ * mu = -nu / a. */
+static int torus_rhs(const double *x, const double *p, double *f, void *user)
+{
+    (void)user;
+    double mu = p[0], nu = -0.3, a = 1.0, w1 = 1.0, w2 = 2.7;
+    double r1 = x[0] * x[0] + x[1] * x[1], r2 = x[2] * x[2] + x[3] * x[3];
+    f[0] = (mu - r1) * x[0] - w1 * x[1];
+    f[1] = w1 * x[0] + (mu - r1) * x[1];
+    double g = nu + a * r1 - r2;
+    f[2] = g * x[2] - w2 * x[3];
+    f[3] = w2 * x[2] + g * x[3];
+    return 0;
+}
+
+static void test_neimark_sacker(void **state)
+{
+    (void)state;
+    const char *names[] = {"mu"};
+    double mu0 = -0.2;
+    hunting_system *s;
+    assert_ok(hunting_system_create(&s, 4, 1, names, &mu0, torus_rhs, NULL));
+    hunting_cycle_options *o = options(-1.0, 0.6);
+    assert_ok(hunting_cycle_options_set(o, HUNTING_CYCLE_RTOL, 1e-11));
+    hunting_cycle_branch *b = branch_of(s, 0, -0.5, 0.5, NULL, o);
+    size_t nns = 0;
+    for (size_t j = 0; j < hunting_cycle_special_count(b); j++) {
+        int type;
+        double p, T;
+        size_t after;
+        assert_ok(hunting_cycle_special(b, j, &type, &p, &T, NULL, &after));
+        assert_true(type != HUNTING_CYCLE_PD && type != HUNTING_CYCLE_LPC);
+        if (type != HUNTING_CYCLE_NS) continue;
+        nns++;
+        assert_string_equal(hunting_cycle_special_name(type), "NS");
+        assert_close(p, 0.3, 1e-7);
+        assert_close(T, 2 * M_PI, 1e-8);
+        int st_before, st_after;
+        assert_ok(hunting_cycle_point(b, after - 1, NULL, NULL, &st_before));
+        assert_ok(hunting_cycle_point(b, after, NULL, NULL, &st_after));
+        assert_int_equal(st_before, 1);
+        assert_int_equal(st_after, 0);
+    }
+    assert_int_equal(nns, 1);
+    hunting_cycle_branch_free(b);
+    hunting_cycle_options_free(o);
+    hunting_system_free(s);
+}
+
 /* a right-hand side that refuses states beyond radius 0.3, fatally or
  * recoverably as *user says */
 static int fragile_rhs(const double *x, const double *p, double *f, void *user)
@@ -303,6 +355,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_stuart_landau_branch),
         cmocka_unit_test(test_bautin_fold),
+        cmocka_unit_test(test_neimark_sacker),
         cmocka_unit_test(test_wheelset_against_simulation),
         cmocka_unit_test(test_vn_refinement),
         cmocka_unit_test(test_bad_input),
