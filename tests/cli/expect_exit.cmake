@@ -11,19 +11,7 @@ if(NOT DEFINED EXPECT)
   message(FATAL_ERROR "expect_exit.cmake: EXPECT (the expected exit code) is not set")
 endif()
 
-set(cmd)
-set(after_separator FALSE)
-math(EXPR last_arg "${CMAKE_ARGC} - 1")
-foreach(i RANGE ${last_arg})
-  if(after_separator)
-    list(APPEND cmd "${CMAKE_ARGV${i}}")
-  elseif("${CMAKE_ARGV${i}}" STREQUAL "--")
-    set(after_separator TRUE)
-  endif()
-endforeach()
-if(NOT cmd)
-  message(FATAL_ERROR "expect_exit.cmake: no command after --")
-endif()
+include(${CMAKE_CURRENT_LIST_DIR}/run_command.cmake)
 
 execute_process(COMMAND ${cmd}
   RESULT_VARIABLE code

@@ -6,19 +6,7 @@ if(NOT PYTHON)
   message(FATAL_ERROR "json_check.cmake: PYTHON is not set")
 endif()
 
-set(cmd)
-set(after_separator FALSE)
-math(EXPR last_arg "${CMAKE_ARGC} - 1")
-foreach(i RANGE ${last_arg})
-  if(after_separator)
-    list(APPEND cmd "${CMAKE_ARGV${i}}")
-  elseif("${CMAKE_ARGV${i}}" STREQUAL "--")
-    set(after_separator TRUE)
-  endif()
-endforeach()
-if(NOT cmd)
-  message(FATAL_ERROR "json_check.cmake: no command after --")
-endif()
+include(${CMAKE_CURRENT_LIST_DIR}/run_command.cmake)
 
 # Two COMMANDs: a pipeline, the first one's stdout into the second one.
 execute_process(COMMAND ${cmd}

@@ -1,0 +1,152 @@
+/* Shared declarations of the `hunting` command-line tool (tools/): the
+ * parsed options, the model built from them, the shared parsing and output
+ * helpers (cli_model.c) and the commands (cli_hopf.c, cli_cycles.c,
+ * cli_twopar.c), dispatched from hunting.c. */
+#ifndef HUNTING_TOOLS_CLI_H
+#define HUNTING_TOOLS_CLI_H
+
+#include <hunting/hunting.h>
+
+#include <stddef.h>
+#include <stdio.h>
+
+#define CLI_EXIT_OK 0
+#define CLI_EXIT_NUMERIC 1
+#define CLI_EXIT_USAGE 2
+
+#define CLI_DEFAULT_PRESET "lma-100k"
+#define CLI_DEFAULT_FLANGE "exponential"
+#define CLI_DEFAULT_VMIN 5.0
+#define CLI_DEFAULT_VMAX 200.0
+#define CLI_DEFAULT_VMAX_TWOPAR 300.0 /* generalised Hopf speeds can be high */
+#define CLI_HOPF_CURVE_SPEED_SCALE 10.0 /* arclength metric of the speed [m/s] */
+#define CLI_DEFAULT_GRID 24
+#define CLI_MAX_GRID 10000.0
+#define CLI_MAX_GRID_POINTS 4000000.0
+#define CLI_MAX_THREADS 256.0
+#define CLI_NAME_SIZE 32
+#define CLI_DEFAULT_MAX_AMPLITUDE_MM 15.0
+#define CLI_DEFAULT_Y0_MM 1.0
+#define CLI_DEFAULT_T1 5.0
+#define CLI_DEFAULT_RTOL 1e-8
+#define CLI_SIMULATE_ATOL 1e-12
+#define CLI_DEFAULT_SAMPLES 1000
+#define CLI_MAX_SAMPLES 10000000.0
+
+enum cli_command {
+    CMD_HOPF, CMD_EIG, CMD_CYCLES, CMD_SIMULATE, CMD_HOPF_CURVE, CMD_CRITICAL_LINE, CMD_MAP
+};
+enum cli_format { FMT_TEXT, FMT_JSON, FMT_CSV };
+enum cli_conicity { CON_PRESET, CON_CONSTANT, CON_TABLE, CON_GAUSSIAN };
+
+/* One --set NAME=VALUE, parsed. */
+struct cli_set {
+    char name[32];
+    double value;
+    const char *text; /* the NAME=VALUE argument as given, for messages */
+};
+
+struct cli_options {
+    enum cli_command command;
+    const char *command_name;
+    enum cli_conicity con_kind;
+    const char *con_arg;    /* preset name, constant text or file path */
+    const char *con_option; /* "--preset" or "--conicity", for messages */
+    int con_given;
+    double con_value;       /* the constant of constant:VALUE */
+    const char *flange;
+    struct cli_set *sets;
+    size_t nsets;
+    double vmin, vmax, speed;
+    int speed_given;
+    enum cli_format format;
+    double max_amplitude_mm; /* cycles */
+    const char *plot;        /* cycles: SVG output file, or NULL */
+    double y0_mm, psi0_mrad, t1, rtol; /* simulate */
+    size_t samples;
+    /* two-parameter commands */
+    const char *param;                   /* hopf-curve --param */
+    double from, to, scale;              /* hopf-curve --from/--to/--scale, critical-line --from */
+    int from_given, to_given, scale_given;
+    int nparams;                         /* names given with --params */
+    char params[2][CLI_NAME_SIZE];       /* --params P1,P2 */
+    double range[2][2];                  /* --range1, --range2 */
+    int range_given[2];
+    size_t grid[2];                      /* map --grid NxM */
+    size_t threads;                      /* map --threads */
+    int critical_line;                   /* map --critical-line */
+};
+
+/* ---------------------------------------------- cli_model.c: parsing */
+
+/* Report a library failure: its fixed text and the thread's detail. */
+void report_library_error(const char *what, int status);
+/* Each returns 0, or -1 after printing a message naming option. */
+int parse_number(const char *option, const char *text, double *out);
+int parse_conicity_spec(struct cli_options *o, const char *spec);
+int set_conicity_source(struct cli_options *o, const char *option, enum cli_conicity kind,
+                        const char *arg);
+int parse_set(struct cli_options *o, const char *text);
+int parse_params(struct cli_options *o, const char *text);
+int parse_range(const char *option, const char *text, double *r);
+int parse_grid(const char *text, size_t *grid);
+/* A whole number in [lo, hi] (lo_text names lo in the message). */
+int parse_whole(const char *option, const char *text, double lo, const char *lo_text,
+                double hi, size_t *out);
+
+/* ------------------------------------------------ cli_model.c: model */
+
+/* The conicity preset names, comma-separated. */
+void print_presets(FILE *out);
+void conicity_description(const struct cli_options *o, char *buf, size_t size);
+/* Each of these returns an exit code (CLI_EXIT_*). */
+int build_system(const struct cli_options *o, double speed, hunting_system **sys);
+int check_speed_range(const struct cli_options *o);
+int build_speed_system(const struct cli_options *o, hunting_system **sys);
+int resolve_param(const hunting_system *sys, const char *option, const char *name, size_t *idx);
+int check_param_value(const hunting_system *sys, size_t idx, const char *option, double value);
+int plane_setup(const struct cli_options *o, const hunting_system *sys, size_t *ip,
+                double range[2][2]);
+void param_label(char *buf, size_t size, const char *name);
+
+/* --------------------------------------- cli_model.c: output helpers */
+
+void json_model(FILE *out, const struct cli_options *o, const hunting_system *sys);
+void json_range(const struct cli_options *o);
+void json_param_range(const char *name, const double *r);
+void json_member(const char *name, double v, int first);
+void csv_field(double v);
+/* free() each of the n pointers. */
+void free_each(void *const *ptrs, size_t n);
+
+/* The --plot file: opened before the work (a bad path fails early), then
+ * written (ok) or removed, saying why_not (when not NULL) if it was not
+ * written for want of a result.  open_plot returns an exit code; close_plot
+ * the new one; discard_plot closes and removes a plot still open. */
+int open_plot(const struct cli_options *o, FILE **plot);
+int close_plot(const struct cli_options *o, FILE *plot, int ok, int written, int rc,
+               const char *why_not);
+void discard_plot(const struct cli_options *o, FILE *plot);
+
+/* ---------------------------------------------------- cli_hopf.c */
+
+struct hopf_row {
+    double speed, omega, freq, l1, c1_real, amp_mm, side, dmu;
+    int type;
+    size_t unstable;
+};
+
+int read_hopf_rows(const hunting_hopf_list *list, const char *what, struct hopf_row **rows_out,
+                   size_t *n_out);
+void json_hopf_array(const struct hopf_row *rows, size_t n);
+
+/* The commands: each returns an exit code. */
+int run_hopf(const struct cli_options *o);
+int run_eig(const struct cli_options *o);
+int run_cycles(const struct cli_options *o);     /* cli_cycles.c */
+int run_simulate(const struct cli_options *o);   /* cli_cycles.c */
+int run_hopf_curve(const struct cli_options *o); /* cli_twopar.c */
+int run_critical_line(const struct cli_options *o);
+int run_map(const struct cli_options *o);
+
+#endif

@@ -1,0 +1,765 @@
+/* hunting CLI: the commands cycles (the branch of limit cycles born at the
+ * first Hopf point) and simulate (time integration). */
+#include "cli.h"
+
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli_output.h"
+#include "cli_plot.h"
+
+/* ------------------------------------------------------------ cycles */
+
+struct cycle_row {
+    double speed, amp_mm, psi_mrad, period;
+    int stable;
+    double mu_re[HUNTING_WHEELSET_DIM], mu_im[HUNTING_WHEELSET_DIM];
+};
+
+struct cycle_special_row {
+    int type;
+    double speed, period, amp_mm;
+    size_t after;
+};
+
+struct cycle_result {
+    struct hopf_row *hopf;
+    size_t nhopf;
+    struct cycle_row *rows;
+    size_t n;
+    struct cycle_special_row *special;
+    size_t nspecial, nfolds;
+    int stop;          /* enum hunting_cycle_stop, or -1 when there is no branch */
+    int vn_found, vn_at_fold;
+    double vn, vn_amp_mm;
+    char note[320];    /* why V_N is what it is */
+    int failed;        /* the continuation returned an error with a partial branch */
+    char failure[600]; /* its message */
+};
+
+static const char *stop_name(int reason)
+{
+    switch (reason) {
+    case HUNTING_CYCLE_STOP_AMPLITUDE: return "amplitude";
+    case HUNTING_CYCLE_STOP_PARAM: return "parameter";
+    case HUNTING_CYCLE_STOP_POINTS: return "points";
+    case HUNTING_CYCLE_STOP_PERIOD: return "period";
+    case HUNTING_CYCLE_STOP_FAILED: return "failed";
+    default: return NULL;
+    }
+}
+
+static const char *stop_explanation(int reason)
+{
+    switch (reason) {
+    case HUNTING_CYCLE_STOP_AMPLITUDE: return "the y amplitude reached --max-amplitude";
+    case HUNTING_CYCLE_STOP_PARAM: return "the speed left [--vmin, --vmax]";
+    case HUNTING_CYCLE_STOP_POINTS: return "the maximum number of points was computed";
+    case HUNTING_CYCLE_STOP_PERIOD: return "the period grew beyond 100 times the Hopf period";
+    case HUNTING_CYCLE_STOP_FAILED: return "a continuation step failed at the smallest step size";
+    default: return "no branch";
+    }
+}
+
+static const char *special_name(int type)
+{
+    const char *name = hunting_cycle_special_name(type);
+    return name != NULL ? name : "?";
+}
+
+static void cycle_result_free(struct cycle_result *r)
+{
+    free(r->hopf);
+    free(r->rows);
+    free(r->special);
+}
+
+/* Read branch b into r.  Returns an exit code. */
+static int read_branch(const hunting_cycle_branch *b, double vmin, double vmax,
+                       struct cycle_result *r)
+{
+    size_t i, j, ns;
+    int st;
+
+    r->n = hunting_cycle_count(b);
+    ns = hunting_cycle_special_count(b);
+    r->rows = calloc(r->n > 0 ? r->n : 1, sizeof *r->rows);
+    r->special = calloc(ns > 0 ? ns : 1, sizeof *r->special);
+    if (r->rows == NULL || r->special == NULL) {
+        fprintf(stderr, "hunting: out of memory\n");
+        return CLI_EXIT_NUMERIC;
+    }
+    if ((st = hunting_cycle_stop_reason(b, &r->stop)) != HUNTING_OK) {
+        report_library_error("cycles: reading the stop reason", st);
+        return CLI_EXIT_NUMERIC;
+    }
+    for (i = 0; i < r->n; i++) {
+        struct cycle_row *c = &r->rows[i];
+        double ymin, ymax, pmin, pmax;
+        if ((st = hunting_cycle_point(b, i, &c->speed, &c->period, &c->stable)) != HUNTING_OK ||
+            (st = hunting_cycle_extent(b, i, HUNTING_WHEELSET_Y, &ymin, &ymax)) != HUNTING_OK ||
+            (st = hunting_cycle_extent(b, i, HUNTING_WHEELSET_PSI, &pmin, &pmax)) !=
+                HUNTING_OK ||
+            (st = hunting_cycle_multipliers(b, i, c->mu_re, c->mu_im)) != HUNTING_OK) {
+            report_library_error("cycles: reading a branch point", st);
+            return CLI_EXIT_NUMERIC;
+        }
+        /* Straight running is y = psi = 0: the amplitude is the largest
+         * excursion from it. */
+        c->amp_mm = 1000.0 * fmax(fabs(ymin), fabs(ymax));
+        c->psi_mrad = 1000.0 * fmax(fabs(pmin), fabs(pmax));
+    }
+    for (j = 0; j < ns; j++) {
+        struct cycle_special_row *sp = &r->special[j];
+        double amp;
+        st = hunting_cycle_special(b, j, &sp->type, &sp->speed, &sp->period, &amp, &sp->after);
+        if (st != HUNTING_OK) {
+            report_library_error("cycles: reading a special point", st);
+            return CLI_EXIT_NUMERIC;
+        }
+        sp->amp_mm = 1000.0 * amp;
+        if (sp->type == HUNTING_CYCLE_LPC) {
+            r->nfolds++;
+        }
+    }
+    r->nspecial = ns;
+    {
+        double amp = 0.0;
+        st = hunting_cycle_nonlinear_critical(b, &r->vn_found, &r->vn, &amp, &r->vn_at_fold);
+        if (st != HUNTING_OK) {
+            report_library_error("cycles: reading the nonlinear critical speed", st);
+            return CLI_EXIT_NUMERIC;
+        }
+        r->vn_amp_mm = 1000.0 * amp;
+    }
+    if (!r->vn_found) {
+        /* Only a branch that left the speed range is complete. */
+        if (r->stop == HUNTING_CYCLE_STOP_PARAM) {
+            snprintf(r->note, sizeof r->note,
+                     "the branch never goes below V_H (followed until it left [%g, %g] m/s): no "
+                     "hysteresis", vmin, vmax);
+        } else {
+            snprintf(r->note, sizeof r->note,
+                     "the computed branch never goes below V_H: no hysteresis found before the "
+                     "continuation stopped (%s)", stop_explanation(r->stop));
+        }
+    } else if (r->vn_at_fold) {
+        snprintf(r->note, sizeof r->note,
+                 "the fold of the cycle branch at y amplitude %.4g mm: between V_N and V_H "
+                 "straight running is stable, but a large enough disturbance leads to hunting "
+                 "(hysteresis)",
+                 r->vn_amp_mm);
+    } else {
+        snprintf(r->note, sizeof r->note,
+                 "the lowest speed on the computed branch is at its end (stop: %s), not at a "
+                 "located fold: the end of the computed branch, so the true V_N may be lower",
+                 stop_name(r->stop) != NULL ? stop_name(r->stop) : "?");
+    }
+    return CLI_EXIT_OK;
+}
+
+/* Find the Hopf points, continue the cycles of the first one.  Returns an
+ * exit code; r->failed is set (and the code is CLI_EXIT_OK) when the
+ * continuation failed but left a branch. */
+static int compute_cycles(const struct cli_options *o, const hunting_system *sys,
+                          struct cycle_result *r)
+{
+    hunting_hopf_list *list = NULL;
+    hunting_cycle_options *opts = NULL;
+    hunting_cycle_branch *branch = NULL;
+    int rc = CLI_EXIT_OK, st;
+
+    r->stop = -1;
+    st = hunting_hopf_find(sys, HUNTING_WHEELSET_V, o->vmin, o->vmax, NULL, 0, &list);
+    if (st != HUNTING_OK) {
+        report_library_error("cycles: Hopf point search failed", st);
+        return CLI_EXIT_NUMERIC;
+    }
+    rc = read_hopf_rows(list, "cycles", &r->hopf, &r->nhopf);
+    if (rc != CLI_EXIT_OK || r->nhopf == 0) {
+        snprintf(r->note, sizeof r->note, "no Hopf point in [%g, %g] m/s: no cycles are born there",
+                 o->vmin, o->vmax);
+        goto done;
+    }
+
+    /* Options: the speed range, the amplitude limit, and scales so that one
+     * unit of arclength is about 1 mm of y amplitude or 1 m/s of speed. */
+    if ((st = hunting_cycle_options_create(&opts)) != HUNTING_OK ||
+        (st = hunting_cycle_options_set(opts, HUNTING_CYCLE_PMIN, o->vmin)) != HUNTING_OK ||
+        (st = hunting_cycle_options_set(opts, HUNTING_CYCLE_PMAX, o->vmax)) != HUNTING_OK ||
+        (st = hunting_cycle_options_set(opts, HUNTING_CYCLE_MAX_AMPLITUDE,
+                                        o->max_amplitude_mm * 1e-3)) != HUNTING_OK ||
+        (st = hunting_cycle_options_set(opts, HUNTING_CYCLE_AMPLITUDE_COMPONENT,
+                                        HUNTING_WHEELSET_Y)) != HUNTING_OK ||
+        (st = hunting_cycle_options_set(opts, HUNTING_CYCLE_AMPLITUDE_SCALE, 1e-3)) !=
+            HUNTING_OK ||
+        (st = hunting_cycle_options_set(opts, HUNTING_CYCLE_PARAM_SCALE, 1.0)) != HUNTING_OK) {
+        report_library_error("cycles: continuation options", st);
+        rc = CLI_EXIT_NUMERIC;
+        goto done;
+    }
+
+    st = hunting_cycles_from_hopf(sys, HUNTING_WHEELSET_V, list, 0, opts, &branch);
+    if (st != HUNTING_OK) {
+        /* Keep the message now: the detail lasts only until the next call. */
+        const char *detail = hunting_last_error();
+        if (branch == NULL) {
+            report_library_error("cycles: limit-cycle continuation failed", st);
+            rc = CLI_EXIT_NUMERIC;
+            goto done;
+        }
+        r->failed = 1;
+        snprintf(r->failure, sizeof r->failure, "%s%s%s", detail != NULL ? detail : "",
+                 detail != NULL && detail[0] != '\0' ? " (" : "", hunting_strerror(st));
+        if (detail != NULL && detail[0] != '\0') {
+            strncat(r->failure, ")", sizeof r->failure - strlen(r->failure) - 1);
+        }
+    }
+    rc = read_branch(branch, o->vmin, o->vmax, r);
+
+done:
+    hunting_cycle_branch_free(branch);
+    hunting_cycle_options_free(opts);
+    hunting_hopf_list_free(list);
+    return rc;
+}
+
+static void cycles_print_text(const struct cli_options *o, const struct cycle_result *r)
+{
+    char desc[4096];
+    size_t i, j, k;
+
+    conicity_description(o, desc, sizeof desc);
+    printf("Hunting limit cycles, v in [%g, %g] m/s, up to %g mm of lateral amplitude\n",
+           o->vmin, o->vmax, o->max_amplitude_mm);
+    printf("model: conicity %s, flange %s\n\n", desc, o->flange);
+    if (r->nhopf == 0) {
+        printf("No Hopf point: %s.\n", r->note);
+        return;
+    }
+    printf("   #      v [m/s]   A_y [mm]  A_psi [mrad]     T [s]  stable  |multipliers|\n");
+    for (i = 0; i < r->n; i++) {
+        const struct cycle_row *c = &r->rows[i];
+        for (j = 0; j < r->nspecial; j++) {
+            const struct cycle_special_row *sp = &r->special[j];
+            if (sp->after == i && i > 0) {
+                printf("%4s %12.6f %10.4f %13s %9.6f  (%s located here)\n",
+                       special_name(sp->type), sp->speed, sp->amp_mm, "", sp->period,
+                       sp->type == HUNTING_CYCLE_LPC ? "fold of cycles"
+                       : sp->type == HUNTING_CYCLE_PD ? "period doubling"
+                                                      : "torus bifurcation");
+            }
+        }
+        printf("%4zu %12.6f %10.4f %13.4f %9.6f  %-6s ", i, c->speed, c->amp_mm, c->psi_mrad,
+               c->period, c->stable ? "yes" : "no");
+        for (k = 0; k < HUNTING_WHEELSET_DIM; k++) {
+            printf(" %7.4f", hypot(c->mu_re[k], c->mu_im[k]));
+        }
+        putchar('\n');
+    }
+
+    {
+        const struct hopf_row *h = &r->hopf[0];
+        const char *tn = hunting_hopf_type_name(h->type);
+        printf("\nV_H = %.4f m/s (the lowest of %zu Hopf point%s in range), omega = %.4f rad/s\n",
+               h->speed, r->nhopf, r->nhopf == 1 ? "" : "s", h->omega);
+        printf("l1 = %.6g (Kuznetsov), c1_real = %.6g (MatCont): %s\n", h->l1, h->c1_real,
+               tn != NULL ? tn : "?");
+    }
+    if (r->vn_found) {
+        printf("V_N = %.4f m/s: %s\n", r->vn, r->note);
+    } else {
+        printf("V_N: none: %s\n", r->note);
+    }
+    printf("folds: %zu", r->nfolds);
+    for (j = 0, k = 0; j < r->nspecial; j++) {
+        if (r->special[j].type == HUNTING_CYCLE_LPC) {
+            printf("%s%.4f m/s at %.4g mm", k++ == 0 ? " (" : ", ", r->special[j].speed,
+                   r->special[j].amp_mm);
+        }
+    }
+    printf("%s\n", r->nfolds > 0 ? ")" : "");
+    if (r->nspecial > r->nfolds) {
+        printf("other special points:");
+        for (j = 0; j < r->nspecial; j++) {
+            if (r->special[j].type != HUNTING_CYCLE_LPC) {
+                printf(" %s at %.4f m/s (%.4g mm)", special_name(r->special[j].type),
+                       r->special[j].speed, r->special[j].amp_mm);
+            }
+        }
+        putchar('\n');
+    }
+    printf("stop: %s (%s), %zu points\n", stop_name(r->stop) != NULL ? stop_name(r->stop) : "?",
+           stop_explanation(r->stop), r->n);
+    printf("\n"
+           "A_y = max |y|, A_psi = max |psi| over the cycle; T the period.  A cycle is stable\n"
+           "when every Floquet multiplier but the trivial one (1) is inside the unit circle.\n"
+           "Point 0 is the Hopf point (amplitude 0); the LPC, PD and NS lines are special\n"
+           "points located between two computed points (fold of cycles, period doubling,\n"
+           "torus bifurcation).\n");
+}
+
+static void cycles_print_json(const struct cli_options *o, const hunting_system *sys,
+                              const struct cycle_result *r)
+{
+    size_t i, j, k;
+    int first;
+
+    fputs("{\n", stdout);
+    json_hopf_array(r->hopf, r->nhopf);
+    printf(",\n  \"hopf_index\": %s,\n  \"branch\": [", r->nhopf > 0 ? "0" : "null");
+    for (i = 0; i < r->n; i++) {
+        const struct cycle_row *c = &r->rows[i];
+        fputs(i == 0 ? "\n    {\"speed\": " : ",\n    {\"speed\": ", stdout);
+        cli_json_number(stdout, c->speed);
+        fputs(", \"amplitude_mm\": ", stdout);
+        cli_json_number(stdout, c->amp_mm);
+        fputs(", \"psi_amplitude_mrad\": ", stdout);
+        cli_json_number(stdout, c->psi_mrad);
+        fputs(", \"period\": ", stdout);
+        cli_json_number(stdout, c->period);
+        printf(", \"stable\": %s, \"multipliers\": [", c->stable ? "true" : "false");
+        for (k = 0; k < HUNTING_WHEELSET_DIM; k++) {
+            fputs(k == 0 ? "{\"re\": " : ", {\"re\": ", stdout);
+            cli_json_number(stdout, c->mu_re[k]);
+            fputs(", \"im\": ", stdout);
+            cli_json_number(stdout, c->mu_im[k]);
+            fputs("}", stdout);
+        }
+        fputs("]}", stdout);
+    }
+    fputs(r->n > 0 ? "\n  ],\n  \"folds\": [" : "],\n  \"folds\": [", stdout);
+    for (j = 0, first = 1; j < r->nspecial; j++) {
+        const struct cycle_special_row *sp = &r->special[j];
+        if (sp->type != HUNTING_CYCLE_LPC) {
+            continue;
+        }
+        fputs(first ? "\n    {\"speed\": " : ",\n    {\"speed\": ", stdout);
+        cli_json_number(stdout, sp->speed);
+        fputs(", \"amplitude_mm\": ", stdout);
+        cli_json_number(stdout, sp->amp_mm);
+        fputs(", \"period\": ", stdout);
+        cli_json_number(stdout, sp->period);
+        fputs("}", stdout);
+        first = 0;
+    }
+    fputs(first ? "],\n  \"special\": [" : "\n  ],\n  \"special\": [", stdout);
+    for (j = 0; j < r->nspecial; j++) {
+        const struct cycle_special_row *sp = &r->special[j];
+        fputs(j == 0 ? "\n    {\"type\": " : ",\n    {\"type\": ", stdout);
+        cli_json_string(stdout, special_name(sp->type));
+        fputs(", \"speed\": ", stdout);
+        cli_json_number(stdout, sp->speed);
+        fputs(", \"amplitude_mm\": ", stdout);
+        cli_json_number(stdout, sp->amp_mm);
+        fputs(", \"period\": ", stdout);
+        cli_json_number(stdout, sp->period);
+        printf(", \"after\": %zu}", sp->after);
+    }
+    fputs(r->nspecial > 0 ? "\n  ],\n" : "],\n", stdout);
+    fputs("  \"nonlinear_critical_speed\": ", stdout);
+    if (r->vn_found) {
+        cli_json_number(stdout, r->vn);
+    } else {
+        fputs("null", stdout);
+    }
+    printf(",\n  \"nonlinear_critical_at_fold\": %s", r->vn_found && r->vn_at_fold ? "true" : "false");
+    fputs(",\n  \"nonlinear_critical_note\": ", stdout);
+    cli_json_string(stdout, r->note);
+    fputs(",\n  \"stop_reason\": ", stdout);
+    if (stop_name(r->stop) != NULL) {
+        cli_json_string(stdout, stop_name(r->stop));
+    } else {
+        fputs("null", stdout);
+    }
+    fputs(",\n  \"continuation_error\": ", stdout);
+    if (r->failed) {
+        cli_json_string(stdout, r->failure);
+    } else {
+        fputs("null", stdout);
+    }
+    fputs(",\n  \"max_amplitude_mm\": ", stdout);
+    cli_json_number(stdout, o->max_amplitude_mm);
+    fputs(",\n", stdout);
+    json_range(o);
+    fputs(",\n", stdout);
+    json_model(stdout, o, sys);
+    fputs("\n}\n", stdout);
+}
+
+static void cycles_print_csv(const struct cycle_result *r)
+{
+    size_t i, k;
+
+    fputs("speed,amplitude_mm,psi_amplitude_mrad,period,stable", stdout);
+    for (k = 0; k < HUNTING_WHEELSET_DIM; k++) {
+        printf(",mu%zu_re,mu%zu_im", k + 1, k + 1);
+    }
+    putchar('\n');
+    for (i = 0; i < r->n; i++) {
+        const struct cycle_row *c = &r->rows[i];
+        cli_csv_number(stdout, c->speed);
+        putchar(',');
+        cli_csv_number(stdout, c->amp_mm);
+        putchar(',');
+        cli_csv_number(stdout, c->psi_mrad);
+        putchar(',');
+        cli_csv_number(stdout, c->period);
+        printf(",%d", c->stable ? 1 : 0);
+        for (k = 0; k < HUNTING_WHEELSET_DIM; k++) {
+            putchar(',');
+            cli_csv_number(stdout, c->mu_re[k]);
+            putchar(',');
+            cli_csv_number(stdout, c->mu_im[k]);
+        }
+        putchar('\n');
+    }
+}
+
+/* The bifurcation diagram.  Returns 0 or -1. */
+static int cycles_plot(FILE *out, const struct cli_options *o, const struct cycle_result *r)
+{
+    struct cli_bifurcation_plot p;
+    struct cli_plot_mark *marks;
+    double *x, *y;
+    int *stable;
+    char title[512], subtitle[256], desc[256];
+    const struct hopf_row *h = &r->hopf[0];
+    const char *tn = hunting_hopf_type_name(h->type);
+    size_t i, nm = 0;
+    int rc;
+
+    x = malloc((r->n + 1) * sizeof *x);
+    y = malloc((r->n + 1) * sizeof *y);
+    stable = malloc((r->n + 1) * sizeof *stable);
+    marks = calloc(r->nspecial + 1, sizeof *marks);
+    if (x == NULL || y == NULL || stable == NULL || marks == NULL) {
+        free(x);
+        free(y);
+        free(stable);
+        free(marks);
+        return -1;
+    }
+    for (i = 0; i < r->n; i++) {
+        x[i] = r->rows[i].speed;
+        y[i] = r->rows[i].amp_mm;
+        stable[i] = r->rows[i].stable;
+    }
+    marks[nm].x = h->speed;
+    marks[nm].y = 0.0;
+    marks[nm].kind = CLI_MARK_HOPF;
+    snprintf(marks[nm].label, sizeof marks[nm].label, "V_H = %.3f", h->speed);
+    nm++;
+    for (i = 0; i < r->nspecial; i++) {
+        const struct cycle_special_row *sp = &r->special[i];
+        struct cli_plot_mark *m = &marks[nm++];
+        m->x = sp->speed;
+        m->y = sp->amp_mm;
+        m->after = sp->after;
+        m->kind = sp->type == HUNTING_CYCLE_LPC ? CLI_MARK_FOLD : CLI_MARK_OTHER;
+        if (r->vn_found && r->vn_at_fold && sp->type == HUNTING_CYCLE_LPC && sp->speed == r->vn) {
+            snprintf(m->label, sizeof m->label, "V_N = %.3f", sp->speed);
+        } else {
+            snprintf(m->label, sizeof m->label, "%s %.3f", special_name(sp->type), sp->speed);
+        }
+    }
+
+    conicity_description(o, desc, sizeof desc);
+    snprintf(title, sizeof title, "Hunting limit cycles: conicity %s, flange %s", desc,
+             o->flange);
+    if (r->vn_found) {
+        snprintf(subtitle, sizeof subtitle,
+                 "V_H = %.4f m/s (l1 = %.4g, %s), V_N = %.4f m/s%s, stop: %s", h->speed, h->l1,
+                 tn != NULL ? tn : "?", r->vn, r->vn_at_fold ? "" : " (end of computed branch)",
+                 stop_name(r->stop) != NULL ? stop_name(r->stop) : "?");
+    } else {
+        snprintf(subtitle, sizeof subtitle, "V_H = %.4f m/s (l1 = %.4g, %s), no V_N, stop: %s",
+                 h->speed, h->l1, tn != NULL ? tn : "?",
+                 stop_name(r->stop) != NULL ? stop_name(r->stop) : "?");
+    }
+    memset(&p, 0, sizeof p);
+    p.title = title;
+    p.subtitle = subtitle;
+    p.xlabel = "forward speed v [m/s]";
+    p.ylabel = "lateral amplitude max |y| [mm]";
+    p.x = x;
+    p.y = y;
+    p.stable = stable;
+    p.n = r->n;
+    p.eq_x = h->speed;
+    /* Straight running is stable on the side of V_H where the critical pair
+     * has Re < 0, when no other eigenvalue is unstable. */
+    p.eq_stable_below = h->unstable == 0 && h->dmu > 0;
+    p.eq_stable_above = h->unstable == 0 && h->dmu < 0;
+    p.marks = marks;
+    p.nmarks = nm;
+    rc = cli_plot_bifurcation_svg(out, &p);
+    free_each((void *const[]){x, y, stable, marks}, 4);
+    return rc;
+}
+
+int run_cycles(const struct cli_options *o)
+{
+    hunting_system *sys = NULL;
+    struct cycle_result r;
+    FILE *plot = NULL;
+    int rc;
+
+    memset(&r, 0, sizeof r);
+    rc = check_speed_range(o);
+    if (rc != CLI_EXIT_OK) {
+        return rc;
+    }
+    rc = build_system(o, o->vmin, &sys);
+    if (rc != CLI_EXIT_OK) {
+        return rc;
+    }
+    rc = open_plot(o, &plot);
+    if (rc != CLI_EXIT_OK) {
+        hunting_system_free(sys);
+        return rc;
+    }
+
+    rc = compute_cycles(o, sys, &r);
+    if (rc == CLI_EXIT_OK) {
+        switch (o->format) {
+        case FMT_TEXT: cycles_print_text(o, &r); break;
+        case FMT_JSON: cycles_print_json(o, sys, &r); break;
+        case FMT_CSV: cycles_print_csv(&r); break;
+        }
+    }
+    if (plot != NULL) {
+        int ok = rc == CLI_EXIT_OK && r.nhopf > 0;
+        int written = ok && cycles_plot(plot, o, &r) == 0;
+        rc = close_plot(o, plot, ok, written, rc, "no Hopf point in range, no diagram written");
+    }
+    if (rc == CLI_EXIT_OK && r.failed) {
+        fprintf(stderr, "hunting: cycles: warning: the continuation stopped early: %s; the "
+                        "branch computed up to there is shown (%zu points)\n", r.failure, r.n);
+        rc = CLI_EXIT_NUMERIC;
+    }
+    cycle_result_free(&r);
+    hunting_system_free(sys);
+    return rc;
+}
+
+/* ---------------------------------------------------------- simulate */
+
+struct sim_sample {
+    double t, x[HUNTING_WHEELSET_DIM];
+};
+
+/* max |y| and the range of y over [ta, tb] of the trajectory: at every stored
+ * point and at 7 dense-output points inside each step. */
+static int trajectory_y_range(const hunting_trajectory *tr, double ta, double tb, double *ymin,
+                              double *ymax)
+{
+    size_t i, n = hunting_trajectory_count(tr);
+    double tprev = 0.0, x[HUNTING_WHEELSET_DIM];
+    int st, first = 1, k;
+
+    *ymin = 0.0;
+    *ymax = 0.0;
+    for (i = 0; i < n; i++) {
+        double t;
+        if ((st = hunting_trajectory_point(tr, i, &t, x)) != HUNTING_OK) {
+            return st;
+        }
+        if (i > 0 && t > ta) {
+            for (k = 1; k < 8; k++) {
+                double ts = tprev + (t - tprev) * k / 8.0;
+                double xs[HUNTING_WHEELSET_DIM];
+                if (ts < ta || ts > tb) {
+                    continue;
+                }
+                if ((st = hunting_trajectory_eval(tr, ts, xs)) != HUNTING_OK) {
+                    return st;
+                }
+                *ymin = first ? xs[0] : fmin(*ymin, xs[0]);
+                *ymax = first ? xs[0] : fmax(*ymax, xs[0]);
+                first = 0;
+            }
+        }
+        if (t >= ta && t <= tb) {
+            *ymin = first ? x[0] : fmin(*ymin, x[0]);
+            *ymax = first ? x[0] : fmax(*ymax, x[0]);
+            first = 0;
+        }
+        tprev = t;
+    }
+    return HUNTING_OK;
+}
+
+int run_simulate(const struct cli_options *o)
+{
+    hunting_system *sys = NULL;
+    hunting_trajectory *tr = NULL;
+    struct sim_sample *smp = NULL;
+    double x0[HUNTING_WHEELSET_DIM], tend, xe[HUNTING_WHEELSET_DIM], ta, ymin, ymax;
+    size_t n = 0, k, steps;
+    char failure[600] = "";
+    char desc[4096];
+    int rc, st, failed = 0;
+
+    rc = build_speed_system(o, &sys);
+    if (rc != CLI_EXIT_OK) {
+        return rc;
+    }
+    if (hunting_system_dim(sys) != HUNTING_WHEELSET_DIM) {
+        fprintf(stderr, "hunting: simulate: unexpected state dimension %zu\n",
+                hunting_system_dim(sys));
+        rc = CLI_EXIT_NUMERIC;
+        goto done;
+    }
+    x0[HUNTING_WHEELSET_Y] = 1e-3 * o->y0_mm;
+    x0[HUNTING_WHEELSET_DY] = 0.0;
+    x0[HUNTING_WHEELSET_PSI] = 1e-3 * o->psi0_mrad;
+    x0[HUNTING_WHEELSET_DPSI] = 0.0;
+
+    st = hunting_integrate(sys, x0, 0.0, o->t1, o->rtol, CLI_SIMULATE_ATOL, 0, &tr);
+    if (st != HUNTING_OK) {
+        const char *detail = hunting_last_error();
+        if (tr == NULL) {
+            report_library_error("simulate: time integration failed", st);
+            rc = CLI_EXIT_NUMERIC;
+            goto done;
+        }
+        failed = 1;
+        snprintf(failure, sizeof failure, "%s%s%s%s", detail != NULL ? detail : "",
+                 detail != NULL && detail[0] != '\0' ? " (" : "", hunting_strerror(st),
+                 detail != NULL && detail[0] != '\0' ? ")" : "");
+    }
+    steps = hunting_trajectory_count(tr) - 1;
+    if ((st = hunting_trajectory_point(tr, steps, &tend, xe)) != HUNTING_OK) {
+        report_library_error("simulate: reading the trajectory", st);
+        rc = CLI_EXIT_NUMERIC;
+        goto done;
+    }
+    if (!failed) {
+        tend = o->t1; /* the last point is t1 itself */
+    }
+
+    /* Resample at N equally spaced times (only up to where the run got). */
+    smp = calloc(o->samples, sizeof *smp);
+    if (smp == NULL) {
+        fprintf(stderr, "hunting: out of memory\n");
+        rc = CLI_EXIT_NUMERIC;
+        goto done;
+    }
+    for (k = 0; k < o->samples; k++) {
+        double t = k + 1 == o->samples ? o->t1 : o->t1 * (double)k / (double)(o->samples - 1);
+        if (t > tend) {
+            break;
+        }
+        smp[n].t = t;
+        if ((st = hunting_trajectory_eval(tr, t, smp[n].x)) != HUNTING_OK) {
+            report_library_error("simulate: dense output", st);
+            rc = CLI_EXIT_NUMERIC;
+            goto done;
+        }
+        n++;
+    }
+    ta = 0.8 * tend;
+    if ((st = trajectory_y_range(tr, ta, tend, &ymin, &ymax)) != HUNTING_OK) {
+        report_library_error("simulate: reading the trajectory", st);
+        rc = CLI_EXIT_NUMERIC;
+        goto done;
+    }
+
+    conicity_description(o, desc, sizeof desc);
+    if (o->format == FMT_CSV) {
+        puts("t,y_mm,dy,psi_mrad,dpsi");
+        for (k = 0; k < n; k++) {
+            cli_csv_number(stdout, smp[k].t);
+            putchar(',');
+            cli_csv_number(stdout, 1e3 * smp[k].x[HUNTING_WHEELSET_Y]);
+            putchar(',');
+            cli_csv_number(stdout, smp[k].x[HUNTING_WHEELSET_DY]);
+            putchar(',');
+            cli_csv_number(stdout, 1e3 * smp[k].x[HUNTING_WHEELSET_PSI]);
+            putchar(',');
+            cli_csv_number(stdout, smp[k].x[HUNTING_WHEELSET_DPSI]);
+            putchar('\n');
+        }
+    } else if (o->format == FMT_JSON) {
+        fputs("{\n  \"speed\": ", stdout);
+        cli_json_number(stdout, o->speed);
+        fputs(",\n  \"initial_state\": {\"y_mm\": ", stdout);
+        cli_json_number(stdout, o->y0_mm);
+        fputs(", \"dy\": 0, \"psi_mrad\": ", stdout);
+        cli_json_number(stdout, o->psi0_mrad);
+        fputs(", \"dpsi\": 0},\n  \"t1\": ", stdout);
+        cli_json_number(stdout, o->t1);
+        fputs(",\n  \"t_reached\": ", stdout);
+        cli_json_number(stdout, tend);
+        fputs(",\n  \"rtol\": ", stdout);
+        cli_json_number(stdout, o->rtol);
+        fputs(",\n  \"atol\": ", stdout);
+        cli_json_number(stdout, CLI_SIMULATE_ATOL);
+        printf(",\n  \"steps\": %zu,\n  \"samples\": [", steps);
+        for (k = 0; k < n; k++) {
+            fputs(k == 0 ? "\n    {\"t\": " : ",\n    {\"t\": ", stdout);
+            cli_json_number(stdout, smp[k].t);
+            fputs(", \"y_mm\": ", stdout);
+            cli_json_number(stdout, 1e3 * smp[k].x[HUNTING_WHEELSET_Y]);
+            fputs(", \"dy\": ", stdout);
+            cli_json_number(stdout, smp[k].x[HUNTING_WHEELSET_DY]);
+            fputs(", \"psi_mrad\": ", stdout);
+            cli_json_number(stdout, 1e3 * smp[k].x[HUNTING_WHEELSET_PSI]);
+            fputs(", \"dpsi\": ", stdout);
+            cli_json_number(stdout, smp[k].x[HUNTING_WHEELSET_DPSI]);
+            fputs("}", stdout);
+        }
+        fputs(n > 0 ? "\n  ],\n  \"amplitude_window\": [" : "],\n  \"amplitude_window\": [",
+              stdout);
+        cli_json_number(stdout, ta);
+        fputs(", ", stdout);
+        cli_json_number(stdout, tend);
+        fputs("],\n  \"amplitude_y_mm\": ", stdout);
+        cli_json_number(stdout, 1e3 * fmax(fabs(ymin), fabs(ymax)));
+        fputs(",\n  \"y_range_mm\": [", stdout);
+        cli_json_number(stdout, 1e3 * ymin);
+        fputs(", ", stdout);
+        cli_json_number(stdout, 1e3 * ymax);
+        fputs("],\n  \"integration_error\": ", stdout);
+        if (failed) {
+            cli_json_string(stdout, failure);
+        } else {
+            fputs("null", stdout);
+        }
+        fputs(",\n", stdout);
+        json_model(stdout, o, sys);
+        fputs("\n}\n", stdout);
+    } else {
+        printf("Simulation at v = %g m/s from y = %g mm, psi = %g mrad (y' = psi' = 0), "
+               "t in [0, %g] s\n", o->speed, o->y0_mm, o->psi0_mrad, o->t1);
+        printf("model: conicity %s, flange %s\n", desc, o->flange);
+        printf("Dormand-Prince 5(4), rtol %g, atol %g: %zu steps\n\n", o->rtol,
+               CLI_SIMULATE_ATOL, steps);
+        printf("       t [s]       y [mm]     y' [m/s]   psi [mrad]  psi' [rad/s]\n");
+        for (k = 0; k < n; k++) {
+            printf("%12.6f %12.6g %12.6g %12.6g %13.6g\n", smp[k].t,
+                   1e3 * smp[k].x[HUNTING_WHEELSET_Y], smp[k].x[HUNTING_WHEELSET_DY],
+                   1e3 * smp[k].x[HUNTING_WHEELSET_PSI], smp[k].x[HUNTING_WHEELSET_DPSI]);
+        }
+        printf("\namplitude of y over the last 20 %% of the run (t in [%g, %g] s): %.6g mm "
+               "(y from %.6g to %.6g mm)\n",
+               ta, tend, 1e3 * fmax(fabs(ymin), fabs(ymax)), 1e3 * ymin, 1e3 * ymax);
+    }
+    if (failed) {
+        fprintf(stderr, "hunting: simulate: warning: the integration stopped at t = %.9g s: %s; "
+                        "the trajectory up to there is shown\n", tend, failure);
+        rc = CLI_EXIT_NUMERIC;
+    }
+
+done:
+    free(smp);
+    hunting_trajectory_free(tr);
+    hunting_system_free(sys);
+    return rc;
+}
+
