@@ -5,6 +5,7 @@
 
 #include "testutil.h"
 #include "oracles.h"
+#include "fixtures.h"
 #include "hunting/hunting.h"
 
 #ifndef M_PI
@@ -113,22 +114,6 @@ static void test_bautin_fold(void **state)
     }
 }
 
-static hunting_system *wheelset(const char *preset)
-{
-    hunting_vehicle *v;
-    hunting_conicity *c;
-    hunting_flange *f;
-    hunting_system *s;
-    assert_ok(hunting_vehicle_create(&v));
-    assert_ok(hunting_conicity_create_preset(&c, preset));
-    assert_ok(hunting_flange_create_by_name(&f, "exponential"));
-    assert_ok(hunting_wheelset_create(&s, v, c, f, 40.0));
-    hunting_vehicle_free(v);
-    hunting_conicity_free(c);
-    hunting_flange_free(f);
-    return s;
-}
-
 static hunting_cycle_branch *wheelset_branch(hunting_system *s, double pmax, double rtol, double segs)
 {
     hunting_cycle_options *o = options(5.0, pmax);
@@ -146,7 +131,7 @@ static hunting_cycle_branch *wheelset_branch(hunting_system *s, double pmax, dou
 static void test_wheelset_against_simulation(void **state)
 {
     (void)state;
-    hunting_system *s = wheelset("lma-100k");
+    hunting_system *s = wheelset_preset("lma-100k");
     hunting_cycle_branch *b = wheelset_branch(s, 50.0, 1e-10, 8);
     size_t n = hunting_cycle_count(b), picked = 0;
     /* trivial multiplier = 1 everywhere */
@@ -200,7 +185,7 @@ static void test_wheelset_against_simulation(void **state)
 static void test_vn_refinement(void **state)
 {
     (void)state;
-    hunting_system *s = wheelset("lma-100k");
+    hunting_system *s = wheelset_preset("lma-100k");
     hunting_cycle_branch *b1 = wheelset_branch(s, 48.0, 1e-10, 8);
     hunting_cycle_branch *b2 = wheelset_branch(s, 48.0, 1e-12, 16);
     int f1, f2, a1, a2;

@@ -6,6 +6,7 @@
 
 #include "testutil.h"
 #include "oracles.h"
+#include "fixtures.h"
 #include "hunting/hunting.h"
 
 static void test_brusselator_hopf_curve(void **state)
@@ -179,22 +180,6 @@ static void test_codim2_detection(void **state)
     hunting_system_free(s);
 }
 
-static hunting_system *wheelset(const char *preset)
-{
-    hunting_vehicle *v;
-    hunting_conicity *c;
-    hunting_flange *f;
-    hunting_system *s;
-    assert_ok(hunting_vehicle_create(&v));
-    assert_ok(hunting_conicity_create_preset(&c, preset));
-    assert_ok(hunting_flange_create_by_name(&f, "exponential"));
-    assert_ok(hunting_wheelset_create(&s, v, c, f, 40.0));
-    hunting_vehicle_free(v);
-    hunting_conicity_free(c);
-    hunting_flange_free(f);
-    return s;
-}
-
 /* one-parameter solve: the lowest Hopf speed and its l1 at the given values */
 static void one_param(hunting_system *s, size_t ip2, double p2, size_t ip3, double p3, double *v,
                       double *l1)
@@ -215,7 +200,7 @@ static void one_param(hunting_system *s, size_t ip2, double p2, size_t ip3, doub
 static void test_wheelset_hopf_curve(void **state)
 {
     (void)state;
-    hunting_system *s = wheelset("lma-100k");
+    hunting_system *s = wheelset_preset("lma-100k");
     hunting_curve *c;
     assert_ok(hunting_hopf_curve(s, HUNTING_WHEELSET_V, HUNTING_WHEELSET_K1X, 5.0, 300.0, NULL,
                                  1e6, 6e6, 10.0, 5e6, 0, &c));
@@ -251,7 +236,7 @@ static void test_wheelset_hopf_curve(void **state)
 static void test_critical_line(void **state)
 {
     (void)state;
-    hunting_system *s = wheelset("lma-100k");
+    hunting_system *s = wheelset_preset("lma-100k");
     hunting_curve *c;
     assert_ok(hunting_critical_line(s, HUNTING_WHEELSET_V, HUNTING_WHEELSET_K1X, HUNTING_WHEELSET_K1Y,
                                     5.0, 300.0, NULL, 0.5e6, 8e6, 0.5e6, 8e6, 2e6, 0, &c));
@@ -267,7 +252,7 @@ static void test_critical_line(void **state)
     }
     hunting_curve_free(c);
     /* a plane without a critical line in range: an empty curve, no error */
-    hunting_system *s50 = wheelset("lma-50k");
+    hunting_system *s50 = wheelset_preset("lma-50k");
     assert_ok(hunting_critical_line(s50, HUNTING_WHEELSET_V, HUNTING_WHEELSET_W, HUNTING_WHEELSET_M,
                                     5.0, 300.0, NULL, 6e4, 8e4, 1700, 1900, 1780, 0, &c));
     assert_int_equal(hunting_curve_count(c), 0);
@@ -279,7 +264,7 @@ static void test_critical_line(void **state)
 static void test_map_threads(void **state)
 {
     (void)state;
-    hunting_system *s = wheelset("lma-200k");
+    hunting_system *s = wheelset_preset("lma-200k");
     enum { N2 = 9, N3 = 7 };
     double v1[N2 * N3], l1[N2 * N3], v2[N2 * N3], l2[N2 * N3];
     assert_ok(hunting_map(s, HUNTING_WHEELSET_V, HUNTING_WHEELSET_K1X, HUNTING_WHEELSET_F11, 5.0,
