@@ -86,7 +86,8 @@ int main(int argc, char **argv)
 
     for (size_t ngrid = 16; ngrid <= 64; ngrid *= 2) {
         char label[80];
-        snprintf(label, sizeof label, "Hopf search [5, 200] m/s, ngrid %zu, with l1", ngrid);
+        snprintf(label, sizeof label, "Hopf search [5, 200] m/s, ngrid %zu%s, with l1", ngrid,
+                 ngrid == 16 ? " (default)" : "");
         TIME_IT(label, 500, {
             check(hunting_hopf_find(sys, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, ngrid, &h), "hopf");
             sink += (double)hunting_hopf_count(h);

@@ -344,6 +344,36 @@ static void test_neutral_saddle_is_not_hopf(void **state)
     hunting_system_free(s);
 }
 
+/* Two Hopf points 0.02 apart in a range of 10 (one 32nd of a default grid
+ * interval): mu = 1e-4 - (p - 0.5)^2 in a Stuart-Landau oscillator.  The
+ * samples never change sign; the dip refinement must find both. */
+static int close_pair_rhs(const double *x, const double *p, double *f, void *user)
+{
+    (void)user;
+    double slp[4] = {1e-4 - (p[0] - 0.5) * (p[0] - 0.5), 1.0, -1.0, 0.0};
+    return sl_rhs(x, slp, f, NULL);
+}
+
+static void test_close_pair(void **state)
+{
+    (void)state;
+    const char *names[] = {"p"};
+    double pv[1] = {0.0};
+    hunting_system *s;
+    assert_ok(hunting_system_create(&s, 2, 1, names, pv, close_pair_rhs, NULL));
+    hunting_hopf_list *h;
+    assert_ok(hunting_hopf_find(s, 0, 0.0, 10.0, NULL, 0, &h));
+    assert_int_equal(hunting_hopf_count(h), 2);
+    double p0, p1;
+    assert_ok(hunting_hopf_param(h, 0, &p0));
+    assert_ok(hunting_hopf_param(h, 1, &p1));
+    /* finite-difference Jacobian (~4e-11) over a slope dmu/dp of only 0.02 */
+    assert_close(p0, 0.49, 1e-8);
+    assert_close(p1, 0.51, 1e-8);
+    hunting_hopf_list_free(h);
+    hunting_system_free(s);
+}
+
 static void test_none_in_range(void **state)
 {
     (void)state;
@@ -458,6 +488,7 @@ int main(void)
         cmocka_unit_test(test_wheelset_l1_analytic_vs_fd),
         cmocka_unit_test(test_amplitude_prediction),
         cmocka_unit_test(test_neutral_saddle_is_not_hopf),
+        cmocka_unit_test(test_close_pair),
         cmocka_unit_test(test_none_in_range),
         cmocka_unit_test(test_non_normal_3d_and_degenerate),
     };

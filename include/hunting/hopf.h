@@ -59,14 +59,16 @@ HUNTING_API const char *hunting_hopf_type_name(int type);
  *
  * Method: the test function det(2 A (.) I) (bialternate product; it vanishes
  * where two eigenvalues sum to zero) is sampled on ngrid equal intervals
- * (ngrid = 0: 64), each sign change is bracketed and refined by the Illinois
+ * (ngrid = 0: 16).  Each sign change is bracketed and refined by the Illinois
  * method to |dp| <= 1e-13 (1 + |p|), and kept when the eigenvalue pair there
- * is imaginary (neutral saddles, real pairs +-k, are dropped).  With a
- * finite-difference Jacobian the location is limited by the Jacobian's own
- * accuracy (about 1e-10 relative).  Two Hopf
- * points closer than a grid interval can be missed.  Each point gets its
- * frequency, eigenvectors, l1 in both conventions, type and amplitude
- * prediction.
+ * is imaginary (neutral saddles, real pairs +-k, are dropped).  Where the
+ * samples dip towards zero without crossing it (three samples of one sign,
+ * the middle smallest, and the parabola through them reaching zero) the two
+ * intervals beside the dip are sampled 8 times more finely, recursively down
+ * to 1/512 of a grid interval, so close pairs of Hopf points are found.  With
+ * a finite-difference Jacobian the location is limited by the Jacobian's own
+ * accuracy (about 1e-10 relative).  Each point gets its frequency,
+ * eigenvectors, l1 in both conventions, type and amplitude prediction.
  *
  * "None in range" is a success: *out then holds an empty list. */
 HUNTING_API int hunting_hopf_find(const hunting_system *s, size_t ipar, double pmin, double pmax,

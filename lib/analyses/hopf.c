@@ -313,6 +313,65 @@ static int examine_root(struct scan *sc, double pr, hunting_hopf_list *h)
     return rc;
 }
 
+/* Samples of an interval next to a dip are refined this many times. */
+#define SUBDIV 8
+
+/* t[0], t[1], t[2]: equally spaced samples of the test function with one
+ * sign whose middle one is the smallest in modulus, and the parabola through
+ * them reaches zero (or the other sign): a pair of roots may lie between. */
+static int dip(const double *t)
+{
+    if (!((t[0] > 0 && t[1] > 0 && t[2] > 0) || (t[0] < 0 && t[1] < 0 && t[2] < 0))) return 0;
+    if (!(fabs(t[1]) < fabs(t[0]) && fabs(t[1]) < fabs(t[2]))) return 0;
+    double d2 = t[0] - 2.0 * t[1] + t[2], d1 = 0.5 * (t[2] - t[0]);
+    if (d2 == 0.0) return 0;
+    double vertex = t[1] - d1 * d1 / (2.0 * d2);
+    return (vertex < 0) != (t[1] < 0) || vertex == 0.0;
+}
+
+/* Find the roots among the samples p[0..ns-1] (values t, equilibria x):
+ * refine every sign change; resample an interval next to a dip SUBDIV times
+ * more finely, down to depth MAXDEPTH (a pair of Hopf points 8^-3 of a grid
+ * interval apart is still separated). */
+#define MAXDEPTH 3
+static int scan_samples(struct scan *sc, hunting_hopf_list *h, const double *p, const double *t,
+                        const double *x, size_t ns, int depth)
+{
+    size_t n = sc->n;
+    int rc = HUNTING_OK;
+    for (size_t j = 1; j < ns && rc == HUNTING_OK; j++) {
+        int fine = depth < MAXDEPTH && ((j >= 2 && dip(t + j - 2)) || (j + 1 < ns && dip(t + j - 1)));
+        if (fine) {
+            double *sub = malloc((SUBDIV + 1) * (n + 2) * sizeof *sub);
+            if (!sub) return hx_fail(HUNTING_ENOMEM, "hunting_hopf_find", "out of memory");
+            double *ps = sub, *ts = ps + SUBDIV + 1, *xs = ts + SUBDIV + 1;
+            memcpy(sc->x, x + (j - 1) * n, n * sizeof *sc->x);
+            for (size_t i = 0; i <= SUBDIV && rc == HUNTING_OK; i++) {
+                ps[i] = p[j - 1] + (p[j] - p[j - 1]) * (double)i / (double)SUBDIV;
+                if (i == 0 || i == SUBDIV) {
+                    size_t kk = i == 0 ? j - 1 : j;
+                    ts[i] = t[kk];
+                    memcpy(xs + i * n, x + kk * n, n * sizeof *xs);
+                    memcpy(sc->x, xs + i * n, n * sizeof *sc->x);
+                    continue;
+                }
+                rc = test_function(sc, ps[i], &ts[i]);
+                memcpy(xs + i * n, sc->x, n * sizeof *xs);
+            }
+            if (rc == HUNTING_OK) rc = scan_samples(sc, h, ps, ts, xs, SUBDIV + 1, depth + 1);
+            free(sub);
+            continue;
+        }
+        double ta = t[j - 1], tb = t[j];
+        if (ta == 0.0 || !((ta < 0) != (tb < 0) || tb == 0.0)) continue;
+        double root = p[j];
+        memcpy(sc->x, x + (j - 1) * n, n * sizeof *sc->x);
+        if (tb != 0.0) rc = refine_root(sc, p[j - 1], ta, p[j], tb, &root);
+        if (rc == HUNTING_OK) rc = examine_root(sc, root, h);
+    }
+    return rc;
+}
+
 int hunting_hopf_find(const hunting_system *s, size_t ipar, double pmin, double pmax,
                       const double *x0, size_t ngrid, hunting_hopf_list **out)
 {
@@ -331,7 +390,7 @@ int hunting_hopf_find(const hunting_system *s, size_t ipar, double pmin, double 
         (rc = hx_system_check_param(s, func, ipar, pmax)))
         return rc;
     if (x0 && (rc = hx_check_finite_vec(func, "x0", x0, s->n))) return rc;
-    if (ngrid == 0) ngrid = 64;
+    if (ngrid == 0) ngrid = 16;
 
     size_t n = s->n, m = n * (n - 1) / 2;
     hunting_hopf_list *h = calloc(1, sizeof *h);
@@ -349,8 +408,7 @@ int hunting_hopf_find(const hunting_system *s, size_t ipar, double pmin, double 
     struct scan sc = {s, n, m, ipar, NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL, ipiv, 1.0};
     sc.p = buf;
     sc.x = sc.p + s->np;
-    double *xprev = sc.x + n, *xprev2 = xprev + n;
-    sc.jac = xprev2 + n;
+    sc.jac = sc.x + n;
     sc.biprod = sc.jac + n * n;
     sc.nw = sc.biprod + (m > n ? m * m : n * n);
     sc.ew = sc.nw + hx_newton_work(n);
@@ -368,25 +426,31 @@ int hunting_hopf_find(const hunting_system *s, size_t ipar, double pmin, double 
         for (size_t k = 0; k < n * n; k++) nrm = fmax(nrm, fabs(sc.jac[k]));
         sc.scale = nrm > 0 ? 2.0 * nrm : 1.0;
     }
-    double dp = (pmax - pmin) / (double)ngrid, pa = pmin, ta = 0.0;
-    for (size_t k = 0; k <= ngrid; k++) {
-        double pk = (k == ngrid) ? pmax : pmin + (double)k * dp, tk;
-        if (k >= 2) {
-            for (size_t i = 0; i < n; i++) sc.x[i] = 2.0 * xprev[i] - xprev2[i];
+    {
+        /* 1. the test function on the grid, the equilibrium followed along */
+        double dp = (pmax - pmin) / (double)ngrid;
+        size_t ng = ngrid + 1;
+        double *tg = malloc((2 * ng + ng * n) * sizeof *tg);
+        if (!tg) {
+            rc = hx_fail(HUNTING_ENOMEM, func, "out of memory");
+            goto fail;
         }
-        if ((rc = test_function(&sc, pk, &tk))) goto fail;
-        memcpy(xprev2, xprev, n * sizeof *xprev);
-        memcpy(xprev, sc.x, n * sizeof *xprev);
-        if (k > 0 && ((ta < 0) != (tk < 0) || tk == 0.0) && ta != 0.0) {
-            double root;
-            if (tk == 0.0) root = pk;
-            else if ((rc = refine_root(&sc, pa, ta, pk, tk, &root))) goto fail;
-            if ((rc = examine_root(&sc, root, h))) goto fail;
-            /* continue the scan from the grid point */
-            memcpy(sc.x, xprev, n * sizeof *sc.x);
+        double *pg = tg + ng, *xg = pg + ng;
+        for (size_t k = 0; k < ng; k++) {
+            pg[k] = (k == ngrid) ? pmax : pmin + (double)k * dp;
+            if (k >= 2)
+                for (size_t i = 0; i < n; i++) sc.x[i] = 2.0 * xg[(k - 1) * n + i] - xg[(k - 2) * n + i];
+            if ((rc = test_function(&sc, pg[k], &tg[k]))) {
+                free(tg);
+                goto fail;
+            }
+            memcpy(xg + k * n, sc.x, n * sizeof *sc.x);
         }
-        pa = pk;
-        ta = tk;
+        /* 2. roots in every interval with a sign change; intervals next to a
+         *    dip sampled again, recursively */
+        rc = scan_samples(&sc, h, pg, tg, xg, ng, 0);
+        free(tg);
+        if (rc) goto fail;
     }
 done:
     free(buf);
