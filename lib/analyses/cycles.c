@@ -394,7 +394,10 @@ static int shoot_newton(struct shoot *sh, double *X, int *iters)
             rc = shoot_eval(sh, sh->Xtry, sh->G, NULL);
             if (rc == HUNTING_ECALLBACK) return rc;
             if (rc || newton_update(sh, sh->Xtry, &step)) break;
-            if (step <= 1e-11) { /* linear convergence: a tighter stop than Newton's */
+            /* linear convergence: the remaining error is about
+             * step * rho / (1 - rho), rho the observed contraction */
+            double rho = (it > 0 && prev > 0) ? step / prev : 0.5;
+            if (rho < 1.0 && step * fmax(rho, 0.1) / (1.0 - rho) <= 1e-11) {
                 memcpy(X, sh->Xtry, N * sizeof *X);
                 if (iters) *iters = it <= 8 ? 1 : 4; /* up to 9 cheap flow evaluations: easy */
                 return finish_point(sh, X);
@@ -512,7 +515,7 @@ static int floquet_of(struct shoot *sh, struct floquet *fl)
 struct runner {
     struct shoot sh;
     hunting_cycle_branch *b;
-    double *X, *Xn, *tau, *taun, *row, *dir, *Xs, *taus;
+    double *X, *Xn, *tau, *taun, *taup, *row, *dir, *Xs, *taus;
 };
 
 static double amplitude_of(const hunting_cycle_branch *b, const double *xmin, const double *xmax)
@@ -656,7 +659,7 @@ static int run(const hunting_system *s, size_t ipar, const struct hopf_data *hd,
     struct shoot *sh = &r.sh;
     hunting_cycle_branch *b = calloc(1, sizeof *b);
     size_t nd = s->np + (n + n * n + n) + 3 * n * n + 4 * n + hx_eval_work(n) + hx_eig_work(n) +
-                2 * N * N + 10 * N + 3 * n;
+                2 * N * N + 11 * N + 3 * n;
     double *buf = calloc(nd, sizeof *buf);
     int *ipiv = malloc(N * sizeof *ipiv);
     if (!b || !buf || !ipiv) {
@@ -705,6 +708,7 @@ static int run(const hunting_system *s, size_t ipar, const struct hopf_data *hd,
     r.Xn = w, w += N;
     r.tau = w, w += N;
     r.taun = w, w += N;
+    r.taup = w, w += N;
     r.row = w, w += N;
     r.dir = w, w += N;
     r.Xs = w, w += N;
@@ -785,7 +789,8 @@ static int run(const hunting_system *s, size_t ipar, const struct hopf_data *hd,
     if ((rc = store_point(&r, r.X, r.tau))) goto out_partial;
 
     size_t max_points = (size_t)opt[HUNTING_CYCLE_MAX_POINTS];
-    double ds_min = opt[HUNTING_CYCLE_DS_MIN], ds_max = opt[HUNTING_CYCLE_DS_MAX];
+    double ds_min = opt[HUNTING_CYCLE_DS_MIN], ds_max = opt[HUNTING_CYCLE_DS_MAX], ds_prev = 0.0;
+    int have_prev = 0;
     for (;;) {
         const struct cycle_pt *last = &b->pts[b->count - 1];
         double amp = amplitude_of(b, last->xmin, last->xmax);
@@ -805,8 +810,11 @@ static int run(const hunting_system *s, size_t ipar, const struct hopf_data *hd,
             metric_row(sh, r.tau, r.row);
             sh->row = r.row;
             sh->rhs_last = ds;
+            /* second-order predictor: the tangent plus the curvature
+             * estimated from the change of the tangent over the last step */
+            double curv = have_prev ? 0.5 * ds * ds / ds_prev : 0.0;
             for (size_t k = 0; k < N; k++) {
-                r.Xn[k] = r.X[k] + ds * r.tau[k];
+                r.Xn[k] = r.X[k] + ds * r.tau[k] + curv * (r.tau[k] - r.taup[k]);
                 sh->rhs_last += r.row[k] * r.X[k];
             }
             memcpy(sh->xref, r.X, n * sizeof *r.X);
@@ -860,7 +868,10 @@ static int run(const hunting_system *s, size_t ipar, const struct hopf_data *hd,
             }
         }
         memcpy(r.X, r.Xn, N * sizeof *r.X);
+        memcpy(r.taup, r.tau, N * sizeof *r.tau);
         memcpy(r.tau, r.taun, N * sizeof *r.tau);
+        ds_prev = ds;
+        have_prev = 1;
         if (iters <= 3) ds = fmin(ds * 1.3, ds_max);
     }
     rc = HUNTING_OK;
