@@ -256,7 +256,7 @@ static int extent_observer(void *ctx, double t0, const double *y0, const double 
 
 static struct hx_ode_opts ode_opts(const struct shoot *sh)
 {
-    struct hx_ode_opts o = {sh->rtol, sh->rtol * 1e-3 * sh->sigma[sh->comp], 2000000, 0};
+    struct hx_ode_opts o = {sh->rtol, sh->rtol * sh->sigma[sh->comp], 2000000, 0};
     return o;
 }
 
