@@ -174,6 +174,7 @@ struct shoot {
     double *jac, *fp, *fm, *ew;
     double *D;              /* N x N Newton matrix */
     double *Dsave;          /* its rows at the last converged point */
+    double *atolv;          /* n + n*n + n absolute tolerances */
     double *Xtry;           /* N: chord iterate */
     int have_jac;
     double *G;              /* N */
@@ -254,9 +255,12 @@ static int extent_observer(void *ctx, double t0, const double *y0, const double 
     return HUNTING_OK;
 }
 
+/* Absolute tolerances scaled like each component: x_i by sigma_i, the
+ * variational entries Phi_ij = dx_i/dx_j by sigma_i / sigma_j, psi_i =
+ * dx_i/dp by sigma_i / param_scale. */
 static struct hx_ode_opts ode_opts(const struct shoot *sh)
 {
-    struct hx_ode_opts o = {sh->rtol, sh->rtol * sh->sigma[sh->comp], 2000000, 0};
+    struct hx_ode_opts o = {sh->rtol, sh->rtol * sh->sigma[sh->comp], 2000000, 0, sh->atolv};
     return o;
 }
 
@@ -659,7 +663,7 @@ static int run(const hunting_system *s, size_t ipar, const struct hopf_data *hd,
     struct shoot *sh = &r.sh;
     hunting_cycle_branch *b = calloc(1, sizeof *b);
     size_t nd = s->np + (n + n * n + n) + 3 * n * n + 4 * n + hx_eval_work(n) + hx_eig_work(n) +
-                2 * N * N + 11 * N + 3 * n;
+                2 * N * N + 11 * N + 3 * n + (n + n * n + n);
     double *buf = calloc(nd, sizeof *buf);
     int *ipiv = malloc(N * sizeof *ipiv);
     if (!b || !buf || !ipiv) {
@@ -702,6 +706,7 @@ static int run(const hunting_system *s, size_t ipar, const struct hopf_data *hd,
     sh->ew = w, w += hx_eval_work(n) + hx_eig_work(n);
     sh->D = w, w += N * N;
     sh->Dsave = w, w += N * N;
+    sh->atolv = w, w += n + n * n + n;
     sh->Xtry = w, w += N;
     sh->G = w, w += N;
     r.X = w, w += N;
@@ -725,6 +730,11 @@ static int run(const hunting_system *s, size_t ipar, const struct hopf_data *hd,
         goto out_fail;
     }
     for (size_t i = 0; i < n; i++) sh->sigma[i] = ascale * fmax(cabs(hd->q[i]) / qk, 1e-3);
+    for (size_t i = 0; i < n; i++) {
+        sh->atolv[i] = sh->rtol * sh->sigma[i];
+        for (size_t j = 0; j < n; j++) sh->atolv[n + i + n * j] = sh->rtol * sh->sigma[i] / sh->sigma[j];
+        sh->atolv[n + n * n + i] = sh->rtol * sh->sigma[i] / sh->psc;
+    }
 
     /* point 0: the Hopf point itself */
     {

@@ -79,7 +79,7 @@ int hx_dp5(hx_ode_fn F, hx_ode_observer obs, void *ctx, size_t n, double *y, dou
         /* initial step from the size of the slope */
         double d0 = 0, d1 = 0;
         for (size_t i = 0; i < ne; i++) {
-            double sc = o->atol + o->rtol * fabs(x[i]);
+            double sc = (o->atolv ? o->atolv[i] : o->atol) + o->rtol * fabs(x[i]);
             d0 += (x[i] / sc) * (x[i] / sc);
             d1 += (k1[i] / sc) * (k1[i] / sc);
         }
@@ -118,7 +118,7 @@ int hx_dp5(hx_ode_fn F, hx_ode_observer obs, void *ctx, size_t n, double *y, dou
             if (!isfinite(xn[i])) finite = 0;
             if (i >= ne) continue;
             double e = h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
-            double sc = o->atol + o->rtol * fmax(fabs(x[i]), fabs(xn[i]));
+            double sc = (o->atolv ? o->atolv[i] : o->atol) + o->rtol * fmax(fabs(x[i]), fabs(xn[i]));
             err += (e / sc) * (e / sc);
         }
         err = finite ? sqrt(err / (double)ne) : INFINITY;
@@ -193,7 +193,7 @@ int hunting_integrate(const hunting_system *s, const double *x0, double t0, doub
     tr->n = n;
     memcpy(x, x0, n * sizeof *x);
     struct integ_ctx c = {s, tr};
-    struct hx_ode_opts o = {rtol, atol, max_steps ? max_steps : 1000000, 0};
+    struct hx_ode_opts o = {rtol, atol, max_steps ? max_steps : 1000000, 0, NULL};
     rc = hx_dp5(integ_rhs, integ_record, &c, n, x, t0, t1, &o, NULL, NULL);
     free(x);
     if (rc && tr->count == 0) {

@@ -15,7 +15,8 @@ typedef int (*hx_ode_observer)(void *ctx, double t0, const double *y0, const dou
 struct hx_ode_opts {
     double rtol, atol;
     size_t max_steps;
-    size_t nerr; /* the first nerr components enter the error norm (0: all) */
+    size_t nerr;         /* the first nerr components enter the error norm (0: all) */
+    const double *atolv; /* per-component absolute tolerances (NULL: atol for all) */
 };
 
 /* Integrate from t0 to t1 > t0; y (dim values) holds y(t0) on entry and the
