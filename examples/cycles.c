@@ -119,7 +119,7 @@ int main(int argc, char **argv)
                                                   : "a step failed");
     TRY(hunting_cycle_nonlinear_critical(br, &found, &v_n, &a_n, &at_fold));
     if (!found) {
-        printf("V_N: none, the branch never goes below V_H: no hysteresis.\n");
+        printf("V_N: none, no stable cycle of the branch lies below V_H: no hysteresis.\n");
     } else {
         printf("V_N = %.4f m/s (%s), max|y| = %.3f mm there.\n", v_n,
                at_fold ? "a fold of cycles" : "not a fold: a period doubling or the branch end", 1e3 * a_n);

@@ -166,7 +166,7 @@ static void vn_note(const struct paper_row *row, const struct vn_result *vn)
         return;
     }
     if (!vn->found) {
-        printf("the branch never goes below V_H: no hysteresis, %s.\n",
+        printf("no stable cycle of the branch below V_H: no hysteresis, %s.\n",
                row->v_n > 0 ? "but the paper has a V_N: the two DISAGREE" : "as in the paper");
     } else {
         printf("V_N = %.3f m/s (%s, max|y| = %.2f mm)", vn->v_n,

@@ -140,12 +140,12 @@ static int read_branch(const hunting_cycle_branch *b, double vmin, double vmax,
         /* Only a branch that left the speed range is complete. */
         if (r->stop == HUNTING_CYCLE_STOP_PARAM) {
             snprintf(r->note, sizeof r->note,
-                     "the branch never goes below V_H (followed until it left [%g, %g] m/s): no "
-                     "hysteresis", vmin, vmax);
+                     "no stable cycle of the branch lies below V_H (followed until it left "
+                     "[%g, %g] m/s): no hysteresis", vmin, vmax);
         } else {
             snprintf(r->note, sizeof r->note,
-                     "the computed branch never goes below V_H: no hysteresis found before the "
-                     "continuation stopped (%s)", stop_explanation(r->stop));
+                     "no stable cycle of the computed branch lies below V_H: no hysteresis found "
+                     "before the continuation stopped (%s)", stop_explanation(r->stop));
         }
     } else if (r->vn_at_fold) {
         snprintf(r->note, sizeof r->note,
@@ -155,8 +155,9 @@ static int read_branch(const hunting_cycle_branch *b, double vmin, double vmax,
                  r->vn_amp_mm);
     } else {
         snprintf(r->note, sizeof r->note,
-                 "the lowest speed on the computed branch is at its end (stop: %s), not at a "
-                 "located fold: the end of the computed branch, so the true V_N may be lower",
+                 "the lowest stable cycle is not at a fold but at a period doubling or torus "
+                 "point, or at the end of the computed branch (stop: %s); the cycles born at a "
+                 "period doubling are not followed, so stable hunting may persist lower",
                  stop_name(r->stop) != NULL ? stop_name(r->stop) : "?");
     }
     return CLI_EXIT_OK;
@@ -474,7 +475,7 @@ static int cycles_plot(FILE *out, const struct cli_options *o, const struct cycl
     if (r->vn_found) {
         snprintf(subtitle, sizeof subtitle,
                  "V_H = %.4f m/s (l1 = %.4g, %s), V_N = %.4f m/s%s, stop: %s", h->speed, h->l1,
-                 tn != NULL ? tn : "?", r->vn, r->vn_at_fold ? "" : " (end of computed branch)",
+                 tn != NULL ? tn : "?", r->vn, r->vn_at_fold ? "" : " (not a fold)",
                  stop_name(r->stop) != NULL ? stop_name(r->stop) : "?");
     } else {
         snprintf(subtitle, sizeof subtitle, "V_H = %.4f m/s (l1 = %.4g, %s), no V_N, stop: %s",
