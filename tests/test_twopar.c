@@ -1,6 +1,7 @@
 /* Two-parameter analysis: the Brusselator's Hopf curve, the Bautin GH point,
  * the wheelset's Hopf curves and critical line against one-parameter solves,
  * and maps independent of the thread count. */
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -295,6 +296,46 @@ static void test_map_threads(void **state)
     hunting_system_free(s);
 }
 
+/* system.h: analyses may run from several threads on one shared handle. */
+struct shared_job {
+    const hunting_system *s;
+    double v[20], l1[20];
+    int rc;
+};
+
+static void *shared_worker(void *arg)
+{
+    struct shared_job *j = arg;
+    j->rc = 0;
+    for (int k = 0; k < 20 && j->rc == 0; k++) {
+        hunting_hopf_list *h = NULL;
+        j->rc = hunting_hopf_find(j->s, HUNTING_WHEELSET_V, 5.0 + k, 200.0, NULL, 0, &h);
+        if (j->rc == 0) {
+            hunting_hopf_param(h, 0, &j->v[k]);
+            hunting_hopf_lyapunov(h, 0, &j->l1[k], NULL);
+        }
+        hunting_hopf_list_free(h);
+    }
+    return NULL;
+}
+
+static void test_shared_handle_threads(void **state)
+{
+    (void)state;
+    hunting_system *s = wheelset_preset("lma-200k");
+    struct shared_job a = {s, {0}, {0}, -1}, b = {s, {0}, {0}, -1};
+    pthread_t t;
+    assert_int_equal(pthread_create(&t, NULL, shared_worker, &a), 0);
+    shared_worker(&b);
+    pthread_join(t, NULL);
+    assert_int_equal(a.rc, 0);
+    assert_int_equal(b.rc, 0);
+    assert_memory_equal(a.v, b.v, sizeof a.v);
+    assert_memory_equal(a.l1, b.l1, sizeof a.l1);
+    assert_close(a.v[0], 40.1088464465, 1e-10);
+    hunting_system_free(s);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -305,6 +346,7 @@ int main(void)
         cmocka_unit_test(test_wheelset_hopf_curve),
         cmocka_unit_test(test_critical_line),
         cmocka_unit_test(test_map_threads),
+        cmocka_unit_test(test_shared_handle_threads),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
