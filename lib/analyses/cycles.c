@@ -96,7 +96,7 @@ int hunting_cycle_options_get(const hunting_cycle_options *o, int option, double
 /* ---- the branch ---------------------------------------------------------------- */
 
 struct cycle_pt {
-    double p, T, tau_p;
+    double p, T, tau_p, psi_pd, psi_ns; /* the test functions of cycles.h */
     int stable;
     double *x0, *xmin, *xmax, *mre, *mim; /* n each, one allocation */
 };
@@ -528,23 +528,23 @@ static double amplitude_of(const hunting_cycle_branch *b, const double *xmin, co
     return fmax(xmax[k] - b->xeq[k], b->xeq[k] - xmin[k]);
 }
 
-/* Store the converged point X with tangent tau (sh->mono belongs to X). */
-static int store_point(struct runner *r, const double *X, const double *tau)
+/* Store the converged point X with tangent tau and Floquet data fl. */
+static int store_point(struct runner *r, const double *X, const double *tau,
+                       const struct floquet *fl)
 {
     struct shoot *sh = &r->sh;
     size_t n = sh->n, M = sh->M;
-    struct floquet fl;
-    int rc = floquet_of(sh, &fl);
-    if (rc) return rc;
     struct cycle_pt *pt = branch_new_point(r->b);
     if (!pt) return hx_fail(HUNTING_ENOMEM, "hunting_cycles", "out of memory");
     pt->p = X[n * M + 1];
     pt->T = X[n * M];
     pt->tau_p = tau[n * M + 1];
-    pt->stable = fl.stable;
+    pt->psi_pd = fl->psi_pd;
+    pt->psi_ns = fl->psi_ns;
+    pt->stable = fl->stable;
     memcpy(pt->x0, X, n * sizeof *X);
-    memcpy(pt->mre, fl.re, n * sizeof *pt->mre);
-    memcpy(pt->mim, fl.im, n * sizeof *pt->mim);
+    memcpy(pt->mre, fl->re, n * sizeof *pt->mre);
+    memcpy(pt->mim, fl->im, n * sizeof *pt->mim);
     sh->par[sh->ipar] = pt->p;
     return cycle_extent(sh, X, pt->T, pt->xmin, pt->xmax);
 }
@@ -796,7 +796,10 @@ static int run(const hunting_system *s, size_t ipar, const struct hopf_data *hd,
         rc = HUNTING_ECONVERGE;
         goto out_partial;
     }
-    if ((rc = store_point(&r, r.X, r.tau))) goto out_partial;
+    {
+        struct floquet fl1;
+        if ((rc = floquet_of(sh, &fl1)) || (rc = store_point(&r, r.X, r.tau, &fl1))) goto out_partial;
+    }
 
     size_t max_points = (size_t)opt[HUNTING_CYCLE_MAX_POINTS];
     double ds_min = opt[HUNTING_CYCLE_DS_MIN], ds_max = opt[HUNTING_CYCLE_DS_MAX], ds_prev = 0.0;
@@ -846,29 +849,15 @@ static int run(const hunting_system *s, size_t ipar, const struct hopf_data *hd,
         g_new[0] = r.taun[N - 1];
         g_new[1] = fl_new.psi_pd;
         g_new[2] = fl_new.psi_ns;
-        /* the previous point's values (its Floquet data are stored) */
+        /* the previous point's values */
         {
             const struct cycle_pt *pv = &b->pts[b->count - 1];
-            double complex pd = 1, ns = 1;
-            size_t t = 0;
-            double best = INFINITY;
-            for (size_t i = 0; i < n; i++) {
-                double d = hypot(pv->mre[i] - 1.0, pv->mim[i]);
-                if (d < best) best = d, t = i;
-            }
-            for (size_t i = 0; i < n; i++) {
-                if (i == t) continue;
-                double complex mi = pv->mre[i] + I * pv->mim[i];
-                pd *= 1.0 + mi;
-                for (size_t j = i + 1; j < n; j++)
-                    if (j != t) ns *= mi * (pv->mre[j] + I * pv->mim[j]) - 1.0;
-            }
             g_old[0] = r.tau[N - 1];
-            g_old[1] = creal(pd);
-            g_old[2] = creal(ns);
+            g_old[1] = pv->psi_pd;
+            g_old[2] = pv->psi_ns;
         }
         /* store the new point first: locating special points reuses the workspace */
-        if ((rc = store_point(&r, r.Xn, r.taun))) goto out_partial;
+        if ((rc = store_point(&r, r.Xn, r.taun, &fl_new))) goto out_partial;
         size_t after = b->count - 1;
         for (int which = 0; which < 3; which++) {
             if ((g_old[which] < 0) != (g_new[which] < 0) && g_old[which] != 0 && g_new[which] != 0) {

@@ -394,7 +394,7 @@ int hunting_hopf_find(const hunting_system *s, size_t ipar, double pmin, double 
 
     size_t n = s->n, m = n * (n - 1) / 2;
     hunting_hopf_list *h = calloc(1, sizeof *h);
-    size_t nbuf = s->np + 3 * n + n * n + (m > n ? m * m : n * n) + hx_newton_work(n) +
+    size_t nbuf = s->np + n + n * n + (m > n ? m * m : n * n) + hx_newton_work(n) +
                   hx_eig_work(n) + 2 * n;
     double *buf = calloc(nbuf, sizeof *buf);
     int *ipiv = malloc((m > n ? m : n) * sizeof *ipiv);
