@@ -37,7 +37,7 @@
 
 enum cli_command {
     CMD_HOPF, CMD_EIG, CMD_CYCLES, CMD_SIMULATE, CMD_HOPF_CURVE, CMD_CRITICAL_LINE, CMD_MAP,
-    CMD_CONICITY
+    CMD_CONICITY, CMD_MODEL
 };
 enum cli_format { FMT_TEXT, FMT_JSON, FMT_CSV };
 enum cli_conicity { CON_PRESET, CON_CONSTANT, CON_TABLE, CON_GAUSSIAN, CON_DELTA_R, CON_PROFILES };
@@ -74,6 +74,7 @@ struct cli_options {
     int con_given;
     double con_value;       /* the constant of constant:VALUE */
     const char *flange;
+    int flange_given;
     struct cli_set *sets;
     size_t nsets;
     double vmin, vmax, speed;
@@ -107,6 +108,17 @@ struct cli_options {
     struct cli_con_options con;          /* conicity */
     const char **con_opts;               /* --conicity-option KEY=VALUE, in order */
     size_t ncon_opts;
+    /* user models (cli_user.c, plugin.c) */
+    const char *system_spec;             /* --system PATH.so[:ARGS], or NULL: the wheelset */
+    const char *primary;                 /* --primary NAME */
+    int pmin_given, pmax_given;          /* --pmin/--pmax (into vmin/vmax) */
+    double *x0;                          /* --x0 V1,V2,... (nx0 values) */
+    size_t nx0;
+    size_t component;                    /* --component K: state of the amplitudes */
+    int component_given;
+    /* model files (model_file.c) */
+    const char *model_file;              /* --model FILE.json */
+    int dump;                            /* model --dump */
 };
 
 /* ---------------------------------------------- cli_model.c: parsing */
@@ -185,6 +197,22 @@ int run_hopf_curve(const struct cli_options *o); /* cli_twopar.c */
 int run_critical_line(const struct cli_options *o);
 int run_map(const struct cli_options *o);
 int run_conicity(const struct cli_options *o);   /* cli_conicity.c */
+int run_model(const struct cli_options *o);      /* model_file.c */
+void print_model_file_help(FILE *out);
+/* --model FILE.json into o (command-line values kept over the file's);
+ * returns an exit code.  model_file_release frees what the file holds. */
+int apply_model_file(struct cli_options *o);
+void model_file_release(void);
+/* --x0 V1,V2,...: the values into o->x0 (malloc'd).  Returns 0 or -1. */
+int parse_x0(struct cli_options *o, const char *text);
+/* Unit of a wheelset parameter ("N/m"; "" when none). */
+const char *param_unit(const char *name);
+/* cli_user.c: the commands on a user model (--system). */
+int run_user_hopf(const struct cli_options *o);
+int run_user_eig(const struct cli_options *o);
+int run_user_simulate(const struct cli_options *o);
+/* Parameter names of sys, space-separated, all but index skip. */
+void print_param_names(FILE *out, const hunting_system *sys, size_t skip);
 /* cli_conicity.c: its help, its defaults and one of its options (name
  * without "--"); returns 0 or -1 after a message. */
 void print_conicity_help(FILE *out);

@@ -169,6 +169,40 @@ int parse_params(struct cli_options *o, const char *text)
     return 0;
 }
 
+int parse_x0(struct cli_options *o, const char *text)
+{
+    size_t n = 1, k = 0;
+    const char *p;
+    char buf[128];
+
+    for (p = text; *p != '\0'; p++) {
+        n += *p == ',';
+    }
+    free(o->x0);
+    o->x0 = calloc(n, sizeof *o->x0);
+    o->nx0 = 0;
+    if (o->x0 == NULL) {
+        fprintf(stderr, "hunting: out of memory\n");
+        return -1;
+    }
+    for (p = text; k < n; k++) {
+        const char *comma = strchr(p, ',');
+        size_t len = comma != NULL ? (size_t)(comma - p) : strlen(p);
+        if (len >= sizeof buf) {
+            fprintf(stderr, "hunting: --x0: \"%.80s\": a value is too long\n", text);
+            return -1;
+        }
+        memcpy(buf, p, len);
+        buf[len] = '\0';
+        if (parse_number("--x0", buf, &o->x0[k]) != 0) {
+            return -1;
+        }
+        p += len + 1;
+    }
+    o->nx0 = n;
+    return 0;
+}
+
 /* A:B with A < B, both finite. */
 int parse_range(const char *option, const char *text, double *r)
 {
@@ -513,7 +547,7 @@ int check_speed_range(const struct cli_options *o)
 /* ------------------------------------------------ two-parameter commands */
 
 /* Unit of a wheelset parameter, for axis labels and text ("" when none). */
-static const char *param_unit(const char *name)
+const char *param_unit(const char *name)
 {
     static const struct {
         const char *name, *unit;
@@ -537,14 +571,14 @@ void param_label(char *buf, size_t size, const char *name)
     snprintf(buf, size, u[0] != '\0' ? "%s [%s]" : "%s", name, u);
 }
 
-static void print_param_names(FILE *out, const hunting_system *sys)
+void print_param_names(FILE *out, const hunting_system *sys, size_t skip)
 {
     size_t i, n = hunting_system_nparams(sys);
     int first = 1;
 
     for (i = 0; i < n; i++) {
         const char *name = hunting_system_param_name(sys, i);
-        if (i == HUNTING_WHEELSET_V || name == NULL) {
+        if (i == skip || name == NULL) {
             continue;
         }
         fprintf(out, "%s%s", first ? "" : " ", name);
@@ -559,7 +593,7 @@ int resolve_param(const hunting_system *sys, const char *option, const char *nam
 {
     if (hunting_system_param_index(sys, name, idx) != HUNTING_OK) {
         fprintf(stderr, "hunting: %s: unknown parameter \"%s\" (known: ", option, name);
-        print_param_names(stderr, sys);
+        print_param_names(stderr, sys, HUNTING_WHEELSET_V);
         fputs(")\n", stderr);
         return CLI_EXIT_USAGE;
     }

@@ -342,6 +342,7 @@ static const struct cli_command_def {
     {"critical-line", CMD_CRITICAL_LINE, print_critical_line_help, run_critical_line},
     {"map", CMD_MAP, print_map_help, run_map},
     {"conicity", CMD_CONICITY, print_conicity_help, run_conicity},
+    {"model", CMD_MODEL, print_model_file_help, run_model},
 };
 #define CLI_NCOMMANDS (sizeof cli_commands / sizeof cli_commands[0])
 
@@ -371,6 +372,7 @@ static const struct cli_command_def *find_command(const char *name)
 #define OPT_TWOPAR (OPT_HCURVE | OPT_CLINE | OPT_MAP)
 #define OPT_ALL (OPT_HOPF | OPT_EIG | OPT_CYCLES | OPT_SIM | OPT_TWOPAR)
 #define OPT_CON (1u << CMD_CONICITY)
+#define OPT_MODEL (1u << CMD_MODEL)
 
 /* Options whose value is one number are OPT_ID_NUMBER: the table says where
  * the number goes, which flag says it was given, and whether it must be > 0
@@ -381,7 +383,8 @@ enum cli_option_id {
     OPT_ID_FORMAT, OPT_ID_PLOT, OPT_ID_RTOL, OPT_ID_SAMPLES, OPT_ID_PARAM, OPT_ID_PARAMS,
     OPT_ID_RANGE1, OPT_ID_RANGE2, OPT_ID_GRID, OPT_ID_THREADS, OPT_ID_CRITICAL_LINE,
     OPT_ID_CON, OPT_ID_CON_OPTION, OPT_ID_SIZE, OPT_ID_JOURNAL, OPT_ID_PLOT_LAYOUT,
-    OPT_ID_FROM_CYCLE, OPT_ID_CYCLE
+    OPT_ID_FROM_CYCLE, OPT_ID_CYCLE, OPT_ID_SYSTEM, OPT_ID_PRIMARY, OPT_ID_X0,
+    OPT_ID_COMPONENT, OPT_ID_MODEL, OPT_ID_DUMP
 };
 #define NO_FIELD ((size_t)-1)
 struct cli_option_def {
@@ -401,13 +404,21 @@ struct cli_option_def {
 static const struct cli_option_def cli_option_table[] = {
     OPT("--help", OPT_ID_HELP, 0, OPT_ALL | OPT_CON),
     OPT("-h", OPT_ID_HELP, 0, OPT_ALL | OPT_CON),
-    OPT("--preset", OPT_ID_PRESET, 1, OPT_ALL),
-    OPT("--conicity", OPT_ID_CONICITY, 1, OPT_ALL),
-    OPT("--flange", OPT_ID_FLANGE, 1, OPT_ALL),
-    OPT("--set", OPT_ID_SET, 1, OPT_ALL),
-    OPT("--conicity-option", OPT_ID_CON_OPTION, 1, OPT_ALL),
+    OPT("--preset", OPT_ID_PRESET, 1, OPT_ALL | OPT_MODEL),
+    OPT("--conicity", OPT_ID_CONICITY, 1, OPT_ALL | OPT_MODEL),
+    OPT("--flange", OPT_ID_FLANGE, 1, OPT_ALL | OPT_MODEL),
+    OPT("--set", OPT_ID_SET, 1, OPT_ALL | OPT_MODEL),
+    OPT("--conicity-option", OPT_ID_CON_OPTION, 1, OPT_ALL | OPT_MODEL),
+    OPT("--model", OPT_ID_MODEL, 1, OPT_ALL | OPT_MODEL),
+    OPT("--dump", OPT_ID_DUMP, 0, OPT_MODEL),
+    OPT("--system", OPT_ID_SYSTEM, 1, OPT_ALL),
+    OPT("--primary", OPT_ID_PRIMARY, 1, OPT_HOPF | OPT_CYCLES | OPT_TWOPAR),
+    OPT("--x0", OPT_ID_X0, 1, OPT_ALL),
+    OPT("--component", OPT_ID_COMPONENT, 1, OPT_HOPF),
     OPT_NUM("--vmin", OPT_HOPF | OPT_CYCLES | OPT_TWOPAR, vmin, GIVEN(vmin_given), NULL),
     OPT_NUM("--vmax", OPT_HOPF | OPT_CYCLES | OPT_TWOPAR, vmax, GIVEN(vmax_given), NULL),
+    OPT_NUM("--pmin", OPT_HOPF | OPT_CYCLES | OPT_TWOPAR, vmin, GIVEN(pmin_given), NULL),
+    OPT_NUM("--pmax", OPT_HOPF | OPT_CYCLES | OPT_TWOPAR, vmax, GIVEN(pmax_given), NULL),
     OPT_NUM("--speed", OPT_EIG | OPT_SIM, speed, GIVEN(speed_given), NULL),
     OPT("--format", OPT_ID_FORMAT, 1, OPT_ALL | OPT_CON),
     OPT_NUM("--max-amplitude", OPT_CYCLES, max_amplitude_mm, NO_FIELD, " mm"),
@@ -513,6 +524,7 @@ static int apply_option(const struct cli_option_def *def, const char *value,
         return parse_conicity_spec(o, value);
     case OPT_ID_FLANGE:
         o->flange = value;
+        o->flange_given = 1;
         return 0;
     case OPT_ID_SET:
         return parse_set(o, value);
@@ -594,6 +606,35 @@ static int apply_option(const struct cli_option_def *def, const char *value,
     case OPT_ID_CON_OPTION:
         o->con_opts[o->ncon_opts++] = value;
         return 0;
+    case OPT_ID_SYSTEM:
+        if (value[0] == '\0') {
+            fprintf(stderr, "hunting: --system: empty file name (PATH.so[:ARGS])\n");
+            return -1;
+        }
+        o->system_spec = value;
+        return 0;
+    case OPT_ID_PRIMARY:
+        if (value[0] == '\0') {
+            fprintf(stderr, "hunting: --primary: empty parameter name\n");
+            return -1;
+        }
+        o->primary = value;
+        return 0;
+    case OPT_ID_X0:
+        return parse_x0(o, value);
+    case OPT_ID_COMPONENT:
+        o->component_given = 1;
+        return parse_whole("--component", value, 0, "0", 1e6, &o->component);
+    case OPT_ID_MODEL:
+        if (value[0] == '\0') {
+            fprintf(stderr, "hunting: --model: empty file name\n");
+            return -1;
+        }
+        o->model_file = value;
+        return 0;
+    case OPT_ID_DUMP:
+        o->dump = 1;
+        return 0;
     case OPT_ID_FORMAT:
         if (strcmp(value, "text") == 0) {
             o->format = FMT_TEXT;
@@ -611,12 +652,93 @@ static int apply_option(const struct cli_option_def *def, const char *value,
     return 0;
 }
 
+#define CLI_NOPTIONS (sizeof cli_option_table / sizeof cli_option_table[0])
+
+/* The options that may be given more than once (each adds a value). */
+static int option_repeatable(const char *name)
+{
+    static const char *const names[] = {"--help", "-h", "--set", "--conicity-option",
+                                        "--rail-part", "--rail-part-right", "--series",
+                                        "--overlay"};
+    size_t k;
+
+    for (k = 0; k < sizeof names / sizeof names[0]; k++) {
+        if (strcmp(names[k], name) == 0) {
+            return 1;
+        }
+    }
+    return 0;
+}
+
+/* The options that describe the built-in wheelset: usage errors with a
+ * user system (--system). */
+static int option_wheelset_only(const char *name)
+{
+    static const char *const names[] = {"--preset", "--conicity", "--flange", "--conicity-option",
+                                        "--model", "--vmin", "--vmax", "--speed", "--y0",
+                                        "--psi0", "--dy0", "--dpsi0", "--from-cycle", "--cycle",
+                                        "--max-amplitude"};
+    size_t k;
+
+    for (k = 0; k < sizeof names / sizeof names[0]; k++) {
+        if (strcmp(names[k], name) == 0) {
+            return 1;
+        }
+    }
+    return 0;
+}
+
+/* The options given, checked against the model kind: wheelset-only options
+ * with --system, user-system options without it, aliases given both ways.
+ * Returns 0 or -1 after a message. */
+static int check_model_kind(struct cli_options *o, const unsigned char *seen)
+{
+    size_t k;
+
+    if (o->system_spec != NULL) {
+        for (k = 0; k < CLI_NOPTIONS; k++) {
+            if (seen[k] && option_wheelset_only(cli_option_table[k].name)) {
+                fprintf(stderr, "hunting %s: %s describes the built-in wheelset; it is not an "
+                                "option for a user system (--system)%s\n", o->command_name,
+                        cli_option_table[k].name,
+                        strncmp(cli_option_table[k].name, "--v", 3) == 0
+                            ? ": give the range of --primary with --pmin and --pmax" : "");
+                return -1;
+            }
+        }
+        return 0;
+    }
+    if (o->nx0 > 0 || o->component_given) {
+        fprintf(stderr, "hunting %s: --x0 and --component are options for a user system "
+                        "(--system); the wheelset starts from straight running\n",
+                o->command_name);
+        return -1;
+    }
+    if (o->primary != NULL && strcmp(o->primary, "v") != 0) {
+        fprintf(stderr, "hunting %s: --primary: the wheelset's continuation parameter is the "
+                        "speed v, not \"%.80s\" (name a second parameter with --param or "
+                        "--params)\n", o->command_name, o->primary);
+        return -1;
+    }
+    if ((o->pmin_given && o->vmin_given) || (o->pmax_given && o->vmax_given)) {
+        fprintf(stderr, "hunting %s: --pmin/--pmax are --vmin/--vmax for the wheelset: give "
+                        "each end once\n", o->command_name);
+        return -1;
+    }
+    o->vmin_given |= o->pmin_given;
+    o->vmax_given |= o->pmax_given;
+    return 0;
+}
+
 /* Parse argv[2..] into o.  Returns 0 to go on, -1 for a usage error, 1 when
  * help was printed. */
 static int parse_options(int argc, char **argv, struct cli_options *o)
 {
     unsigned cmd_bit = 1u << o->command;
+    unsigned char seen[CLI_NOPTIONS];
     int i, rc;
+
+    memset(seen, 0, sizeof seen);
 
     for (i = 2; i < argc; i++) {
         const char *arg = argv[i];
@@ -626,7 +748,7 @@ static int parse_options(int argc, char **argv, struct cli_options *o)
         size_t name_len;
 
         if (strncmp(arg, "-", 1) != 0) {
-            fprintf(stderr, "hunting %s: unexpected argument \"%s\"\n", o->command_name, arg);
+            fprintf(stderr, "hunting %s: unexpected argument \"%.80s\"\n", o->command_name, arg);
             return -1;
         }
         if (strncmp(arg, "--", 2) == 0) {
@@ -636,7 +758,7 @@ static int parse_options(int argc, char **argv, struct cli_options *o)
         def = find_option(arg, name_len);
         if (def == NULL) {
             fprintf(stderr, "hunting %s: unknown option \"%.*s\" (see 'hunting %s --help')\n",
-                    o->command_name, (int)name_len, arg, o->command_name);
+                    o->command_name, (int)(name_len < 80 ? name_len : 80), arg, o->command_name);
             return -1;
         }
         if ((def->commands & cmd_bit) == 0) {
@@ -644,6 +766,13 @@ static int parse_options(int argc, char **argv, struct cli_options *o)
                     o->command_name, def->name, o->command_name, o->command_name);
             return -1;
         }
+        if (seen[def - cli_option_table] && !option_repeatable(def->name)) {
+            fprintf(stderr, "hunting %s: %s given twice; it takes one value (only --set, "
+                            "--conicity-option, --rail-part, --series and --overlay repeat)\n",
+                    o->command_name, def->name);
+            return -1;
+        }
+        seen[def - cli_option_table] = 1;
         if (def->takes_value) {
             if (eq != NULL) {
                 value = eq + 1;
@@ -661,7 +790,7 @@ static int parse_options(int argc, char **argv, struct cli_options *o)
             return rc;
         }
     }
-    return 0;
+    return check_model_kind(o, seen);
 }
 
 /* The picture options after parsing: --journal's size and font unless given,
@@ -687,6 +816,30 @@ static int finish_plot_options(struct cli_options *o)
 }
 
 /* -------------------------------------------------------------- main */
+
+/* Run the command: on a user system (--system) the commands of cli_user.c,
+ * after --model the model file applied.  Returns an exit code. */
+static int run_command(const struct cli_command_def *cmd, struct cli_options *o)
+{
+    if (o->system_spec != NULL) {
+        switch (cmd->id) {
+        case CMD_HOPF: return run_user_hopf(o);
+        case CMD_EIG: return run_user_eig(o);
+        case CMD_SIMULATE: return run_user_simulate(o);
+        default:
+            fprintf(stderr, "hunting %s: not available for a user system (--system) in this "
+                            "version: hopf, eig and simulate are\n", o->command_name);
+            return CLI_EXIT_USAGE;
+        }
+    }
+    if (o->model_file != NULL) {
+        int rc = apply_model_file(o);
+        if (rc != CLI_EXIT_OK) {
+            return rc;
+        }
+    }
+    return cmd->run(o);
+}
 
 static void print_version(void)
 {
@@ -750,8 +903,9 @@ int main(int argc, char **argv)
 
     cmd = find_command(argv[1]);
     if (cmd == NULL) {
-        fprintf(stderr, "hunting: unknown command \"%s\" (hopf, eig, cycles, simulate, "
-                        "hopf-curve, critical-line, map or conicity; see 'hunting --help')\n", argv[1]);
+        fprintf(stderr, "hunting: unknown command \"%.80s\" (hopf, eig, cycles, simulate, "
+                        "hopf-curve, critical-line, map, conicity or model; see 'hunting "
+                        "--help')\n", argv[1]);
         return CLI_EXIT_USAGE;
     }
     set_defaults(&o, cmd);
@@ -771,11 +925,14 @@ int main(int argc, char **argv)
     if (rc != 0) {
         free(o.sets);
         free(o.con_opts);
+        free(o.x0);
         return rc > 0 ? CLI_EXIT_OK : CLI_EXIT_USAGE;
     }
-    rc = cmd->run(&o);
+    rc = run_command(cmd, &o);
     free(o.sets);
     free(o.con_opts);
+    free(o.x0);
+    model_file_release();
 
     if (fflush(stdout) != 0 || ferror(stdout)) {
         fprintf(stderr, "hunting: error writing the output\n");

@@ -81,9 +81,10 @@ ensure_packages() {
         fi
     fi
     # libcairo2-dev and fonts-dejavu-core: the hunting tool's pictures (cairo,
-    # text in DejaVu Sans); abigail-tools: the ABI test and the abi mode.
+    # text in DejaVu Sans); libjansson-dev: its JSON output and model files;
+    # abigail-tools: the ABI test and the abi mode.
     required="cmake pkg-config liblapacke-dev libopenblas-dev libcmocka-dev libcairo2-dev"
-    required="$required fonts-dejavu-core"
+    required="$required fonts-dejavu-core libjansson-dev"
     if [ "$with_abi" = abi ]; then
         required="$required abigail-tools"
     fi
