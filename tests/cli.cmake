@@ -396,3 +396,59 @@ hunting_cli_add_test(plot_bad_size 2 STDERR "--size: \"85xmm\" is not a size" AR
 hunting_cli_add_test(plot_tiny_size 2 STDERR "--size" ARGS cycles --plot x.png --size 5x5mm)
 hunting_cli_add_test(plot_bad_font 2 STDERR "--font-size: 50 must be in .4, 30. pt" ARGS cycles --plot x.png --font-size 50)
 hunting_cli_add_test(plot_size_needs_plot 2 STDERR "need --plot" ARGS cycles --journal)
+
+# --- model files, repeated options, user systems (tools/model_file.c, plugin.c)
+if(HUNTING_PYTHON3)
+  add_test(NAME cli_model_roundtrip
+    COMMAND ${HUNTING_PYTHON3} ${HUNTING_CLI_TEST_DIR}/model_roundtrip.py
+            $<TARGET_FILE:hunting_cli> ${CMAKE_CURRENT_BINARY_DIR}/model_roundtrip)
+  set_tests_properties(cli_model_roundtrip PROPERTIES LABELS cli TIMEOUT 60)
+endif()
+set(_model_dir ${CMAKE_CURRENT_BINARY_DIR}/model_files)
+file(MAKE_DIRECTORY ${_model_dir})
+file(WRITE ${_model_dir}/bad_unit.json "{\"parameters\": {\"K1x_kN_per_m\": 1000}}\n")
+file(WRITE ${_model_dir}/bad_key.json "{\"parameters\": {}, \"vehicle\": {}}\n")
+file(WRITE ${_model_dir}/bad_param.json "{\"parameters\": {\"mass_kg\": 1000}}\n")
+file(WRITE ${_model_dir}/bad_option.json
+  "{\"conicity\": {\"profiles\": {\"wheel\": \"s1002\", \"rail\": \"60e1\"}, \"options\": {\"gauge\": 1435}}}\n")
+file(WRITE ${_model_dir}/not_json.json "{\"parameters\": \n")
+hunting_cli_add_test(model_bad_unit 2
+  STDERR "parameters\\.K1x_kN_per_m: the unit of K1x is N/m: the key is K1x_N_per_m"
+  ARGS hopf --model ${_model_dir}/bad_unit.json)
+hunting_cli_add_test(model_unknown_key 2 STDERR "vehicle: unknown key"
+  ARGS hopf --model ${_model_dir}/bad_key.json)
+hunting_cli_add_test(model_unknown_param 2 STDERR "parameters\\.mass_kg: unknown parameter"
+  ARGS hopf --model ${_model_dir}/bad_param.json)
+hunting_cli_add_test(model_unknown_option 2 STDERR "conicity\\.options\\.gauge: unknown key"
+  ARGS hopf --model ${_model_dir}/bad_option.json)
+hunting_cli_add_test(model_not_json 2 STDERR "not_json\\.json\": line [0-9]+, column"
+  ARGS hopf --model ${_model_dir}/not_json.json)
+hunting_cli_add_test(model_missing 2 STDERR "--model: \".*nowhere\\.json\""
+  ARGS hopf --model ${_model_dir}/nowhere.json)
+hunting_cli_add_test(model_dump_needs_flag 2 STDERR "--dump is required" ARGS model)
+unset(_model_dir)
+# A scalar option given twice is an error; --set repeats.
+hunting_cli_add_test(repeat_vmin 2 STDERR "--vmin given twice" ARGS hopf --vmin 5 --vmin 6)
+hunting_cli_add_test(repeat_format 2 STDERR "--format given twice"
+  ARGS eig --speed 40 --format json --format csv)
+hunting_cli_add_test(repeat_speed 2 STDERR "--speed given twice" ARGS eig --speed 40 --speed 41)
+hunting_cli_add_test(repeat_set_ok 0 STDOUT "\"m\": 1700" ARGS hopf --set m=1600 --set m=1700 --format json)
+hunting_cli_add_test(alias_pmin_vmin 2 STDERR "give each end once" ARGS hopf --vmin 5 --pmin 6)
+hunting_cli_add_test(pmin_alias 0 STDOUT "\n45\\.3[78]" ARGS hopf --pmin 5 --pmax 100 --primary v --format csv)
+hunting_cli_add_test(primary_wheelset 2 STDERR "continuation parameter is the speed v"
+  ARGS hopf --primary K1x)
+hunting_cli_add_test(x0_wheelset 2 STDERR "--x0 and --component are options for a user system"
+  ARGS hopf --x0 0,0,0,0)
+hunting_cli_add_test(system_missing 2 STDERR "--system: cannot load \"\\./nowhere\\.so\""
+  ARGS hopf --system nowhere.so --primary r --pmin 1 --pmax 2)
+# A bad argument is quoted to at most 80 characters.
+string(REPEAT "x" 300 _long)
+string(REPEAT "x" 80 _x80)
+string(REPEAT "x" 78 _x78)
+hunting_cli_add_test(long_argument 2 STDERR "unknown command \"${_x80}\" "
+  ARGS ${_long})
+hunting_cli_add_test(long_option 2 STDERR "unknown option \"--${_x78}\" "
+  ARGS hopf --${_long})
+unset(_long)
+unset(_x80)
+unset(_x78)

@@ -1,0 +1,63 @@
+#!/usr/bin/env python3
+"""Build examples/plugins/lorenz.c against the INSTALLED libhunting (the
+consumer_install prefix) and check `hunting hopf --system lorenz.so` against
+the closed form of the Lorenz Hopf point:
+
+  r_H = sigma (sigma + b + 3) / (sigma - b - 1) = 470/19   (sigma = 10, b = 8/3)
+  omega_H^2 = b (sigma + r_H)                          (the imaginary pair)
+
+usage: plugin_check.py CC PREFIX LIBDIR SOURCE HUNTING WORKDIR"""
+import json
+import math
+import os
+import subprocess
+import sys
+
+cc, prefix, libdir, source, hunting, work = sys.argv[1:7]
+os.makedirs(work, exist_ok=True)
+so = os.path.join(work, "lorenz.so")
+lib = os.path.join(prefix, libdir)
+subprocess.run([cc, "-shared", "-fPIC", "-Wall", "-Wextra", "-Werror", "-o", so, source,
+                "-I" + os.path.join(prefix, "include"), "-L" + lib, "-lhunting",
+                "-Wl,-rpath," + lib], check=True)
+
+sigma, b = 10.0, 8.0 / 3.0
+r0 = 2.0
+xe = math.sqrt(b * (r0 - 1.0))
+x0 = "%.17g,%.17g,%.17g" % (xe, xe, r0 - 1.0)
+out = subprocess.run([hunting, "hopf", "--system", so, "--primary", "r", "--pmin", "2",
+                      "--pmax", "40", "--x0", x0, "--format", "json"],
+                     check=True, capture_output=True, text=True).stdout
+doc = json.loads(out)
+assert doc["param_name"] == "r", doc["param_name"]
+pts = doc["hopf"]
+assert len(pts) == 1, "expected one Hopf point, got %d" % len(pts)
+r_h = sigma * (sigma + b + 3.0) / (sigma - b - 1.0)
+assert abs(r_h - 470.0 / 19.0) < 1e-14
+r = pts[0]["param"]
+om = pts[0]["omega"]
+err_r = abs(r - r_h) / r_h
+err_om = abs(om - math.sqrt(b * (sigma + r_h))) / om
+print("r_H = %.17g (closed form %.17g, relative error %.2g)" % (r, r_h, err_r))
+print("omega_H = %.17g (closed form %.17g, relative error %.2g)"
+      % (om, math.sqrt(b * (sigma + r_h)), err_om))
+assert err_r < 1e-10, err_r
+assert err_om < 1e-10, err_om
+# the classical result: the Hopf point of C+ is subcritical
+assert pts[0]["type"] == "subcritical", pts[0]["type"]
+assert pts[0]["amplitude"]["component"] == 0
+assert pts[0]["amplitude"]["side"] == "below"
+
+# ARGS reach the plugin verbatim: sigma=16, b=4 gives r_H = 16*23/11
+out = subprocess.run([hunting, "hopf", "--system", so + ":sigma=16,b=4", "--primary", "r",
+                      "--pmin", "2", "--pmax", "60", "--x0", "2,2,1", "--format", "json"],
+                     check=True, capture_output=True, text=True).stdout
+r2 = json.loads(out)["hopf"][0]["param"]
+assert abs(r2 - 16.0 * 23.0 / 11.0) < 1e-10 * r2, r2
+print("with ARGS sigma=16,b=4: r_H = %.17g (closed form %.17g)" % (r2, 16.0 * 23.0 / 11.0))
+
+# a wheelset-only option on a user system is a usage error
+p = subprocess.run([hunting, "hopf", "--system", so, "--preset", "lma-50k", "--primary", "r",
+                    "--pmin", "2", "--pmax", "40"], capture_output=True, text=True)
+assert p.returncode == 2 and "--preset describes the built-in wheelset" in p.stderr, p.stderr
+print("ok")
