@@ -452,3 +452,18 @@ hunting_cli_add_test(long_option 2 STDERR "unknown option \"--${_x78}\" "
 unset(_long)
 unset(_x80)
 unset(_x78)
+# Conicity tables: y in metres (|y| < 0.1 mm) or lambda > 10 are rejected
+# with exit 2 and a message naming the fix; --units mm accepts them.
+hunting_cli_add_test(table_metres 2
+  STDERR "looks like metres.*multiply the y column by 1000, or give --units mm"
+  ARGS hopf --conicity table:${PROJECT_SOURCE_DIR}/tests/data/conicity_metres.csv)
+hunting_cli_add_test(table_metres_units 0 STDOUT "^speed,"
+  ARGS hopf --conicity table:${PROJECT_SOURCE_DIR}/tests/data/conicity_metres.csv --units mm
+       --format csv)
+hunting_cli_add_test(table_lambda_high 2
+  STDERR "the conicity reaches 12 .at y = 0\\.35 mm., above 10.*--units mm"
+  ARGS hopf --conicity table:${PROJECT_SOURCE_DIR}/tests/data/conicity_swapped.csv)
+hunting_cli_add_test(table_good 0 STDOUT "\n45\\.3"
+  ARGS hopf --conicity table:${PROJECT_SOURCE_DIR}/examples/data/lma-100k-table.csv --format csv)
+hunting_cli_add_test(units_bad 2 STDERR "--units: \"m\": the only setting is mm"
+  ARGS hopf --units m)

@@ -119,6 +119,7 @@ struct cli_options {
     /* model files (model_file.c) */
     const char *model_file;              /* --model FILE.json */
     int dump;                            /* model --dump */
+    int units_mm;                        /* --units mm: a conicity table is as meant */
 };
 
 /* ---------------------------------------------- cli_model.c: parsing */
@@ -205,6 +206,9 @@ int apply_model_file(struct cli_options *o);
 void model_file_release(void);
 /* --x0 V1,V2,...: the values into o->x0 (malloc'd).  Returns 0 or -1. */
 int parse_x0(struct cli_options *o, const char *text);
+/* input_check.c: a conicity table that looks like metres or has an
+ * implausible conicity, unless --units mm.  Returns an exit code. */
+int check_conicity_table(const struct cli_options *o);
 /* Unit of a wheelset parameter ("N/m"; "" when none). */
 const char *param_unit(const char *name);
 /* cli_user.c: the commands on a user model (--system). */

@@ -375,6 +375,11 @@ static int make_conicity(const struct cli_options *o, hunting_conicity **con)
         break;
     case CON_TABLE:
         st = hunting_conicity_load_table(con, o->con_arg, HUNTING_EXTRAPOLATE_LINEAR);
+        if (st == HUNTING_OK && check_conicity_table(o) != CLI_EXIT_OK) {
+            hunting_conicity_free(*con);
+            *con = NULL;
+            return CLI_EXIT_USAGE;
+        }
         break;
     case CON_GAUSSIAN:
         st = hunting_conicity_load_gaussian(con, o->con_arg);

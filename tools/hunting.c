@@ -58,6 +58,10 @@ static void print_model_help(FILE *out)
           "                            flange-back=MM, inclination=1:N, r0=MM, roll=0|1,\n"
           "                            max-amplitude=MM (15), step=MM (0.25)\n"
           "                            (give at most one conicity source)\n"
+          "  --units mm                accept a conicity table that looks like metres\n"
+          "                            (|y| < 0.1 mm) or has lambda > 10 (both rejected)\n"
+          "  --model FILE.json         the model from a file (docs/model-file.md; the\n"
+          "                            options here override it; 'hunting model --dump')\n"
           "  --flange LAW              flange-force law: exponential (default), deadband,\n"
           "                            smooth-deadband, none\n"
           "  --set NAME=VALUE          set a model parameter (repeatable), SI units:\n"
@@ -108,6 +112,7 @@ static void print_main_help(FILE *out)
             "                 supercritical (gentle), on the other subcritical (a jump)\n"
             "  map            V_H and the sign of l1 on a grid over a plane of two\n"
             "                 parameters (in parallel threads)\n"
+            "  model          write the model as a model file (--dump)\n"
             "  conicity       contact geometry and equivalent conicity (EN 15302 methods)\n"
             "                 from wheel and rail profiles or a Delta r table\n"
             "\n",
@@ -384,7 +389,7 @@ enum cli_option_id {
     OPT_ID_RANGE1, OPT_ID_RANGE2, OPT_ID_GRID, OPT_ID_THREADS, OPT_ID_CRITICAL_LINE,
     OPT_ID_CON, OPT_ID_CON_OPTION, OPT_ID_SIZE, OPT_ID_JOURNAL, OPT_ID_PLOT_LAYOUT,
     OPT_ID_FROM_CYCLE, OPT_ID_CYCLE, OPT_ID_SYSTEM, OPT_ID_PRIMARY, OPT_ID_X0,
-    OPT_ID_COMPONENT, OPT_ID_MODEL, OPT_ID_DUMP
+    OPT_ID_COMPONENT, OPT_ID_MODEL, OPT_ID_DUMP, OPT_ID_UNITS
 };
 #define NO_FIELD ((size_t)-1)
 struct cli_option_def {
@@ -411,6 +416,7 @@ static const struct cli_option_def cli_option_table[] = {
     OPT("--conicity-option", OPT_ID_CON_OPTION, 1, OPT_ALL | OPT_MODEL),
     OPT("--model", OPT_ID_MODEL, 1, OPT_ALL | OPT_MODEL),
     OPT("--dump", OPT_ID_DUMP, 0, OPT_MODEL),
+    OPT("--units", OPT_ID_UNITS, 1, OPT_ALL | OPT_MODEL),
     OPT("--system", OPT_ID_SYSTEM, 1, OPT_ALL),
     OPT("--primary", OPT_ID_PRIMARY, 1, OPT_HOPF | OPT_CYCLES | OPT_TWOPAR),
     OPT("--x0", OPT_ID_X0, 1, OPT_ALL),
@@ -635,6 +641,15 @@ static int apply_option(const struct cli_option_def *def, const char *value,
     case OPT_ID_DUMP:
         o->dump = 1;
         return 0;
+    case OPT_ID_UNITS:
+        if (strcmp(value, "mm") != 0) {
+            fprintf(stderr, "hunting: --units: \"%.80s\": the only setting is mm (a conicity "
+                            "table's y column is in millimetres; --units mm accepts a table the "
+                            "plausibility check rejects)\n", value);
+            return -1;
+        }
+        o->units_mm = 1;
+        return 0;
     case OPT_ID_FORMAT:
         if (strcmp(value, "text") == 0) {
             o->format = FMT_TEXT;
@@ -675,7 +690,7 @@ static int option_repeatable(const char *name)
 static int option_wheelset_only(const char *name)
 {
     static const char *const names[] = {"--preset", "--conicity", "--flange", "--conicity-option",
-                                        "--model", "--vmin", "--vmax", "--speed", "--y0",
+                                        "--model", "--units", "--vmin", "--vmax", "--speed", "--y0",
                                         "--psi0", "--dy0", "--dpsi0", "--from-cycle", "--cycle",
                                         "--max-amplitude"};
     size_t k;
