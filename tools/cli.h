@@ -8,6 +8,7 @@
 #include <hunting/hunting.h>
 
 #include "cli_plot.h"
+#include "json.h"
 
 #include <stddef.h>
 #include <stdio.h>
@@ -156,11 +157,18 @@ void param_label(char *buf, size_t size, const char *name);
 
 /* --------------------------------------- cli_model.c: output helpers */
 
-void json_model(FILE *out, const struct cli_options *o, const hunting_system *sys);
-void json_range(const struct cli_options *o);
-void json_param_range(const char *name, const double *r);
-void json_member(const char *name, double v, int first);
+/* JSON values (json.h; the caller owns the result). */
+json_t *json_model_value(const struct cli_options *o, const hunting_system *sys);
+json_t *json_range_value(const struct cli_options *o);
+json_t *json_pair(const double *r);
 void csv_field(double v);
+/* csv.c: CSV sections.  csv_section prints "# name" (after a blank line
+ * unless it is the first); csv_text a field, quoted when it holds a comma
+ * or a quote (NULL: empty); the range and model sections as in JSON. */
+void csv_section(const char *name);
+void csv_text(const char *s);
+void csv_range_section(const struct cli_options *o);
+void csv_model_section(const struct cli_options *o, const hunting_system *sys);
 /* free() each of the n pointers. */
 void free_each(void *const *ptrs, size_t n);
 
@@ -187,7 +195,8 @@ struct hopf_row {
 
 int read_hopf_rows(const hunting_hopf_list *list, const char *what, struct hopf_row **rows_out,
                    size_t *n_out);
-void json_hopf_array(const struct hopf_row *rows, size_t n);
+json_t *json_hopf_points(const struct hopf_row *rows, size_t n);
+void csv_hopf_table(const struct hopf_row *rows, size_t n);
 
 /* The commands: each returns an exit code. */
 int run_hopf(const struct cli_options *o);
@@ -209,6 +218,9 @@ int parse_x0(struct cli_options *o, const char *text);
 /* input_check.c: a conicity table that looks like metres or has an
  * implausible conicity, unless --units mm.  Returns an exit code. */
 int check_conicity_table(const struct cli_options *o);
+/* model_file.c: a parameter with its unit, as in model files and CSV
+ * headers: "K1x_N_per_m", "m_kg", "lam_scale". */
+void param_key(const char *name, char *buf, size_t size);
 /* Unit of a wheelset parameter ("N/m"; "" when none). */
 const char *param_unit(const char *name);
 /* cli_user.c: the commands on a user model (--system). */

@@ -2,6 +2,7 @@
  * conicity from wheel and rail profiles, or from a Delta r table).
  * Formatting only: the geometry and the conicity are library calls. */
 #include "cli.h"
+#include "json.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -401,38 +402,36 @@ static void flag_text(int f, char *buf, size_t size)
              f & HUNTING_CONTACT_FLANGE_RIGHT ? " flange-right" : "");
 }
 
-static void print_json(const struct cli_options *o, const struct con_result *r)
+static int print_json(const struct cli_options *o, const struct con_result *r)
 {
     const struct cli_con_options *c = &o->con;
-    fputs("{\n  \"method\": ", stdout);
-    cli_json_string(stdout, con_method_names[c->method]);
-    fputs(",\n  \"source\": ", stdout);
-    cli_json_string(stdout, c->delta_r != NULL ? "delta-r" : "profiles");
-    fputs(",\n  \"equivalent_conicity\": [", stdout);
+    json_t *root = cli_json_object(), *eq = cli_json_array(), *dr = cli_json_array();
+
+    cli_json_put_text(root, "method", con_method_names[c->method]);
+    cli_json_put_text(root, "source", c->delta_r != NULL ? "delta-r" : "profiles");
     for (size_t k = 0; k < r->namp; k++) {
-        fputs(k ? ",\n    {" : "\n    {", stdout);
-        json_member("amplitude_mm", r->amp[k], 1);
-        json_member("tan_gamma_e", r->tg[k], 0);
-        fputs("}", stdout);
+        json_t *pt = cli_json_object();
+        cli_json_put_real(pt, "amplitude_mm", r->amp[k]);
+        cli_json_put_real(pt, "tan_gamma_e", r->tg[k]);
+        cli_json_push(eq, pt);
     }
-    fputs("\n  ],\n  \"at_3mm\": ", stdout);
-    cli_json_number(stdout, r->have3 ? r->at3 : NAN);
-    fputs(",\n  \"nonlinearity_parameter\": ", stdout);
-    cli_json_number(stdout, r->havenp ? r->np : NAN);
-    fputs(",\n  \"nonlinearity_parameter_unit\": \"1/mm\",\n  \"delta_r\": [", stdout);
+    cli_json_put(root, "equivalent_conicity", eq);
+    cli_json_put_real(root, "at_3mm", r->have3 ? r->at3 : NAN);
+    cli_json_put_real(root, "nonlinearity_parameter", r->havenp ? r->np : NAN);
+    cli_json_put_text(root, "nonlinearity_parameter_unit", "1/mm");
     for (size_t i = 0; i < r->n; i++) {
-        fputs(i ? ",\n    {" : "\n    {", stdout);
-        json_member("y_mm", r->y[i], 1);
-        json_member("delta_r_mm", r->dr[i], 0);
+        json_t *pt = cli_json_object();
+        cli_json_put_real(pt, "y_mm", r->y[i]);
+        cli_json_put_real(pt, "delta_r_mm", r->dr[i]);
         if (r->flags != NULL && r->flags[i] != 0) {
             char buf[128];
             flag_text(r->flags[i], buf, sizeof buf);
-            fputs(", \"flags\": ", stdout);
-            cli_json_string(stdout, buf + 1);
+            cli_json_put_text(pt, "flags", buf + 1);
         }
-        fputs("}", stdout);
+        cli_json_push(dr, pt);
     }
-    fputs("\n  ]\n}\n", stdout);
+    cli_json_put(root, "delta_r", dr);
+    return cli_json_print(stdout, root) == 0 ? CLI_EXIT_OK : CLI_EXIT_NUMERIC;
 }
 
 static void print_text(const struct cli_options *o, const struct con_result *r)
@@ -469,13 +468,37 @@ static void print_text(const struct cli_options *o, const struct con_result *r)
     }
 }
 
-static void print_csv(const struct con_result *r)
+/* Sections as the JSON members: equivalent_conicity, summary, delta_r. */
+static void print_csv(const struct cli_options *o, const struct con_result *r)
 {
+    csv_section("equivalent_conicity");
     fputs("amplitude_mm,tan_gamma_e\n", stdout);
     for (size_t k = 0; k < r->namp; k++) {
         cli_csv_number(stdout, r->amp[k]);
         fputc(',', stdout);
         cli_csv_number(stdout, r->tg[k]);
+        fputc('\n', stdout);
+    }
+    csv_section("summary");
+    puts("method,source,at_3mm,nonlinearity_parameter_per_mm");
+    printf("%s,%s,", con_method_names[o->con.method],
+           o->con.delta_r != NULL ? "delta-r" : "profiles");
+    csv_field(r->have3 ? r->at3 : NAN);
+    fputc(',', stdout);
+    csv_field(r->havenp ? r->np : NAN);
+    fputc('\n', stdout);
+    csv_section("delta_r");
+    puts("y_mm,delta_r_mm,flags");
+    for (size_t i = 0; i < r->n; i++) {
+        char buf[128] = "";
+        cli_csv_number(stdout, r->y[i]);
+        fputc(',', stdout);
+        cli_csv_number(stdout, r->dr[i]);
+        fputc(',', stdout);
+        if (r->flags != NULL && r->flags[i] != 0) {
+            flag_text(r->flags[i], buf, sizeof buf);
+            fputs(buf + 1, stdout);
+        }
         fputc('\n', stdout);
     }
 }
@@ -486,9 +509,9 @@ int run_conicity(const struct cli_options *o)
     int rc = compute(o, &r);
     if (rc == CLI_EXIT_OK) {
         if (o->format == FMT_JSON)
-            print_json(o, &r);
+            rc = print_json(o, &r);
         else if (o->format == FMT_CSV)
-            print_csv(&r);
+            print_csv(o, &r);
         else
             print_text(o, &r);
     }

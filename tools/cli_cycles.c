@@ -12,6 +12,7 @@
 
 #include "cli_output.h"
 #include "cli_plot.h"
+#include "json.h"
 
 /* ------------------------------------------------------------ cycles */
 
@@ -351,7 +352,7 @@ static void cycles_print_text(const struct cli_options *o, const struct cycle_re
         const struct cycle_row *c = &r->rows[i];
         for (j = 0; j < r->nspecial; j++) {
             const struct cycle_special_row *sp = &r->special[j];
-            if (sp->after == i && i > 0) {
+            if (sp->after == i && i > 0) { /* between rows i - 1 and i */
                 printf("%4s %12.6f %10.4f %13s %9.6f  (%s located here)\n",
                        special_name(sp->type), sp->speed, sp->amp_mm, "", sp->period,
                        sp->type == HUNTING_CYCLE_LPC ? "fold of cycles"
@@ -436,180 +437,138 @@ static void cycles_print_text(const struct cli_options *o, const struct cycle_re
            "lowest stable cycle on any of the branches.\n");
 }
 
-/* The points of a branch as a JSON array (at indentation ind). */
-static void json_branch_points(const struct cycle_result *r, const char *ind)
+/* "after" in the output: the index of the branch point a special point
+ * follows (it lies between points after and after + 1), the same in the
+ * text table, JSON and CSV; the library's index is of the point after it. */
+static size_t special_after(const struct cycle_special_row *sp)
 {
+    return sp->after > 0 ? sp->after - 1 : 0;
+}
+
+/* The points of a branch as a JSON array. */
+static json_t *json_branch_points(const struct cycle_result *r)
+{
+    json_t *arr = cli_json_array();
     size_t i, k;
 
-    fputs("[", stdout);
     for (i = 0; i < r->n; i++) {
         const struct cycle_row *c = &r->rows[i];
-        printf("%s\n%s  {\"speed\": ", i == 0 ? "" : ",", ind);
-        cli_json_number(stdout, c->speed);
-        fputs(", \"amplitude_mm\": ", stdout);
-        cli_json_number(stdout, c->amp_mm);
-        fputs(", \"psi_amplitude_mrad\": ", stdout);
-        cli_json_number(stdout, c->psi_mrad);
-        fputs(", \"period\": ", stdout);
-        cli_json_number(stdout, c->period);
-        printf(", \"stable\": %s, \"multipliers\": [", c->stable ? "true" : "false");
+        json_t *pt = cli_json_object(), *mu = cli_json_array();
+        cli_json_put_real(pt, "speed", c->speed);
+        cli_json_put_real(pt, "amplitude_mm", c->amp_mm);
+        cli_json_put_real(pt, "psi_amplitude_mrad", c->psi_mrad);
+        cli_json_put_real(pt, "period", c->period);
+        cli_json_put_bool(pt, "stable", c->stable);
         for (k = 0; k < HUNTING_WHEELSET_DIM; k++) {
-            fputs(k == 0 ? "{\"re\": " : ", {\"re\": ", stdout);
-            cli_json_number(stdout, c->mu_re[k]);
-            fputs(", \"im\": ", stdout);
-            cli_json_number(stdout, c->mu_im[k]);
-            fputs("}", stdout);
+            json_t *m = cli_json_object();
+            cli_json_put_real(m, "re", c->mu_re[k]);
+            cli_json_put_real(m, "im", c->mu_im[k]);
+            cli_json_push(mu, m);
         }
-        fputs("]}", stdout);
+        cli_json_put(pt, "multipliers", mu);
+        cli_json_push(arr, pt);
     }
-    if (r->n > 0) {
-        printf("\n%s]", ind);
-    } else {
-        fputs("]", stdout);
-    }
+    return arr;
 }
 
-/* The special points of a branch as a JSON array (at indentation ind). */
-static void json_special_points(const struct cycle_result *r, const char *ind)
+/* The special points of a branch as a JSON array. */
+static json_t *json_special_points(const struct cycle_result *r)
 {
+    json_t *arr = cli_json_array();
     size_t j;
 
-    fputs("[", stdout);
     for (j = 0; j < r->nspecial; j++) {
         const struct cycle_special_row *sp = &r->special[j];
-        printf("%s\n%s  {\"type\": ", j == 0 ? "" : ",", ind);
-        cli_json_string(stdout, special_name(sp->type));
-        fputs(", \"speed\": ", stdout);
-        cli_json_number(stdout, sp->speed);
-        fputs(", \"amplitude_mm\": ", stdout);
-        cli_json_number(stdout, sp->amp_mm);
-        fputs(", \"period\": ", stdout);
-        cli_json_number(stdout, sp->period);
-        printf(", \"after\": %zu}", sp->after);
+        json_t *pt = cli_json_object();
+        cli_json_put_text(pt, "type", special_name(sp->type));
+        cli_json_put_real(pt, "speed", sp->speed);
+        cli_json_put_real(pt, "amplitude_mm", sp->amp_mm);
+        cli_json_put_real(pt, "period", sp->period);
+        cli_json_put_int(pt, "after", (long long)special_after(sp));
+        cli_json_push(arr, pt);
     }
-    if (r->nspecial > 0) {
-        printf("\n%s]", ind);
-    } else {
-        fputs("]", stdout);
-    }
+    return arr;
 }
 
-/* The stable windows of branch index bi (0 the primary) as JSON objects;
- * *first: none printed yet. */
-static void json_windows(const struct cycle_result *r, size_t bi, int *first)
+/* The stable windows of branch index bi (0 the primary) appended to arr. */
+static void json_windows(const struct cycle_result *r, size_t bi, json_t *arr)
 {
     size_t j;
 
     for (j = 0; j < r->nwindows; j++) {
         const struct cycle_window_row *w = &r->windows[j];
-        fputs(*first ? "\n    {\"from\": " : ",\n    {\"from\": ", stdout);
-        cli_json_number(stdout, w->from);
-        fputs(", \"to\": ", stdout);
-        cli_json_number(stdout, w->to);
-        printf(", \"period_multiple\": %zu, \"branch\": %zu, \"from_type\": ", r->multiple, bi);
-        cli_json_string(stdout, special_name(w->from_type));
-        fputs(", \"to_type\": ", stdout);
-        cli_json_string(stdout, special_name(w->to_type));
-        fputs("}", stdout);
-        *first = 0;
+        json_t *o = cli_json_object();
+        cli_json_put_real(o, "from", w->from);
+        cli_json_put_real(o, "to", w->to);
+        cli_json_put_int(o, "period_multiple", (long long)r->multiple);
+        cli_json_put_int(o, "branch", (long long)bi);
+        cli_json_put_text(o, "from_type", special_name(w->from_type));
+        cli_json_put_text(o, "to_type", special_name(w->to_type));
+        cli_json_push(arr, o);
     }
 }
 
-static void cycles_print_json(const struct cli_options *o, const hunting_system *sys,
-                              const struct cycle_result *r)
+static int cycles_print_json(const struct cli_options *o, const hunting_system *sys,
+                             const struct cycle_result *r)
 {
+    json_t *root = cli_json_object(), *folds = cli_json_array(), *subs = cli_json_array();
+    json_t *windows = cli_json_array();
     size_t j, k;
-    int first;
 
-    fputs("{\n", stdout);
-    json_hopf_array(r->hopf, r->nhopf);
-    printf(",\n  \"hopf_index\": %s,\n  \"branch\": ", r->nhopf > 0 ? "0" : "null");
-    json_branch_points(r, "  ");
-    fputs(",\n  \"folds\": [", stdout);
-    for (j = 0, first = 1; j < r->nspecial; j++) {
+    cli_json_put(root, "hopf", json_hopf_points(r->hopf, r->nhopf));
+    cli_json_put(root, "hopf_index", r->nhopf > 0 ? json_integer(0) : json_null());
+    cli_json_put(root, "branch", json_branch_points(r));
+    for (j = 0; j < r->nspecial; j++) {
         const struct cycle_special_row *sp = &r->special[j];
+        json_t *f;
         if (sp->type != HUNTING_CYCLE_LPC) {
             continue;
         }
-        fputs(first ? "\n    {\"speed\": " : ",\n    {\"speed\": ", stdout);
-        cli_json_number(stdout, sp->speed);
-        fputs(", \"amplitude_mm\": ", stdout);
-        cli_json_number(stdout, sp->amp_mm);
-        fputs(", \"period\": ", stdout);
-        cli_json_number(stdout, sp->period);
-        fputs("}", stdout);
-        first = 0;
+        f = cli_json_object();
+        cli_json_put_real(f, "speed", sp->speed);
+        cli_json_put_real(f, "amplitude_mm", sp->amp_mm);
+        cli_json_put_real(f, "period", sp->period);
+        cli_json_push(folds, f);
     }
-    fputs(first ? "],\n  \"special\": " : "\n  ],\n  \"special\": ", stdout);
-    json_special_points(r, "  ");
-    fputs(",\n  \"branches\": [", stdout);
+    cli_json_put(root, "folds", folds);
+    cli_json_put(root, "special", json_special_points(r));
     for (k = 0; k < r->nsubs; k++) {
         const struct cycle_result *b = &r->subs[k];
-        printf("%s\n    {\"period_multiple\": %zu, \"from\": {\"type\": \"PD\", \"speed\": ",
-               k == 0 ? "" : ",", b->multiple);
-        cli_json_number(stdout, b->from_speed);
-        fputs("}, \"stop_reason\": ", stdout);
-        if (stop_name(b->stop) != NULL) {
-            cli_json_string(stdout, stop_name(b->stop));
-        } else {
-            fputs("null", stdout);
-        }
-        fputs(",\n     \"branch\": ", stdout);
-        json_branch_points(b, "     ");
-        fputs(",\n     \"special\": ", stdout);
-        json_special_points(b, "     ");
-        fputs("}", stdout);
+        json_t *sub = cli_json_object(), *from = cli_json_object();
+        cli_json_put_int(sub, "period_multiple", (long long)b->multiple);
+        cli_json_put_text(from, "type", "PD");
+        cli_json_put_real(from, "speed", b->from_speed);
+        cli_json_put(sub, "from", from);
+        cli_json_put_text(sub, "stop_reason", stop_name(b->stop));
+        cli_json_put(sub, "branch", json_branch_points(b));
+        cli_json_put(sub, "special", json_special_points(b));
+        cli_json_push(subs, sub);
     }
-    fputs(r->nsubs > 0 ? "\n  ],\n" : "],\n", stdout);
-    fputs("  \"stable_windows\": [", stdout);
-    first = 1;
-    json_windows(r, 0, &first);
+    cli_json_put(root, "branches", subs);
+    json_windows(r, 0, windows);
     for (k = 0; k < r->nsubs; k++) {
-        json_windows(&r->subs[k], k + 1, &first);
+        json_windows(&r->subs[k], k + 1, windows);
     }
-    fputs(first ? "],\n" : "\n  ],\n", stdout);
-    fputs("  \"nonlinear_critical_speed\": ", stdout);
-    if (r->vn_found) {
-        cli_json_number(stdout, r->vn);
-    } else {
-        fputs("null", stdout);
-    }
-    printf(",\n  \"nonlinear_critical_at_fold\": %s", r->vn_found && r->vn_at_fold ? "true" : "false");
-
-    fputs(",\n  \"nonlinear_critical_note\": ", stdout);
-    cli_json_string(stdout, r->note);
-    fputs(",\n  \"stop_reason\": ", stdout);
-    if (stop_name(r->stop) != NULL) {
-        cli_json_string(stdout, stop_name(r->stop));
-    } else {
-        fputs("null", stdout);
-    }
-    fputs(",\n  \"nonlinear_critical_branch\": ", stdout);
-    if (r->vn_found) {
-        printf("%zu", r->vn_branch);
-    } else {
-        fputs("null", stdout);
-    }
-    fputs(",\n  \"continuation_error\": ", stdout);
-    if (r->failed) {
-        cli_json_string(stdout, r->failure);
-    } else {
-        fputs("null", stdout);
-    }
-    fputs(",\n  \"max_amplitude_mm\": ", stdout);
-    cli_json_number(stdout, o->max_amplitude_mm);
-    fputs(",\n", stdout);
-    json_range(o);
-    fputs(",\n", stdout);
-    json_model(stdout, o, sys);
-    fputs("\n}\n", stdout);
+    cli_json_put(root, "stable_windows", windows);
+    cli_json_put(root, "nonlinear_critical_speed", r->vn_found ? cli_json_real(r->vn) : json_null());
+    cli_json_put_bool(root, "nonlinear_critical_at_fold", r->vn_found && r->vn_at_fold);
+    cli_json_put_text(root, "nonlinear_critical_note", r->note);
+    cli_json_put_text(root, "stop_reason", stop_name(r->stop));
+    cli_json_put(root, "nonlinear_critical_branch",
+                 r->vn_found ? json_integer((json_int_t)r->vn_branch) : json_null());
+    cli_json_put_text(root, "continuation_error", r->failed ? r->failure : NULL);
+    cli_json_put_real(root, "max_amplitude_mm", o->max_amplitude_mm);
+    cli_json_put(root, "range", json_range_value(o));
+    cli_json_put(root, "model", json_model_value(o, sys));
+    return cli_json_print(stdout, root) == 0 ? CLI_EXIT_OK : CLI_EXIT_NUMERIC;
 }
 
-static void cycles_print_csv(const struct cycle_result *r)
+/* The CSV table of a branch's points (branch index bi, 0 the primary). */
+static void csv_branch_points(const struct cycle_result *r)
 {
     size_t i, k;
 
-    fputs("speed,amplitude_mm,psi_amplitude_mrad,period,stable", stdout);
+    fputs("speed_mps,amplitude_mm,psi_amplitude_mrad,period_s,stable", stdout);
     for (k = 0; k < HUNTING_WHEELSET_DIM; k++) {
         printf(",mu%zu_re,mu%zu_im", k + 1, k + 1);
     }
@@ -632,6 +591,116 @@ static void cycles_print_csv(const struct cycle_result *r)
         }
         putchar('\n');
     }
+}
+
+static void csv_special_points(const struct cycle_result *r)
+{
+    size_t j;
+
+    puts("type,speed_mps,amplitude_mm,period_s,after");
+    for (j = 0; j < r->nspecial; j++) {
+        const struct cycle_special_row *sp = &r->special[j];
+        printf("%s,", special_name(sp->type));
+        cli_csv_number(stdout, sp->speed);
+        putchar(',');
+        cli_csv_number(stdout, sp->amp_mm);
+        putchar(',');
+        cli_csv_number(stdout, sp->period);
+        printf(",%zu\n", special_after(sp));
+    }
+}
+
+static void csv_windows(const struct cycle_result *r, size_t bi)
+{
+    size_t j;
+
+    for (j = 0; j < r->nwindows; j++) {
+        const struct cycle_window_row *w = &r->windows[j];
+        cli_csv_number(stdout, w->from);
+        putchar(',');
+        cli_csv_number(stdout, w->to);
+        printf(",%zu,%zu,%s,%s\n", r->multiple, bi, special_name(w->from_type),
+               special_name(w->to_type));
+    }
+}
+
+/* Sections (the JSON keys): hopf, branch, folds, special, branches and for
+ * each period-doubled branch K "branch K" and "special K", stable_windows,
+ * summary (the scalars), range, model, parameters. */
+static void cycles_print_csv(const struct cli_options *o, const hunting_system *sys,
+                             const struct cycle_result *r)
+{
+    char name[64];
+    size_t j, k;
+
+    csv_section("branch");
+    csv_branch_points(r);
+    csv_section("hopf");
+    csv_hopf_table(r->hopf, r->nhopf);
+    csv_section("folds");
+    puts("speed_mps,amplitude_mm,period_s");
+    for (j = 0; j < r->nspecial; j++) {
+        const struct cycle_special_row *sp = &r->special[j];
+        if (sp->type == HUNTING_CYCLE_LPC) {
+            cli_csv_number(stdout, sp->speed);
+            putchar(',');
+            cli_csv_number(stdout, sp->amp_mm);
+            putchar(',');
+            cli_csv_number(stdout, sp->period);
+            putchar('\n');
+        }
+    }
+    csv_section("special");
+    csv_special_points(r);
+    csv_section("branches");
+    puts("branch,period_multiple,from_type,from_speed_mps,stop_reason");
+    for (k = 0; k < r->nsubs; k++) {
+        printf("%zu,%zu,PD,", k + 1, r->subs[k].multiple);
+        cli_csv_number(stdout, r->subs[k].from_speed);
+        putchar(',');
+        csv_text(stop_name(r->subs[k].stop));
+        putchar('\n');
+    }
+    for (k = 0; k < r->nsubs; k++) {
+        snprintf(name, sizeof name, "branch %zu", k + 1);
+        csv_section(name);
+        csv_branch_points(&r->subs[k]);
+        snprintf(name, sizeof name, "special %zu", k + 1);
+        csv_section(name);
+        csv_special_points(&r->subs[k]);
+    }
+    csv_section("stable_windows");
+    puts("from_mps,to_mps,period_multiple,branch,from_type,to_type");
+    csv_windows(r, 0);
+    for (k = 0; k < r->nsubs; k++) {
+        csv_windows(&r->subs[k], k + 1);
+    }
+    csv_section("summary");
+    puts("hopf_index,nonlinear_critical_speed_mps,nonlinear_critical_at_fold,"
+         "nonlinear_critical_branch,stop_reason,max_amplitude_mm,nonlinear_critical_note,"
+         "continuation_error");
+    if (r->nhopf > 0) {
+        putchar('0');
+    }
+    putchar(',');
+    if (r->vn_found) {
+        cli_csv_number(stdout, r->vn);
+    }
+    printf(",%d,", r->vn_found && r->vn_at_fold);
+    if (r->vn_found) {
+        printf("%zu", r->vn_branch);
+    }
+    putchar(',');
+    csv_text(stop_name(r->stop));
+    putchar(',');
+    cli_csv_number(stdout, o->max_amplitude_mm);
+    putchar(',');
+    csv_text(r->note);
+    putchar(',');
+    csv_text(r->failed ? r->failure : NULL);
+    putchar('\n');
+    csv_range_section(o);
+    csv_model_section(o, sys);
 }
 
 /* The bifurcation diagram.  Returns 0 or -1. */
@@ -745,8 +814,8 @@ int run_cycles(const struct cli_options *o)
     if (rc == CLI_EXIT_OK) {
         switch (o->format) {
         case FMT_TEXT: cycles_print_text(o, &r); break;
-        case FMT_JSON: cycles_print_json(o, sys, &r); break;
-        case FMT_CSV: cycles_print_csv(&r); break;
+        case FMT_JSON: rc = cycles_print_json(o, sys, &r); break;
+        case FMT_CSV: cycles_print_csv(o, sys, &r); break;
         }
     }
     if (plot != NULL) {

@@ -11,6 +11,7 @@
 
 #include "cli_output.h"
 #include "cli_plot.h"
+#include "json.h"
 
 static const double cli_pi = 3.14159265358979323846;
 
@@ -49,57 +50,48 @@ static void hopf_print_text(const struct cli_options *o, const struct hopf_row *
            "point it is the unstable cycle).\n");
 }
 
-/* "hopf": [...] member (without a trailing comma or newline). */
-void json_hopf_array(const struct hopf_row *rows, size_t n)
+/* The Hopf points as a JSON array. */
+json_t *json_hopf_points(const struct hopf_row *rows, size_t n)
 {
+    json_t *arr = cli_json_array();
     size_t i;
 
-    fputs("  \"hopf\": [", stdout);
     for (i = 0; i < n; i++) {
         const struct hopf_row *r = &rows[i];
         const char *tn = hunting_hopf_type_name(r->type);
-        fputs(i == 0 ? "\n    {" : ",\n    {", stdout);
-        fputs("\"speed\": ", stdout);
-        cli_json_number(stdout, r->speed);
-        fputs(", \"omega\": ", stdout);
-        cli_json_number(stdout, r->omega);
-        fputs(", \"frequency_hz\": ", stdout);
-        cli_json_number(stdout, r->freq);
-        fputs(", \"l1\": ", stdout);
-        cli_json_number(stdout, r->l1);
-        fputs(", \"c1_real\": ", stdout);
-        cli_json_number(stdout, r->c1_real);
-        fputs(", \"type\": ", stdout);
-        cli_json_string(stdout, tn != NULL ? tn : "unknown");
-        printf(", \"unstable_count\": %zu", r->unstable);
-        fputs(", \"amplitude_y_mm_per_sqrt_mps\": ", stdout);
-        cli_json_number(stdout, r->amp_mm);
-        fputs(", \"amplitude_side\": ", stdout);
-        cli_json_string(stdout, side_name(r->side));
-        fputs("}", stdout);
+        json_t *pt = cli_json_object();
+        cli_json_put_real(pt, "speed", r->speed);
+        cli_json_put_real(pt, "omega", r->omega);
+        cli_json_put_real(pt, "frequency_hz", r->freq);
+        cli_json_put_real(pt, "l1", r->l1);
+        cli_json_put_real(pt, "c1_real", r->c1_real);
+        cli_json_put_text(pt, "type", tn != NULL ? tn : "unknown");
+        cli_json_put_int(pt, "unstable_count", (long long)r->unstable);
+        cli_json_put_real(pt, "amplitude_y_mm_per_sqrt_mps", r->amp_mm);
+        cli_json_put_text(pt, "amplitude_side", side_name(r->side));
+        cli_json_push(arr, pt);
     }
-    fputs(n > 0 ? "\n  ]" : "]", stdout);
+    return arr;
 }
 
-
-static void hopf_print_json(const struct cli_options *o, const hunting_system *sys,
-                            const struct hopf_row *rows, size_t n)
+static int hopf_print_json(const struct cli_options *o, const hunting_system *sys,
+                           const struct hopf_row *rows, size_t n)
 {
-    fputs("{\n", stdout);
-    json_hopf_array(rows, n);
-    fputs(",\n", stdout);
-    json_range(o);
-    fputs(",\n", stdout);
-    json_model(stdout, o, sys);
-    fputs("\n}\n", stdout);
+    json_t *root = cli_json_object();
+
+    cli_json_put(root, "hopf", json_hopf_points(rows, n));
+    cli_json_put(root, "range", json_range_value(o));
+    cli_json_put(root, "model", json_model_value(o, sys));
+    return cli_json_print(stdout, root) == 0 ? CLI_EXIT_OK : CLI_EXIT_NUMERIC;
 }
 
-static void hopf_print_csv(const struct hopf_row *rows, size_t n)
+/* The CSV table of Hopf points (header with units; no section line). */
+void csv_hopf_table(const struct hopf_row *rows, size_t n)
 {
     size_t i;
 
-    puts("speed,omega,frequency_hz,l1,c1_real,type,unstable_count,amplitude_y_mm_per_sqrt_mps,"
-         "amplitude_side");
+    puts("speed_mps,omega_rad_per_s,frequency_hz,l1,c1_real,type,unstable_count,"
+         "amplitude_y_mm_per_sqrt_mps,amplitude_side");
     for (i = 0; i < n; i++) {
         const struct hopf_row *r = &rows[i];
         const char *tn = hunting_hopf_type_name(r->type);
@@ -191,8 +183,13 @@ int run_hopf(const struct cli_options *o)
 
     switch (o->format) {
     case FMT_TEXT: hopf_print_text(o, rows, n); break;
-    case FMT_JSON: hopf_print_json(o, sys, rows, n); break;
-    case FMT_CSV: hopf_print_csv(rows, n); break;
+    case FMT_JSON: rc = hopf_print_json(o, sys, rows, n); break;
+    case FMT_CSV:
+        csv_section("hopf");
+        csv_hopf_table(rows, n);
+        csv_range_section(o);
+        csv_model_section(o, sys);
+        break;
     }
 
 done:
@@ -255,27 +252,34 @@ int run_eig(const struct cli_options *o)
             printf("\nunstable: %zu eigenvalue%s with Re > 0\n", unstable, unstable == 1 ? "" : "s");
         }
     } else if (o->format == FMT_JSON) {
-        fputs("{\n  \"speed\": ", stdout);
-        cli_json_number(stdout, o->speed);
-        fputs(",\n  \"eigenvalues\": [", stdout);
+        json_t *root = cli_json_object(), *arr = cli_json_array();
+        cli_json_put_real(root, "speed", o->speed);
         for (i = 0; i < n; i++) {
-            fputs(i == 0 ? "\n    {\"re\": " : ",\n    {\"re\": ", stdout);
-            cli_json_number(stdout, re[i]);
-            fputs(", \"im\": ", stdout);
-            cli_json_number(stdout, im[i]);
-            fputs("}", stdout);
+            json_t *e = cli_json_object();
+            cli_json_put_real(e, "re", re[i]);
+            cli_json_put_real(e, "im", im[i]);
+            cli_json_push(arr, e);
         }
-        printf("\n  ],\n  \"stable\": %s,\n", unstable == 0 ? "true" : "false");
-        json_model(stdout, o, sys);
-        fputs("\n}\n", stdout);
+        cli_json_put(root, "eigenvalues", arr);
+        cli_json_put_bool(root, "stable", unstable == 0);
+        cli_json_put(root, "model", json_model_value(o, sys));
+        if (cli_json_print(stdout, root) != 0) {
+            rc = CLI_EXIT_NUMERIC;
+        }
     } else {
-        puts("re,im");
+        csv_section("eigenvalues");
+        puts("re_per_s,im_rad_per_s");
         for (i = 0; i < n; i++) {
             cli_csv_number(stdout, re[i]);
             putchar(',');
             cli_csv_number(stdout, im[i]);
             putchar('\n');
         }
+        csv_section("summary");
+        puts("speed_mps,stable");
+        cli_csv_number(stdout, o->speed);
+        printf(",%d\n", unstable == 0);
+        csv_model_section(o, sys);
     }
 
 done:

@@ -13,6 +13,7 @@
 
 #include "cli_output.h"
 #include "cli_plot.h"
+#include "json.h"
 
 /* ------------------------------------------------------------ parsing */
 
@@ -496,45 +497,40 @@ done:
     return rc;
 }
 
-/* "model": {...} member for JSON output: conicity, flange and every system
+/* The "model" object of the JSON output: conicity, flange and every system
  * parameter except the speed. */
-void json_model(FILE *out, const struct cli_options *o, const hunting_system *sys)
+json_t *json_model_value(const struct cli_options *o, const hunting_system *sys)
 {
     char desc[4096];
     size_t i, n = hunting_system_nparams(sys);
-    int first = 1;
+    json_t *model = cli_json_object(), *par = cli_json_object();
 
     conicity_description(o, desc, sizeof desc);
-    fputs("  \"model\": {\n    \"conicity\": ", out);
-    cli_json_string(out, desc);
-    fputs(",\n    \"flange\": ", out);
-    cli_json_string(out, o->flange);
-    fputs(",\n    \"parameters\": {", out);
+    cli_json_put_text(model, "conicity", desc);
+    cli_json_put_text(model, "flange", o->flange);
     for (i = 0; i < n; i++) {
         const char *name = hunting_system_param_name(sys, i);
         double v;
         if (i == HUNTING_WHEELSET_V || name == NULL || hunting_system_get_param(sys, i, &v) != 0) {
             continue;
         }
-        fputs(first ? "\n      " : ",\n      ", out);
-        cli_json_string(out, name);
-        fputs(": ", out);
-        cli_json_number(out, v);
-        first = 0;
+        cli_json_put_real(par, name, v);
     }
-    fputs("\n    }\n  }", out);
+    cli_json_put(model, "parameters", par);
+    return model;
 }
 
-/* -------------------------------------------------------------- hopf */
-/* "range": {...} member. */
-void json_range(const struct cli_options *o)
+/* The "range" object: the speed range. */
+json_t *json_range_value(const struct cli_options *o)
 {
-    fputs("  \"range\": {\"parameter\": \"v\", \"min\": ", stdout);
-    cli_json_number(stdout, o->vmin);
-    fputs(", \"max\": ", stdout);
-    cli_json_number(stdout, o->vmax);
-    fputs("}", stdout);
+    json_t *range = cli_json_object();
+
+    cli_json_put_text(range, "parameter", "v");
+    cli_json_put_real(range, "min", o->vmin);
+    cli_json_put_real(range, "max", o->vmax);
+    return range;
 }
+
 /* Check --vmin / --vmax.  Returns an exit code. */
 int check_speed_range(const struct cli_options *o)
 {
@@ -760,26 +756,10 @@ int build_speed_system(const struct cli_options *o, hunting_system **sys)
     return build_system(o, o->speed, sys);
 }
 
-/* "range": {...} speed range (as json_range) and a parameter's range. */
-void json_param_range(const char *name, const double *r)
+/* [r[0], r[1]] */
+json_t *json_pair(const double *r)
 {
-    cli_json_string(stdout, name);
-    fputs(": [", stdout);
-    cli_json_number(stdout, r[0]);
-    fputs(", ", stdout);
-    cli_json_number(stdout, r[1]);
-    fputs("]", stdout);
-}
-
-/* One "name": value member with a leading ", " unless first. */
-void json_member(const char *name, double v, int first)
-{
-    if (!first) {
-        fputs(", ", stdout);
-    }
-    cli_json_string(stdout, name);
-    fputs(": ", stdout);
-    cli_json_number(stdout, v);
+    return cli_json_reals(r, 2);
 }
 
 /* CSV field: empty for NaN. */

@@ -1,4 +1,4 @@
-/* hunting command-line tool: JSON and CSV output helpers. */
+/* hunting command-line tool: CSV numbers and UTF-8 checks (JSON: json.c). */
 #include "cli_output.h"
 
 #include <math.h>
@@ -39,51 +39,6 @@ size_t cli_utf8_sequence_length(const unsigned char *s)
         return 0;
     }
     return len;
-}
-
-void cli_json_string(FILE *out, const char *s)
-{
-    const unsigned char *p = (const unsigned char *)s;
-
-    fputc('"', out);
-    while (p != NULL && *p != '\0') {
-        unsigned char c = *p;
-        size_t len;
-
-        switch (c) {
-        case '"':  fputs("\\\"", out); p++; continue;
-        case '\\': fputs("\\\\", out); p++; continue;
-        case '\b': fputs("\\b", out); p++; continue;
-        case '\f': fputs("\\f", out); p++; continue;
-        case '\n': fputs("\\n", out); p++; continue;
-        case '\r': fputs("\\r", out); p++; continue;
-        case '\t': fputs("\\t", out); p++; continue;
-        default: break;
-        }
-        if (c < 0x20 || c == 0x7F) {
-            fprintf(out, "\\u%04x", (unsigned)c);
-            p++;
-            continue;
-        }
-        len = cli_utf8_sequence_length(p);
-        if (len == 0) {
-            fputs("\\ufffd", out);
-            p++;
-            continue;
-        }
-        fwrite(p, 1, len, out);
-        p += len;
-    }
-    fputc('"', out);
-}
-
-void cli_json_number(FILE *out, double v)
-{
-    if (isfinite(v)) {
-        fprintf(out, "%.17g", v);
-    } else {
-        fputs("null", out);
-    }
 }
 
 void cli_csv_number(FILE *out, double v)

@@ -308,7 +308,8 @@ int run_simulate(const struct cli_options *o)
         if (o->from_cycle) {
             print_cycle_choice(stderr, o, &start);
         }
-        puts("t,y_mm,dy,psi_mrad,dpsi");
+        csv_section("samples");
+        puts("t_s,y_mm,dy_mps,psi_mrad,dpsi_rad_per_s");
         for (k = 0; k < n; k++) {
             cli_csv_number(stdout, smp[k].t);
             putchar(',');
@@ -321,81 +322,118 @@ int run_simulate(const struct cli_options *o)
             cli_csv_number(stdout, smp[k].x[HUNTING_WHEELSET_DPSI]);
             putchar('\n');
         }
-    } else if (o->format == FMT_JSON) {
-        fputs("{\n  \"speed\": ", stdout);
-        cli_json_number(stdout, o->speed);
-        fputs(",\n  \"initial_state\": {\"y_mm\": ", stdout);
-        cli_json_number(stdout, 1e3 * x0[HUNTING_WHEELSET_Y]);
-        fputs(", \"dy\": ", stdout);
-        cli_json_number(stdout, x0[HUNTING_WHEELSET_DY]);
-        fputs(", \"psi_mrad\": ", stdout);
-        cli_json_number(stdout, 1e3 * x0[HUNTING_WHEELSET_PSI]);
-        fputs(", \"dpsi\": ", stdout);
-        cli_json_number(stdout, x0[HUNTING_WHEELSET_DPSI]);
-        fputs("},\n  \"start_cycle\": ", stdout);
+        csv_section("initial_state");
+        puts("y_mm,dy_mps,psi_mrad,dpsi_rad_per_s");
+        cli_csv_number(stdout, 1e3 * x0[HUNTING_WHEELSET_Y]);
+        putchar(',');
+        cli_csv_number(stdout, x0[HUNTING_WHEELSET_DY]);
+        putchar(',');
+        cli_csv_number(stdout, 1e3 * x0[HUNTING_WHEELSET_PSI]);
+        putchar(',');
+        cli_csv_number(stdout, x0[HUNTING_WHEELSET_DPSI]);
+        putchar('\n');
         if (o->from_cycle) {
-            printf("{\"index\": %zu, \"of\": %zu, \"hopf_speed\": ", start.pick + 1, start.n);
-            cli_json_number(stdout, start.v_hopf);
-            fputs(", \"amplitude_mm\": ", stdout);
-            cli_json_number(stdout, start.c[start.pick].amp_mm);
-            fputs(", \"period\": ", stdout);
-            cli_json_number(stdout, start.c[start.pick].period);
-            fputs(", \"max_multiplier\": ", stdout);
-            cli_json_number(stdout, start.c[start.pick].mu_max);
-            fputs(", \"stable_cycles\": [", stdout);
+            csv_section("start_cycle");
+            puts("index,of,hopf_speed_mps,amplitude_mm,period_s,max_multiplier");
+            printf("%zu,%zu,", start.pick + 1, start.n);
+            cli_csv_number(stdout, start.v_hopf);
+            putchar(',');
+            cli_csv_number(stdout, start.c[start.pick].amp_mm);
+            putchar(',');
+            cli_csv_number(stdout, start.c[start.pick].period);
+            putchar(',');
+            cli_csv_number(stdout, start.c[start.pick].mu_max);
+            putchar('\n');
+            csv_section("stable_cycles");
+            puts("amplitude_mm,period_s");
             for (k = 0; k < start.n; k++) {
-                fputs(k == 0 ? "{\"amplitude_mm\": " : ", {\"amplitude_mm\": ", stdout);
-                cli_json_number(stdout, start.c[k].amp_mm);
-                fputs(", \"period\": ", stdout);
-                cli_json_number(stdout, start.c[k].period);
-                fputs("}", stdout);
+                cli_csv_number(stdout, start.c[k].amp_mm);
+                putchar(',');
+                cli_csv_number(stdout, start.c[k].period);
+                putchar('\n');
             }
-            fputs("]}", stdout);
-        } else {
-            fputs("null", stdout);
         }
-        fputs(",\n  \"t1\": ", stdout);
-        cli_json_number(stdout, o->t1);
-        fputs(",\n  \"t_reached\": ", stdout);
-        cli_json_number(stdout, tend);
-        fputs(",\n  \"rtol\": ", stdout);
-        cli_json_number(stdout, o->rtol);
-        fputs(",\n  \"atol\": ", stdout);
-        cli_json_number(stdout, CLI_SIMULATE_ATOL);
-        printf(",\n  \"steps\": %zu,\n  \"samples\": [", steps);
+        csv_section("summary");
+        puts("speed_mps,t1_s,t_reached_s,rtol,atol,steps,amplitude_window_from_s,"
+             "amplitude_window_to_s,amplitude_y_mm,y_min_mm,y_max_mm,integration_error");
+        cli_csv_number(stdout, o->speed);
+        putchar(',');
+        cli_csv_number(stdout, o->t1);
+        putchar(',');
+        cli_csv_number(stdout, tend);
+        putchar(',');
+        cli_csv_number(stdout, o->rtol);
+        putchar(',');
+        cli_csv_number(stdout, CLI_SIMULATE_ATOL);
+        printf(",%zu,", steps);
+        cli_csv_number(stdout, ta);
+        putchar(',');
+        cli_csv_number(stdout, tend);
+        putchar(',');
+        cli_csv_number(stdout, 1e3 * fmax(fabs(ymin), fabs(ymax)));
+        putchar(',');
+        cli_csv_number(stdout, 1e3 * ymin);
+        putchar(',');
+        cli_csv_number(stdout, 1e3 * ymax);
+        putchar(',');
+        csv_text(failed ? failure : NULL);
+        putchar('\n');
+        csv_model_section(o, sys);
+    } else if (o->format == FMT_JSON) {
+        json_t *root = cli_json_object(), *init = cli_json_object(), *arr = cli_json_array();
+        double win[2], yr[2];
+        cli_json_put_real(root, "speed", o->speed);
+        cli_json_put_real(init, "y_mm", 1e3 * x0[HUNTING_WHEELSET_Y]);
+        cli_json_put_real(init, "dy", x0[HUNTING_WHEELSET_DY]);
+        cli_json_put_real(init, "psi_mrad", 1e3 * x0[HUNTING_WHEELSET_PSI]);
+        cli_json_put_real(init, "dpsi", x0[HUNTING_WHEELSET_DPSI]);
+        cli_json_put(root, "initial_state", init);
+        if (o->from_cycle) {
+            json_t *sc = cli_json_object(), *list = cli_json_array();
+            cli_json_put_int(sc, "index", (long long)(start.pick + 1));
+            cli_json_put_int(sc, "of", (long long)start.n);
+            cli_json_put_real(sc, "hopf_speed", start.v_hopf);
+            cli_json_put_real(sc, "amplitude_mm", start.c[start.pick].amp_mm);
+            cli_json_put_real(sc, "period", start.c[start.pick].period);
+            cli_json_put_real(sc, "max_multiplier", start.c[start.pick].mu_max);
+            for (k = 0; k < start.n; k++) {
+                json_t *c = cli_json_object();
+                cli_json_put_real(c, "amplitude_mm", start.c[k].amp_mm);
+                cli_json_put_real(c, "period", start.c[k].period);
+                cli_json_push(list, c);
+            }
+            cli_json_put(sc, "stable_cycles", list);
+            cli_json_put(root, "start_cycle", sc);
+        } else {
+            cli_json_put(root, "start_cycle", json_null());
+        }
+        cli_json_put_real(root, "t1", o->t1);
+        cli_json_put_real(root, "t_reached", tend);
+        cli_json_put_real(root, "rtol", o->rtol);
+        cli_json_put_real(root, "atol", CLI_SIMULATE_ATOL);
+        cli_json_put_int(root, "steps", (long long)steps);
         for (k = 0; k < n; k++) {
-            fputs(k == 0 ? "\n    {\"t\": " : ",\n    {\"t\": ", stdout);
-            cli_json_number(stdout, smp[k].t);
-            fputs(", \"y_mm\": ", stdout);
-            cli_json_number(stdout, 1e3 * smp[k].x[HUNTING_WHEELSET_Y]);
-            fputs(", \"dy\": ", stdout);
-            cli_json_number(stdout, smp[k].x[HUNTING_WHEELSET_DY]);
-            fputs(", \"psi_mrad\": ", stdout);
-            cli_json_number(stdout, 1e3 * smp[k].x[HUNTING_WHEELSET_PSI]);
-            fputs(", \"dpsi\": ", stdout);
-            cli_json_number(stdout, smp[k].x[HUNTING_WHEELSET_DPSI]);
-            fputs("}", stdout);
+            json_t *pt = cli_json_object();
+            cli_json_put_real(pt, "t", smp[k].t);
+            cli_json_put_real(pt, "y_mm", 1e3 * smp[k].x[HUNTING_WHEELSET_Y]);
+            cli_json_put_real(pt, "dy", smp[k].x[HUNTING_WHEELSET_DY]);
+            cli_json_put_real(pt, "psi_mrad", 1e3 * smp[k].x[HUNTING_WHEELSET_PSI]);
+            cli_json_put_real(pt, "dpsi", smp[k].x[HUNTING_WHEELSET_DPSI]);
+            cli_json_push(arr, pt);
         }
-        fputs(n > 0 ? "\n  ],\n  \"amplitude_window\": [" : "],\n  \"amplitude_window\": [",
-              stdout);
-        cli_json_number(stdout, ta);
-        fputs(", ", stdout);
-        cli_json_number(stdout, tend);
-        fputs("],\n  \"amplitude_y_mm\": ", stdout);
-        cli_json_number(stdout, 1e3 * fmax(fabs(ymin), fabs(ymax)));
-        fputs(",\n  \"y_range_mm\": [", stdout);
-        cli_json_number(stdout, 1e3 * ymin);
-        fputs(", ", stdout);
-        cli_json_number(stdout, 1e3 * ymax);
-        fputs("],\n  \"integration_error\": ", stdout);
-        if (failed) {
-            cli_json_string(stdout, failure);
-        } else {
-            fputs("null", stdout);
+        cli_json_put(root, "samples", arr);
+        win[0] = ta;
+        win[1] = tend;
+        cli_json_put(root, "amplitude_window", json_pair(win));
+        cli_json_put_real(root, "amplitude_y_mm", 1e3 * fmax(fabs(ymin), fabs(ymax)));
+        yr[0] = 1e3 * ymin;
+        yr[1] = 1e3 * ymax;
+        cli_json_put(root, "y_range_mm", json_pair(yr));
+        cli_json_put_text(root, "integration_error", failed ? failure : NULL);
+        cli_json_put(root, "model", json_model_value(o, sys));
+        if (cli_json_print(stdout, root) != 0) {
+            rc = CLI_EXIT_NUMERIC;
         }
-        fputs(",\n", stdout);
-        json_model(stdout, o, sys);
-        fputs("\n}\n", stdout);
     } else {
         printf("Simulation at v = %g m/s from y = %g mm, y' = %g m/s, psi = %g mrad, "
                "psi' = %g rad/s, t in [0, %g] s\n", o->speed, 1e3 * x0[HUNTING_WHEELSET_Y],

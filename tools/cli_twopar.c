@@ -11,6 +11,7 @@
 
 #include "cli_output.h"
 #include "cli_plot.h"
+#include "json.h"
 
 /* Curves read from the library. */
 struct curve_row {
@@ -218,73 +219,68 @@ static void hcurve_print_text(const struct cli_options *o, const struct hcurve_r
            "the second Lyapunov coefficient l2 (Kuznetsov) / c2_real (MatCont).\n");
 }
 
-static void hcurve_print_json(const struct cli_options *o, const hunting_system *sys,
-                              const struct hcurve_result *r)
+static int hcurve_print_json(const struct cli_options *o, const hunting_system *sys,
+                             const struct hcurve_result *r)
 {
     const struct curve_data *d = &r->d;
+    json_t *root = cli_json_object(), *pts = cli_json_array(), *gh = cli_json_array();
+    json_t *special = cli_json_array();
     size_t i;
-    int first;
 
-    fputs("{\n  \"parameter\": ", stdout);
-    cli_json_string(stdout, o->param);
-    fputs(",\n  \"from\": ", stdout);
-    cli_json_number(stdout, o->from);
-    fputs(",\n  \"to\": ", stdout);
-    cli_json_number(stdout, o->to);
-    fputs(",\n  \"points\": [", stdout);
+    cli_json_put_text(root, "parameter", o->param);
+    cli_json_put_real(root, "from", o->from);
+    cli_json_put_real(root, "to", o->to);
     for (i = 0; i < d->n; i++) {
         const struct curve_row *p = &d->pts[i];
-        fputs(i == 0 ? "\n    {" : ",\n    {", stdout);
-        json_member(o->param, p->p2, 1);
-        json_member("speed", p->p1, 0);
-        json_member("omega", p->omega, 0);
-        json_member("l1", p->l1, 0);
-        json_member("c1_real", p->c1, 0);
-        fputs("}", stdout);
+        json_t *pt = cli_json_object();
+        cli_json_put_real(pt, o->param, p->p2);
+        cli_json_put_real(pt, "speed", p->p1);
+        cli_json_put_real(pt, "omega", p->omega);
+        cli_json_put_real(pt, "l1", p->l1);
+        cli_json_put_real(pt, "c1_real", p->c1);
+        cli_json_push(pts, pt);
     }
-    fputs(d->n > 0 ? "\n  ],\n  \"gh\": [" : "],\n  \"gh\": [", stdout);
-    for (i = 0, first = 1; i < d->nsp; i++) {
+    cli_json_put(root, "points", pts);
+    for (i = 0; i < d->nsp; i++) {
         const struct curve_special_row *sp = &d->sp[i];
+        json_t *pt;
         if (sp->type != HUNTING_CURVE_GH) {
             continue;
         }
-        fputs(first ? "\n    {" : ",\n    {", stdout);
-        json_member(o->param, sp->p2, 1);
-        json_member("speed", sp->p1, 0);
-        json_member("l2", sp->l2, 0);
-        json_member("c2_real", sp->c2, 0);
-        fputs("}", stdout);
-        first = 0;
+        pt = cli_json_object();
+        cli_json_put_real(pt, o->param, sp->p2);
+        cli_json_put_real(pt, "speed", sp->p1);
+        cli_json_put_real(pt, "l2", sp->l2);
+        cli_json_put_real(pt, "c2_real", sp->c2);
+        cli_json_push(gh, pt);
     }
-    fputs(first ? "],\n  \"special\": [" : "\n  ],\n  \"special\": [", stdout);
+    cli_json_put(root, "gh", gh);
     for (i = 0; i < d->nsp; i++) {
         const struct curve_special_row *sp = &d->sp[i];
-        fputs(i == 0 ? "\n    {\"type\": " : ",\n    {\"type\": ", stdout);
-        cli_json_string(stdout, curve_special_name(sp->type));
-        json_member(o->param, sp->p2, 0);
-        json_member("speed", sp->p1, 0);
-        fputs("}", stdout);
+        json_t *pt = cli_json_object();
+        cli_json_put_text(pt, "type", curve_special_name(sp->type));
+        cli_json_put_real(pt, o->param, sp->p2);
+        cli_json_put_real(pt, "speed", sp->p1);
+        cli_json_push(special, pt);
     }
-    fputs(d->nsp > 0 ? "\n  ],\n  \"note\": " : "],\n  \"note\": ", stdout);
-    cli_json_string(stdout, r->note);
-    fputs(",\n  \"continuation_error\": ", stdout);
-    if (r->failed) {
-        cli_json_string(stdout, r->failure);
-    } else {
-        fputs("null", stdout);
-    }
-    fputs(",\n", stdout);
-    json_range(o);
-    fputs(",\n", stdout);
-    json_model(stdout, o, sys);
-    fputs("\n}\n", stdout);
+    cli_json_put(root, "special", special);
+    cli_json_put_text(root, "note", r->note);
+    cli_json_put_text(root, "continuation_error", r->failed ? r->failure : NULL);
+    cli_json_put(root, "range", json_range_value(o));
+    cli_json_put(root, "model", json_model_value(o, sys));
+    return cli_json_print(stdout, root) == 0 ? CLI_EXIT_OK : CLI_EXIT_NUMERIC;
 }
 
-static void hcurve_print_csv(const struct cli_options *o, const struct hcurve_result *r)
+/* Sections: points, gh, special, summary, range, model, parameters. */
+static void hcurve_print_csv(const struct cli_options *o, const hunting_system *sys,
+                             const struct hcurve_result *r)
 {
+    char col[64];
     size_t i;
 
-    printf("%s,speed,omega,l1,c1_real\n", o->param);
+    param_key(o->param, col, sizeof col);
+    csv_section("points");
+    printf("%s,speed_mps,omega_rad_per_s,l1,c1_real\n", col);
     for (i = 0; i < r->d.n; i++) {
         const struct curve_row *p = &r->d.pts[i];
         csv_field(p->p2);
@@ -298,6 +294,45 @@ static void hcurve_print_csv(const struct cli_options *o, const struct hcurve_re
         csv_field(p->c1);
         putchar('\n');
     }
+    csv_section("gh");
+    printf("%s,speed_mps,l2,c2_real\n", col);
+    for (i = 0; i < r->d.nsp; i++) {
+        const struct curve_special_row *sp = &r->d.sp[i];
+        if (sp->type != HUNTING_CURVE_GH) {
+            continue;
+        }
+        csv_field(sp->p2);
+        putchar(',');
+        csv_field(sp->p1);
+        putchar(',');
+        csv_field(sp->l2);
+        putchar(',');
+        csv_field(sp->c2);
+        putchar('\n');
+    }
+    csv_section("special");
+    printf("type,%s,speed_mps\n", col);
+    for (i = 0; i < r->d.nsp; i++) {
+        const struct curve_special_row *sp = &r->d.sp[i];
+        printf("%s,", curve_special_name(sp->type));
+        csv_field(sp->p2);
+        putchar(',');
+        csv_field(sp->p1);
+        putchar('\n');
+    }
+    csv_section("summary");
+    puts("parameter,from,to,note,continuation_error");
+    printf("%s,", o->param);
+    csv_field(o->from);
+    putchar(',');
+    csv_field(o->to);
+    putchar(',');
+    csv_text(r->note);
+    putchar(',');
+    csv_text(r->failed ? r->failure : NULL);
+    putchar('\n');
+    csv_range_section(o);
+    csv_model_section(o, sys);
 }
 
 /* V_H against P, solid / dashed by the sign of l1, the GH points inserted
@@ -491,8 +526,8 @@ int run_hopf_curve(const struct cli_options *o)
 
     switch (o->format) {
     case FMT_TEXT: hcurve_print_text(o, &r); break;
-    case FMT_JSON: hcurve_print_json(o, sys, &r); break;
-    case FMT_CSV: hcurve_print_csv(o, &r); break;
+    case FMT_JSON: rc = hcurve_print_json(o, sys, &r) != CLI_EXIT_OK ? CLI_EXIT_NUMERIC : rc; break;
+    case FMT_CSV: hcurve_print_csv(o, sys, &r); break;
     }
     if (plot != NULL) {
         int ok = r.started, written = ok && hcurve_plot(plot, o, &r) == 0;
@@ -698,80 +733,89 @@ static int compute_critical_line(const struct cli_options *o, const hunting_syst
     return CLI_EXIT_OK;
 }
 
-static void cline_json_points(const struct cli_options *o, const struct cline_result *r,
-                              const char *indent)
+static json_t *cline_json_points(const struct cli_options *o, const struct cline_result *r)
 {
+    json_t *arr = cli_json_array();
     size_t i;
 
-    fputs("[", stdout);
     for (i = 0; i < r->n; i++) {
         const struct curve_row *p = &r->pts[i];
-        printf(i == 0 ? "\n%s  {" : ",\n%s  {", indent);
-        json_member(o->params[0], p->p2, 1);
-        json_member(o->params[1], p->p3, 0);
-        json_member("speed", p->p1, 0);
-        json_member("omega", p->omega, 0);
-        fputs("}", stdout);
+        json_t *pt = cli_json_object();
+        cli_json_put_real(pt, o->params[0], p->p2);
+        cli_json_put_real(pt, o->params[1], p->p3);
+        cli_json_put_real(pt, "speed", p->p1);
+        cli_json_put_real(pt, "omega", p->omega);
+        cli_json_push(arr, pt);
     }
-    if (r->n > 0) {
-        printf("\n%s]", indent);
-    } else {
-        fputs("]", stdout);
-    }
+    return arr;
 }
 
-static void cline_json_side(const struct cli_options *o, const struct cline_result *r)
+static const char *side_word(int side)
 {
+    return side > 0 ? "larger" : side < 0 ? "smaller" : "?";
+}
+
+static json_t *cline_json_side(const struct cli_options *o, const struct cline_result *r)
+{
+    json_t *side;
     int k;
 
     if (!r->side_known) {
-        fputs("null", stdout);
-        return;
+        return json_null();
     }
-    fputs("{", stdout);
+    side = cli_json_object();
     for (k = 0; k < 2; k++) {
-        if (k > 0) {
-            fputs(", ", stdout);
-        }
-        cli_json_string(stdout, o->params[k]);
-        fputs(": ", stdout);
-        cli_json_string(stdout, r->side[k] > 0 ? "larger" : r->side[k] < 0 ? "smaller" : "?");
+        cli_json_put_text(side, o->params[k], side_word(r->side[k]));
     }
-    fputs("}", stdout);
+    return side;
 }
 
-static void cline_print_json(const struct cli_options *o, const hunting_system *sys,
-                             const struct cline_result *r)
+/* "parameters": [P1, P2] into root, then (grid, when not NULL) and
+ * "ranges": {P1: [A, B], P2: [C, D]}. */
+static void json_plane(json_t *root, const struct cli_options *o, const double range[2][2],
+                       json_t *grid)
 {
-    fputs("{\n  \"parameters\": [", stdout);
-    cli_json_string(stdout, o->params[0]);
-    fputs(", ", stdout);
-    cli_json_string(stdout, o->params[1]);
-    fputs("],\n  \"ranges\": {", stdout);
-    json_param_range(o->params[0], r->range[0]);
-    fputs(", ", stdout);
-    json_param_range(o->params[1], r->range[1]);
-    fputs("},\n  \"from\": ", stdout);
-    cli_json_number(stdout, r->from);
-    fputs(",\n  \"points\": ", stdout);
-    cline_json_points(o, r, "  ");
-    fputs(",\n  \"supercritical_side\": ", stdout);
-    cline_json_side(o, r);
-    printf(",\n  \"points_outside_speed_range\": %zu", r->dropped);
-    fputs(",\n  \"note\": ", stdout);
-    cli_json_string(stdout, r->note);
-    fputs(",\n", stdout);
-    json_range(o);
-    fputs(",\n", stdout);
-    json_model(stdout, o, sys);
-    fputs("\n}\n", stdout);
+    json_t *names = cli_json_array(), *ranges = cli_json_object();
+    int k;
+
+    for (k = 0; k < 2; k++) {
+        cli_json_push(names, cli_json_text(o->params[k]));
+        cli_json_put(ranges, o->params[k], json_pair(range[k]));
+    }
+    cli_json_put(root, "parameters", names);
+    if (grid != NULL) {
+        cli_json_put(root, "grid", grid);
+    }
+    cli_json_put(root, "ranges", ranges);
 }
 
-static void cline_print_csv(const struct cli_options *o, const struct cline_result *r)
+static int cline_print_json(const struct cli_options *o, const hunting_system *sys,
+                            const struct cline_result *r)
 {
+    json_t *root = cli_json_object();
+
+    json_plane(root, o, r->range, NULL);
+    cli_json_put_real(root, "from", r->from);
+    cli_json_put(root, "points", cline_json_points(o, r));
+    cli_json_put(root, "supercritical_side", cline_json_side(o, r));
+    cli_json_put_int(root, "points_outside_speed_range", (long long)r->dropped);
+    cli_json_put_text(root, "note", r->note);
+    cli_json_put(root, "range", json_range_value(o));
+    cli_json_put(root, "model", json_model_value(o, sys));
+    return cli_json_print(stdout, root) == 0 ? CLI_EXIT_OK : CLI_EXIT_NUMERIC;
+}
+
+/* The points of a critical line (section name given). */
+static void cline_csv_points(const struct cli_options *o, const struct cline_result *r,
+                             const char *section)
+{
+    char c1[64], c2[64];
     size_t i;
 
-    printf("%s,%s,speed,omega\n", o->params[0], o->params[1]);
+    param_key(o->params[0], c1, sizeof c1);
+    param_key(o->params[1], c2, sizeof c2);
+    csv_section(section);
+    printf("%s,%s,speed_mps,omega_rad_per_s\n", c1, c2);
     for (i = 0; i < r->n; i++) {
         const struct curve_row *p = &r->pts[i];
         csv_field(p->p2);
@@ -783,6 +827,49 @@ static void cline_print_csv(const struct cli_options *o, const struct cline_resu
         csv_field(p->omega);
         putchar('\n');
     }
+}
+
+/* One row: from, the supercritical side of P1 and P2, note. */
+static void cline_csv_summary(const struct cli_options *o, const struct cline_result *r,
+                              const char *section)
+{
+    csv_section(section);
+    printf("from,supercritical_side_%s,supercritical_side_%s,points_outside_speed_range,note\n",
+           o->params[0], o->params[1]);
+    csv_field(r->from);
+    printf(",%s,%s,%zu,", r->side_known ? side_word(r->side[0]) : "",
+           r->side_known ? side_word(r->side[1]) : "", r->dropped);
+    csv_text(r->note);
+    putchar('\n');
+}
+
+/* "ranges": parameter,min,max rows. */
+static void csv_plane(const struct cli_options *o, const double range[2][2])
+{
+    char col[64];
+    int k;
+
+    csv_section("ranges");
+    puts("parameter,min,max");
+    for (k = 0; k < 2; k++) {
+        param_key(o->params[k], col, sizeof col);
+        printf("%s,", col);
+        csv_field(range[k][0]);
+        putchar(',');
+        csv_field(range[k][1]);
+        putchar('\n');
+    }
+}
+
+/* Sections: points, summary, ranges, range, model, parameters. */
+static void cline_print_csv(const struct cli_options *o, const hunting_system *sys,
+                            const struct cline_result *r)
+{
+    cline_csv_points(o, r, "points");
+    cline_csv_summary(o, r, "summary");
+    csv_plane(o, r->range);
+    csv_range_section(o);
+    csv_model_section(o, sys);
 }
 
 /* Extent of the line: min and max of P1, P2 and the speed. */
@@ -1034,8 +1121,8 @@ int run_critical_line(const struct cli_options *o)
     if (rc == CLI_EXIT_OK) {
         switch (o->format) {
         case FMT_TEXT: cline_print_text(o, &r); break;
-        case FMT_JSON: cline_print_json(o, sys, &r); break;
-        case FMT_CSV: cline_print_csv(o, &r); break;
+        case FMT_JSON: rc = cline_print_json(o, sys, &r); break;
+        case FMT_CSV: cline_print_csv(o, sys, &r); break;
         }
     }
     if (plot != NULL) {
@@ -1173,61 +1260,62 @@ static void map_print_text(const struct cli_options *o, const struct map_result 
     }
 }
 
-static void map_print_json(const struct cli_options *o, const hunting_system *sys,
-                           const struct map_result *m)
+static int map_print_json(const struct cli_options *o, const hunting_system *sys,
+                          const struct map_result *m)
 {
+    json_t *root = cli_json_object(), *grid = cli_json_array(), *pts = cli_json_array();
+    json_t *counts = cli_json_object();
     size_t i, j;
 
-    fputs("{\n  \"parameters\": [", stdout);
-    cli_json_string(stdout, o->params[0]);
-    fputs(", ", stdout);
-    cli_json_string(stdout, o->params[1]);
-    printf("],\n  \"grid\": [%zu, %zu],\n  \"ranges\": {", m->n1, m->n2);
-    json_param_range(o->params[0], m->range[0]);
-    fputs(", ", stdout);
-    json_param_range(o->params[1], m->range[1]);
-    fputs("},\n  \"points\": [", stdout);
+    cli_json_push(grid, json_integer((json_int_t)m->n1));
+    cli_json_push(grid, json_integer((json_int_t)m->n2));
+    json_plane(root, o, m->range, grid);
     for (j = 0; j < m->n2; j++) {
         for (i = 0; i < m->n1; i++) {
             size_t k = i + m->n1 * j;
-            fputs(k == 0 ? "\n    {" : ",\n    {", stdout);
-            json_member(o->params[0], grid_value(m->range[0], i, m->n1), 1);
-            json_member(o->params[1], grid_value(m->range[1], j, m->n2), 0);
-            json_member("speed", m->v[k], 0);
-            json_member("l1", m->l1[k], 0);
+            json_t *pt = cli_json_object();
+            cli_json_put_real(pt, o->params[0], grid_value(m->range[0], i, m->n1));
+            cli_json_put_real(pt, o->params[1], grid_value(m->range[1], j, m->n2));
+            cli_json_put_real(pt, "speed", m->v[k]);
+            cli_json_put_real(pt, "l1", m->l1[k]);
             if (m->st[k] != HUNTING_OK) {
-                fputs(", \"status\": ", stdout);
-                cli_json_string(stdout, hunting_strerror(m->st[k]));
+                cli_json_put_text(pt, "status", hunting_strerror(m->st[k]));
             }
-            fputs("}", stdout);
+            cli_json_push(pts, pt);
         }
     }
-    printf("\n  ],\n  \"counts\": {\"supercritical\": %zu, \"subcritical\": %zu, "
-           "\"degenerate\": %zu, \"none\": %zu, \"failed\": %zu}", m->count[MAP_SUPER],
-           m->count[MAP_SUB], m->count[MAP_DEGENERATE], m->count[MAP_NONE], m->count[MAP_FAILED]);
+    cli_json_put(root, "points", pts);
+    cli_json_put_int(counts, "supercritical", (long long)m->count[MAP_SUPER]);
+    cli_json_put_int(counts, "subcritical", (long long)m->count[MAP_SUB]);
+    cli_json_put_int(counts, "degenerate", (long long)m->count[MAP_DEGENERATE]);
+    cli_json_put_int(counts, "none", (long long)m->count[MAP_NONE]);
+    cli_json_put_int(counts, "failed", (long long)m->count[MAP_FAILED]);
+    cli_json_put(root, "counts", counts);
     if (m->have_line) {
-        fputs(",\n  \"critical_line\": {\n    \"from\": ", stdout);
-        cli_json_number(stdout, m->line.from);
-        fputs(",\n    \"points\": ", stdout);
-        cline_json_points(o, &m->line, "    ");
-        fputs(",\n    \"supercritical_side\": ", stdout);
-        cline_json_side(o, &m->line);
-        fputs(",\n    \"note\": ", stdout);
-        cli_json_string(stdout, m->line.note);
-        fputs("\n  }", stdout);
+        json_t *line = cli_json_object();
+        cli_json_put_real(line, "from", m->line.from);
+        cli_json_put(line, "points", cline_json_points(o, &m->line));
+        cli_json_put(line, "supercritical_side", cline_json_side(o, &m->line));
+        cli_json_put_text(line, "note", m->line.note);
+        cli_json_put(root, "critical_line", line);
     }
-    fputs(",\n", stdout);
-    json_range(o);
-    fputs(",\n", stdout);
-    json_model(stdout, o, sys);
-    fputs("\n}\n", stdout);
+    cli_json_put(root, "range", json_range_value(o));
+    cli_json_put(root, "model", json_model_value(o, sys));
+    return cli_json_print(stdout, root) == 0 ? CLI_EXIT_OK : CLI_EXIT_NUMERIC;
 }
 
-static void map_print_csv(const struct cli_options *o, const struct map_result *m)
+/* Sections: points, counts, critical_line and critical_line_summary (with
+ * --critical-line), ranges, range, model, parameters. */
+static void map_print_csv(const struct cli_options *o, const hunting_system *sys,
+                          const struct map_result *m)
 {
+    char c1[64], c2[64];
     size_t i, j;
 
-    printf("%s,%s,speed,l1\n", o->params[0], o->params[1]);
+    param_key(o->params[0], c1, sizeof c1);
+    param_key(o->params[1], c2, sizeof c2);
+    csv_section("points");
+    printf("%s,%s,speed_mps,l1,status\n", c1, c2);
     for (j = 0; j < m->n2; j++) {
         for (i = 0; i < m->n1; i++) {
             size_t k = i + m->n1 * j;
@@ -1238,9 +1326,25 @@ static void map_print_csv(const struct cli_options *o, const struct map_result *
             csv_field(m->v[k]);
             putchar(',');
             csv_field(m->l1[k]);
+            putchar(',');
+            csv_text(m->st[k] != HUNTING_OK ? hunting_strerror(m->st[k]) : NULL);
             putchar('\n');
         }
     }
+    csv_section("counts");
+    puts("supercritical,subcritical,degenerate,none,failed");
+    printf("%zu,%zu,%zu,%zu,%zu\n", m->count[MAP_SUPER], m->count[MAP_SUB],
+           m->count[MAP_DEGENERATE], m->count[MAP_NONE], m->count[MAP_FAILED]);
+    if (m->have_line) {
+        cline_csv_points(o, &m->line, "critical_line");
+        cline_csv_summary(o, &m->line, "critical_line_summary");
+    }
+    csv_section("grid");
+    puts("n1,n2");
+    printf("%zu,%zu\n", m->n1, m->n2);
+    csv_plane(o, m->range);
+    csv_range_section(o);
+    csv_model_section(o, sys);
 }
 
 /* Cells shaded by the sign of l1, the critical line over them.  Returns 0
@@ -1429,8 +1533,8 @@ int run_map(const struct cli_options *o)
     }
     switch (o->format) {
     case FMT_TEXT: map_print_text(o, &m); break;
-    case FMT_JSON: map_print_json(o, sys, &m); break;
-    case FMT_CSV: map_print_csv(o, &m); break;
+    case FMT_JSON: rc = map_print_json(o, sys, &m) != CLI_EXIT_OK ? CLI_EXIT_NUMERIC : rc; break;
+    case FMT_CSV: map_print_csv(o, sys, &m); break;
     }
     if (plot != NULL) {
         int ok = rc == CLI_EXIT_OK, written = ok && map_plot(plot, o, sys, &m) == 0;

@@ -98,7 +98,7 @@ static void unit_slug(const char *unit, char *buf, size_t size)
 }
 
 /* The file key of parameter name: "K1x_N_per_m", "lam_scale". */
-static void param_key(const char *name, char *buf, size_t size)
+void param_key(const char *name, char *buf, size_t size)
 {
     char slug[32];
 
