@@ -23,14 +23,17 @@ hunting_cli_add_test(eig_help 0 STDOUT "--speed" ARGS eig --help)
 
 # The headline: the 100,000 km wheel loses straight-running stability at
 # V_H = 45.38 m/s (paper: 45.37), omega near 39.87 rad/s.
-hunting_cli_add_test(hopf_json 0
-  STDOUT "\"hopf\": .\n +.\"speed\": 45\\.3[78].*\"omega\": 39\\.8.*\"type\": \"(sub|super)critical\""
+hunting_cli_add_json_check(hopf_json 0
+  CHECKS "45.37 <= d['hopf'][0]['speed'] < 45.39" "39.8 <= d['hopf'][0]['omega'] < 39.9"
+         "d['hopf'][0]['type'] in ('subcritical', 'supercritical')"
+         "list(d) == ['hopf', 'range', 'model']"
+         "list(d['hopf'][0]) == ['speed', 'omega', 'frequency_hz', 'l1', 'c1_real', 'type', 'unstable_count', 'amplitude_y_mm_per_sqrt_mps', 'amplitude_side']"
   ARGS hopf --preset lma-100k --format json)
 hunting_cli_add_test(hopf_default_text 0
   STDOUT "V_H \\[m/s\\].* 45\\.3[78]"
   ARGS hopf)
 hunting_cli_add_test(hopf_csv 0
-  STDOUT "^speed,omega,frequency_hz,l1,c1_real,type,unstable_count,amplitude_y_mm_per_sqrt_mps,amplitude_side\n45\\.3[78]"
+  STDOUT "^# hopf\nspeed_mps,omega_rad_per_s,frequency_hz,l1,c1_real,type,unstable_count,amplitude_y_mm_per_sqrt_mps,amplitude_side\n45\\.3[78][^\n]*\n\n# range\nparameter,min,max\nv_mps,5,200\n\n# model\nconicity,flange\npreset:lma-100k,exponential\n\n# parameters\nparameter,value,unit\nm,1780,kg\n"
   ARGS hopf --format csv)
 hunting_cli_add_test(hopf_50k 0 STDOUT "\n86\\.(89|90)" ARGS hopf --preset lma-50k --format csv)
 hunting_cli_add_test(hopf_200k 0 STDOUT "\n40\\.1" ARGS hopf --preset=lma-200k --format=csv)
@@ -39,35 +42,57 @@ hunting_cli_add_test(hopf_constant 0 STDOUT "\n53\\.769"
   ARGS hopf --conicity constant:0.2 --format csv)
 hunting_cli_add_test(hopf_flange_none 0 STDOUT "\n45\\.3[78]"
   ARGS hopf --flange none --format csv)
-hunting_cli_add_test(hopf_set 0 STDOUT "\"m\": 1780,.*\"lam_scale\": 1\n"
+hunting_cli_add_json_check(hopf_set 0
+  CHECKS "d['model']['parameters']['m'] == 1780" "d['model']['parameters']['lam_scale'] == 1"
+         "list(d['model']['parameters'])[-1] == 'lam_scale'"
   ARGS hopf --set m=1780 --set lam_scale=1 --format json)
 # No Hopf point in range is a success.
 hunting_cli_add_test(hopf_none_json 0 STDOUT "\"hopf\": \\[\\]"
   ARGS hopf --vmin 5 --vmax 20 --format json)
 hunting_cli_add_test(hopf_none_text 0 STDOUT "No Hopf point in range"
   ARGS hopf --vmin 5 --vmax 20)
-hunting_cli_add_test(eig_json 0 STDOUT "\"speed\": 40,.*\"eigenvalues\": .\n +.\"re\":.*\"re\":.*\"im\":"
+hunting_cli_add_json_check(eig_json 0
+  CHECKS "d['speed'] == 40" "len(d['eigenvalues']) == 4"
+         "all(set(e) == {'re', 'im'} for e in d['eigenvalues'])" "d['stable'] is True"
+         "all(e['re'] < 0 for e in d['eigenvalues'])"
   ARGS eig --speed 40 --format json)
 hunting_cli_add_test(eig_stable 0 STDOUT "\nstable" ARGS eig --speed 40)
 hunting_cli_add_test(eig_unstable 0 STDOUT "\nunstable" ARGS eig --speed 50)
-hunting_cli_add_test(eig_csv 0 STDOUT "^re,im\n" ARGS eig --speed 40 --format csv)
+hunting_cli_add_test(eig_csv 0 STDOUT "^# eigenvalues\nre_per_s,im_rad_per_s\n[^\n]+\n[^\n]+\n[^\n]+\n[^\n]+\n\n# summary\nspeed_mps,stable\n40,1\n"
+  ARGS eig --speed 40 --format csv)
 
 # cycles: the limit-cycle branch from the first Hopf point.  Exit 1 would
 # mean the continuation failed part way; the 100k preset must go through.
 hunting_cli_add_test(cycles_help 0 STDOUT "--max-amplitude.*--plot" ARGS cycles --help)
-hunting_cli_add_test(cycles_json 0
-  STDOUT "\"hopf\": .\n +.\"speed\": 45\\.3[78].*\"branch\": .\n +.\"speed\": 45\\.3[78][0-9]*, \"amplitude_mm\": 0,.*\"stable\": (true|false), \"multipliers\": .{\"re\": .*\"folds\": .*\"special\": .*\"nonlinear_critical_speed\": (null|[0-9.e+-]+),\n  \"nonlinear_critical_at_fold\": (true|false),\n  \"nonlinear_critical_note\": \".+\",\n  \"stop_reason\": \"(amplitude|parameter|points|period)\""
+hunting_cli_add_json_check(cycles_json 0
+  CHECKS "45.37 <= d['hopf'][0]['speed'] < 45.39" "d['branch'][0]['speed'] == d['hopf'][0]['speed']"
+         "d['branch'][0]['amplitude_mm'] == 0"
+         "all(isinstance(c['stable'], bool) and len(c['multipliers']) == 4 for c in d['branch'])"
+         "list(d)[:6] == ['hopf', 'hopf_index', 'branch', 'folds', 'special', 'branches']"
+         "d['nonlinear_critical_speed'] is None or d['nonlinear_critical_speed'] > 0"
+         "isinstance(d['nonlinear_critical_at_fold'], bool)" "len(d['nonlinear_critical_note']) > 0"
+         "d['stop_reason'] in ('amplitude', 'parameter', 'points', 'period')"
+         "len(d['special']) > 0"
+         "all(min(d['branch'][s['after']]['amplitude_mm'], d['branch'][s['after'] + 1]['amplitude_mm']) <= s['amplitude_mm'] <= max(d['branch'][s['after']]['amplitude_mm'], d['branch'][s['after'] + 1]['amplitude_mm']) for s in d['special'])"
   ARGS cycles --preset lma-100k --format json)
 hunting_cli_add_test(cycles_text 0
   STDOUT "v .m/s.   A_y .mm.  A_psi .mrad.     T .s.  stable.*\n   0    45\\.3[78][0-9]*     0\\.0000.*\nV_H = 45\\.3[78].*\nl1 = .*\nV_N.*\nfolds: [0-9]+.*\nstop: parameter"
   ARGS cycles --vmax 60)
 hunting_cli_add_test(cycles_csv 0
-  STDOUT "^speed,amplitude_mm,psi_amplitude_mrad,period,stable,mu1_re,mu1_im,mu2_re,mu2_im,mu3_re,mu3_im,mu4_re,mu4_im\n45\\.3[78][0-9]*,0,0,0\\.15[0-9]*,[01],"
+  STDOUT "^# branch\nspeed_mps,amplitude_mm,psi_amplitude_mrad,period_s,stable,mu1_re,mu1_im,mu2_re,mu2_im,mu3_re,mu3_im,mu4_re,mu4_im\n45\\.3[78][0-9]*,0,0,0\\.15[0-9]*,[01],.*\n\n# hopf\n.*\n\n# folds\nspeed_mps,amplitude_mm,period_s\n.*\n\n# special\ntype,speed_mps,amplitude_mm,period_s,after\n.*\n\n# stable_windows\nfrom_mps,to_mps,period_multiple,branch,from_type,to_type\n.*\n\n# summary\nhopf_index,nonlinear_critical_speed_mps,"
   ARGS cycles --vmax 60 --format csv)
 # 50k: the period-2 branch of the PD at 33.8970 m/s, joining the PD at 52.4403,
 # and its stable windows (period_multiple 2, branch 1).
-hunting_cli_add_test(cycles_json_period_two 0
-  STDOUT "\"branches\": .\n    {\"period_multiple\": 2, \"from\": {\"type\": \"PD\", \"speed\": 33\\.897[0-9]*}, \"stop_reason\": \"joined\",\n     \"branch\": .*\"special\": .*\"type\": \"PD\", \"speed\": 52\\.4403[0-9]*,[^\n]*}\n     .}\n  .,\n  \"stable_windows\": .*\"period_multiple\": 2, \"branch\": 1, .*\"nonlinear_critical_speed\": 33\\.8815"
+hunting_cli_add_json_check(cycles_json_period_two 0
+  CHECKS "len(d['branches']) == 1" "d['branches'][0]['period_multiple'] == 2"
+         "d['branches'][0]['from']['type'] == 'PD'"
+         "33.897 <= d['branches'][0]['from']['speed'] < 33.898"
+         "d['branches'][0]['stop_reason'] == 'joined'"
+         "len(d['branches'][0]['branch']) > 0"
+         "d['branches'][0]['special'][-1]['type'] == 'PD'"
+         "52.4403 <= d['branches'][0]['special'][-1]['speed'] < 52.4404"
+         "any(w['period_multiple'] == 2 and w['branch'] == 1 for w in d['stable_windows'])"
+         "33.8815 <= d['nonlinear_critical_speed'] < 33.8816"
   ARGS cycles --preset lma-50k --format json)
 # The engine options: out of range is a usage error; a small budget stops
 # the branch with stop "budget" (exit status 1, the branch so far printed);
@@ -87,16 +112,17 @@ hunting_cli_add_test(cycles_none 0
 
 # simulate: a time integration at one speed.
 hunting_cli_add_test(simulate_help 0 STDOUT "--y0.*--psi0.*--t1.*--samples" ARGS simulate --help)
-hunting_cli_add_test(simulate_csv 0 STDOUT "^t,y_mm,dy,psi_mrad,dpsi\n0,1,0,0,0\n"
+hunting_cli_add_test(simulate_csv 0 STDOUT "^# samples\nt_s,y_mm,dy_mps,psi_mrad,dpsi_rad_per_s\n0,1,0,0,0\n.*\n\n# initial_state\ny_mm,dy_mps,psi_mrad,dpsi_rad_per_s\n1,0,0,0\n\n# summary\nspeed_mps,t1_s,"
   ARGS simulate --speed 40 --t1 0.5 --format csv)
-hunting_cli_add_test(simulate_samples 0 STDOUT "^t,y_mm,dy,psi_mrad,dpsi\n0,[^\n]*\n0\\.25,[^\n]*\n0\\.5,[^\n]*\n$"
+hunting_cli_add_test(simulate_samples 0 STDOUT "^# samples\nt_s,y_mm,dy_mps,psi_mrad,dpsi_rad_per_s\n0,[^\n]*\n0\\.25,[^\n]*\n0\\.5,[^\n]*\n\n# initial_state\n"
   ARGS simulate --speed 40 --t1 0.5 --samples 3 --y0 2 --psi0 -1 --format csv)
 hunting_cli_add_test(simulate_text 0
   STDOUT "Simulation at v = 40 m/s.*t .s.       y .mm.*\namplitude of y over the last 20 % of the run \\(t in .0\\.4, 0\\.5. s\\): "
   ARGS simulate --speed 40 --t1 0.5 --samples 11)
 # Above V_H a disturbance grows into hunting; far below it dies out.
-hunting_cli_add_test(simulate_json 0
-  STDOUT "\"speed\": 60,.*\"samples\": .\n +.\"t\": 0, \"y_mm\": 1, .*\"amplitude_y_mm\": 1[0-9]\\."
+hunting_cli_add_json_check(simulate_json 0
+  CHECKS "d['speed'] == 60" "d['samples'][0] == {'t': 0, 'y_mm': 1, 'dy': 0, 'psi_mrad': 0, 'dpsi': 0}"
+         "len(d['samples']) == 5" "10 <= d['amplitude_y_mm'] < 20"
   ARGS simulate --speed 60 --t1 4 --samples 5 --format json)
 
 # Two-parameter commands.  The 100k Hopf curve in K1x has one generalised
@@ -109,29 +135,39 @@ hunting_cli_add_test(critical_line_help 0 STDOUT "--params.*--range1.*--range2.*
 hunting_cli_add_test(map_help 0 STDOUT "--params.*--grid.*--threads.*--critical-line"
   ARGS map --help)
 hunting_cli_add_test(help_lists_twopar 0 STDOUT "hopf-curve.*critical-line.*map" ARGS --help)
-hunting_cli_add_test(hopf_curve_json 0
-  STDOUT "\"parameter\": \"K1x\",.*\"points\": .\n +.\"K1x\": 1000000, \"speed\": 35\\.7[0-9]*, \"omega\": [0-9.]+, \"l1\": -[0-9.e-]+, \"c1_real\": -.*\"gh\": .\n +.\"K1x\": 357[0-9][0-9][0-9][0-9]\\.[0-9]*, \"speed\": 91\\.0[0-9]*, \"l2\": [0-9.e-]+, \"c2_real\": .*\"special\": .\n +.\"type\": \"GH\", \"K1x\": 357"
+hunting_cli_add_json_check(hopf_curve_json 0
+  CHECKS "d['parameter'] == 'K1x'" "list(d['points'][0]) == ['K1x', 'speed', 'omega', 'l1', 'c1_real']"
+         "d['points'][0]['K1x'] == 1e6" "35.7 <= d['points'][0]['speed'] < 35.8"
+         "d['points'][0]['l1'] < 0 and d['points'][0]['c1_real'] < 0"
+         "len(d['gh']) == 1" "3570000 <= d['gh'][0]['K1x'] < 3580000"
+         "91.0 <= d['gh'][0]['speed'] < 91.1" "list(d['gh'][0]) == ['K1x', 'speed', 'l2', 'c2_real']"
+         "d['special'][0]['type'] == 'GH'" "d['special'][0]['K1x'] == d['gh'][0]['K1x']"
   ARGS hopf-curve --param K1x --from 1e6 --to 6e6 --preset lma-100k --format json)
 hunting_cli_add_test(hopf_curve_text 0
   STDOUT "K1x  V_H .m/s.*\nspecial points:\n  GH  at K1x = 357[0-9]*\\.[0-9]*, V_H = 91\\.0.*l1 < 0 .supercritical. for K1x from 1e.06 to 3\\.57.*l1 > 0 .subcritical."
   ARGS hopf-curve --param K1x --from 1e6 --to 6e6)
-hunting_cli_add_test(hopf_curve_csv 0 STDOUT "^K1x,speed,omega,l1,c1_real\n1000000,35\\.7"
+hunting_cli_add_test(hopf_curve_csv 0 STDOUT "^# points\nK1x_N_per_m,speed_mps,omega_rad_per_s,l1,c1_real\n1000000,35\\.7.*\n\n# gh\nK1x_N_per_m,speed_mps,l2,c2_real\n357[0-9]+[.0-9]*,91\\.0[0-9]*,[^\n]+\n\n# special\ntype,K1x_N_per_m,speed_mps\nGH,357"
   ARGS hopf-curve --param K1x --from 1e6 --to 6e6 --format csv)
 # Going down in K1y to the end value: the curve ends exactly there.
-hunting_cli_add_test(hopf_curve_reaches_end 0
-  STDOUT "\"type\": \"end\", \"K1y\": 1000000,.*\"note\": \"the curve reached K1y = 1e.06"
+hunting_cli_add_json_check(hopf_curve_reaches_end 0
+  CHECKS "d['special'][-1]['type'] == 'end'" "d['special'][-1]['K1y'] == 1e6"
+         "d['note'].startswith('the curve reached K1y = 1e+06')"
   ARGS hopf-curve --param K1y --from 2e6 --to 1e6 --format json)
 # No Hopf point at the start: an empty curve, not an error.
 hunting_cli_add_test(hopf_curve_none 0
   STDOUT "\"points\": \\[\\],\n  \"gh\": \\[\\],\n  \"special\": \\[\\],\n  \"note\": \"no Hopf point in .5, 20. m/s at K1x = 1e.06"
   ARGS hopf-curve --param K1x --from 1e6 --to 2e6 --vmax 20 --format json)
-hunting_cli_add_test(critical_line_json 0
-  STDOUT "\"parameters\": .\"K1x\", \"K1y\".,.*\"from\": 2000000,\n  \"points\": .\n +.\"K1x\": [0-9.e+]+, \"K1y\": [0-9.e+]+, \"speed\": [0-9.]+, \"omega\": .*\"K1y\": 2000000, \"speed\": 91\\.0.*\"supercritical_side\": .\"K1x\": \"smaller\", \"K1y\": \"larger\".,.*\"note\": \"the critical line"
+hunting_cli_add_json_check(critical_line_json 0
+  CHECKS "d['parameters'] == ['K1x', 'K1y']" "d['from'] == 2e6"
+         "list(d['points'][0]) == ['K1x', 'K1y', 'speed', 'omega']"
+         "any(p['K1y'] == 2e6 and 91.0 <= p['speed'] < 91.1 for p in d['points'])"
+         "d['supercritical_side'] == {'K1x': 'smaller', 'K1y': 'larger'}"
+         "d['note'].startswith('the critical line')"
   ARGS critical-line --params K1x,K1y --preset lma-100k --format json)
 hunting_cli_add_test(critical_line_text 0
   STDOUT "critical line: [0-9]+ points; K1x from .*critical .GH. speed from .*supercritical onset .l1 < 0. on the side of smaller K1x and larger K1y"
   ARGS critical-line --params K1x,K1y)
-hunting_cli_add_test(critical_line_csv 0 STDOUT "^K1x,K1y,speed,omega\n[0-9]"
+hunting_cli_add_test(critical_line_csv 0 STDOUT "^# points\nK1x_N_per_m,K1y_N_per_m,speed_mps,omega_rad_per_s\n[0-9].*\n\n# summary\nfrom,supercritical_side_K1x,supercritical_side_K1y,points_outside_speed_range,note\n2000000,smaller,larger,0,"
   ARGS critical-line --params K1x,K1y --format csv)
 # The 50k wheels have l1 < 0 throughout: no line, exit 0, a note.
 hunting_cli_add_test(critical_line_empty 0
@@ -143,23 +179,28 @@ hunting_cli_add_test(critical_line_speed_range 0
   STDOUT "\"points_outside_speed_range\": 0,"
   ARGS critical-line --params K1x,f11 --format json)
 add_test(NAME cli_map_csv_rows
-  COMMAND ${CMAKE_COMMAND} -DROWS=12 -DFIELDS=4 "-DHEADER=^K1x,K1y,speed,l1$"
+  COMMAND ${CMAKE_COMMAND} -DROWS=12 -DFIELDS=5 "-DHEADER=^K1x_N_per_m,K1y_N_per_m,speed_mps,l1,status$"
           -P ${HUNTING_CLI_TEST_DIR}/csv_rows.cmake
           -- $<TARGET_FILE:hunting_cli> map --params K1x,K1y --range1 1e6:4e6
              --range2 1e6:4e6 --grid 4x3 --format csv)
 set_tests_properties(cli_map_csv_rows PROPERTIES TIMEOUT 60 LABELS cli)
 # No Hopf point below 300 m/s at K1x = 4e6, K1y = 1e6: an empty CSV field,
 # null in JSON; the same values on one thread.
-hunting_cli_add_test(map_csv_empty_fields 0 STDOUT "\n4000000,1000000,,\n"
+hunting_cli_add_test(map_csv_empty_fields 0 STDOUT "\n4000000,1000000,,,\n"
   ARGS map --params K1x,K1y --range1 1e6:4e6 --range2 1e6:4e6 --grid 4x3 --format csv)
-hunting_cli_add_test(map_json 0
-  STDOUT "\"parameters\": .\"K1x\", \"K1y\".,\n  \"grid\": .4, 3.,.*\"points\": .\n +.\"K1x\": 1000000, \"K1y\": 1000000, \"speed\": 30\\.9.*\"K1x\": 4000000, \"K1y\": 1000000, \"speed\": null, \"l1\": null.*\"counts\": .\"supercritical\": 10, \"subcritical\": 1, \"degenerate\": 0, \"none\": 1."
+hunting_cli_add_json_check(map_json 0
+  CHECKS "d['parameters'] == ['K1x', 'K1y']" "d['grid'] == [4, 3]" "list(d)[:3] == ['parameters', 'grid', 'ranges']"
+         "d['points'][0]['K1x'] == 1e6 and d['points'][0]['K1y'] == 1e6"
+         "30.9 <= d['points'][0]['speed'] < 31.0"
+         "{'K1x': 4e6, 'K1y': 1e6, 'speed': None, 'l1': None} in d['points']"
+         "d['counts'] == {'supercritical': 10, 'subcritical': 1, 'degenerate': 0, 'none': 1, 'failed': 0}"
   ARGS map --params K1x,K1y --range1 1e6:4e6 --range2 1e6:4e6 --grid 4x3 --threads 1 --format json)
 hunting_cli_add_test(map_text 0
   STDOUT "12 points: 10 supercritical .l1 < 0., 1 subcritical .l1 > 0., 1 without a Hopf point.*\n +4e.06 .----.\n +2\\.5e.06 .---\\+.\n +1e.06 .---\\..\n"
   ARGS map --params K1x,K1y --range1 1e6:4e6 --range2 1e6:4e6 --grid 4x3)
-hunting_cli_add_test(map_critical_line 0
-  STDOUT "\"critical_line\": .\n    \"from\": 2000000,\n    \"points\": .\n +.\"K1x\""
+hunting_cli_add_json_check(map_critical_line 0
+  CHECKS "d['critical_line']['from'] == 2e6" "len(d['critical_line']['points']) > 0"
+         "list(d['critical_line']['points'][0])[0] == 'K1x'"
   ARGS map --params K1x,K1y --grid 6x6 --critical-line --format json)
 # D2 (issue 9): a map cell that fails is reported with its status and the map
 # exits 1; 0.2.0 printed empty cells ("no Hopf point") and exited 0.
@@ -167,9 +208,13 @@ hunting_cli_add_test(D2_map_failed_cells 1
   STDOUT "4 points: .*4 FAILED.*\n +8e.06 .!!."
   STDERR "4 of 4 grid points failed.*point lam_scale = 1e.307, K1y = 500000 failed: .*point lam_scale = 1e.308, K1y = 8e.06 failed"
   ARGS map --params lam_scale,K1y --range1 1e307:1e308 --grid 2x2)
-hunting_cli_add_test(D2_map_some_cells_failed_json 1
-  STDOUT "\"lam_scale\": 1, \"K1y\": 500000, \"speed\": 44\\.8.*\"lam_scale\": 1e.308, \"K1y\": 500000, \"speed\": null, \"l1\": null, \"status\": \"a value is NaN or infinite\".*\"failed\": 4."
-  STDERR "4 of 6 grid points failed"
+hunting_cli_add_json_check(D2_map_some_cells_failed_json 1
+  CHECKS "d['points'][0]['lam_scale'] == 1 and d['points'][0]['K1y'] == 5e5"
+         "44.8 <= d['points'][0]['speed'] < 44.9"
+         "{'lam_scale': 1e308, 'K1y': 5e5, 'speed': None, 'l1': None, 'status': 'a value is NaN or infinite'} in d['points']"
+         "d['counts']['failed'] == 4"
+  ARGS map --params lam_scale,K1y --range1 1:1e308 --grid 3x2 --format json)
+hunting_cli_add_test(D2_map_some_cells_failed_stderr 1 STDERR "4 of 6 grid points failed"
   ARGS map --params lam_scale,K1y --range1 1:1e308 --grid 3x2 --format json)
 
 # --- usage and input errors: status 2, stderr names the culprit -----------
@@ -457,7 +502,7 @@ unset(_x78)
 hunting_cli_add_test(table_metres 2
   STDERR "looks like metres.*multiply the y column by 1000, or give --units mm"
   ARGS hopf --conicity table:${PROJECT_SOURCE_DIR}/tests/data/conicity_metres.csv)
-hunting_cli_add_test(table_metres_units 0 STDOUT "^speed,"
+hunting_cli_add_test(table_metres_units 0 STDOUT "^# hopf\nspeed_mps,"
   ARGS hopf --conicity table:${PROJECT_SOURCE_DIR}/tests/data/conicity_metres.csv --units mm
        --format csv)
 hunting_cli_add_test(table_lambda_high 2

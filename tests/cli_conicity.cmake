@@ -8,7 +8,7 @@ include(${CMAKE_CURRENT_LIST_DIR}/cli/add_test.cmake)
 set(_d ${CMAKE_CURRENT_SOURCE_DIR}/data)
 hunting_cli_add_test(conicity_help 0 STDOUT "--wheel.*--delta-r.*--amplitudes" ARGS conicity --help)
 # A linear Delta r = 2 gamma y gives tan gamma_e = gamma = 0.05 by every method.
-hunting_cli_add_test(conicity_delta_r_klingel 0 STDOUT "^amplitude_mm,tan_gamma_e\n1,0\\.(04999999999|0500000000)"
+hunting_cli_add_test(conicity_delta_r_klingel 0 STDOUT "^# equivalent_conicity\namplitude_mm,tan_gamma_e\n1,0\\.(04999999999|0500000000).*\n\n# summary\nmethod,source,at_3mm,nonlinearity_parameter_per_mm\nklingel,delta-r,.*\n\n# delta_r\ny_mm,delta_r_mm,flags\n"
   ARGS conicity --delta-r ${_d}/delta_r_linear.csv --amplitudes 1:3:1 --format csv)
 hunting_cli_add_test(conicity_delta_r_harmonic 0 STDOUT "\"at_3mm\": 0\\.0500000000000.*\"nonlinearity_parameter\": "
   ARGS conicity --delta-r ${_d}/delta_r_linear.csv --method harmonic --format json)
@@ -42,7 +42,7 @@ hunting_cli_add_test(conicity_not_an_option 2 STDERR "--wheel is not an option o
 # constant conicity 0.05: MODEL.md's closed form V_H = 140.9088 m/s.
 hunting_cli_add_test(hopf_delta_r 0 STDOUT "\n140\\.908"
   ARGS hopf --conicity delta-r:${_d}/delta_r_linear.csv --format csv)
-hunting_cli_add_test(hopf_profiles 0 STDOUT "\"hopf\": .\n +.\"speed\": [0-9].*\"conicity\": \"profiles:s1002,60e1\""
+hunting_cli_add_test(hopf_profiles 0 STDOUT "\"hopf\": .\n +.\n +\"speed\": [0-9].*\"conicity\": \"profiles:s1002,60e1\""
   ARGS hopf --conicity profiles:s1002,60e1 --format json)
 hunting_cli_add_test(hopf_profiles_bad 2 STDERR "is not profiles:WHEEL,RAIL"
   ARGS hopf --conicity profiles:s1002)

@@ -19,3 +19,22 @@ function(hunting_cli_add_test name expect)
             -- $<TARGET_FILE:hunting_cli> ${T_ARGS})
   set_tests_properties(cli_${name} PROPERTIES TIMEOUT 60 LABELS cli)
 endfunction()
+
+# hunting_cli_add_json_check(NAME EXPECTED_STATUS CHECKS expr... ARGS arg...)
+#
+# Adds cli_NAME: tests/cli/json_expect.py runs the tool with ARGS, parses its
+# JSON output and evaluates each Python expression over the document `d`
+# (every one must be true).  Needs python3 (skipped without it).
+find_program(HUNTING_PYTHON3 NAMES python3)
+set(HUNTING_CLI_JSON_EXPECT ${CMAKE_CURRENT_LIST_DIR}/json_expect.py CACHE INTERNAL
+    "the JSON checker run by hunting_cli_add_json_check")
+function(hunting_cli_add_json_check name expect)
+  cmake_parse_arguments(T "" "" "CHECKS;ARGS" ${ARGN})
+  if(NOT HUNTING_PYTHON3)
+    return()
+  endif()
+  add_test(NAME cli_${name}
+    COMMAND ${HUNTING_PYTHON3} ${HUNTING_CLI_JSON_EXPECT} ${expect}
+            ${T_CHECKS} -- $<TARGET_FILE:hunting_cli> ${T_ARGS})
+  set_tests_properties(cli_${name} PROPERTIES TIMEOUT 60 LABELS cli)
+endfunction()

@@ -4,7 +4,8 @@
 #
 # The command must exit 0 and print a header line (matching the CMake regex
 # HEADER when given) followed by exactly N data rows, each with F
-# comma-separated fields when FIELDS is given (empty fields count).
+# comma-separated fields when FIELDS is given (empty fields count).  When the
+# output is in sections ("# NAME" before each table), the first table counts.
 if(NOT DEFINED ROWS)
   message(FATAL_ERROR "csv_rows.cmake: ROWS (the expected number of data rows) is not set")
 endif()
@@ -27,6 +28,14 @@ if(out MATCHES ";")
   message(FATAL_ERROR "the output holds a ';' (not CSV as expected)\n${report}")
 endif()
 string(REGEX REPLACE "\n$" "" body "${out}")
+# CSV in sections ("# NAME" line, table, blank line): the first table only
+if(body MATCHES "^# [^\n]*\n")
+  string(REGEX REPLACE "^# [^\n]*\n" "" body "${body}")
+  string(FIND "${body}" "\n\n" blank)
+  if(blank GREATER -1)
+    string(SUBSTRING "${body}" 0 ${blank} body)
+  endif()
+endif()
 string(REPLACE "\n" ";" lines "${body}")
 list(LENGTH lines nlines)
 if(nlines LESS 1)
