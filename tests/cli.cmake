@@ -512,3 +512,28 @@ hunting_cli_add_test(table_good 0 STDOUT "\n45\\.3"
   ARGS hopf --conicity table:${PROJECT_SOURCE_DIR}/examples/data/lma-100k-table.csv --format csv)
 hunting_cli_add_test(units_bad 2 STDERR "--units: \"m\": the only setting is mm"
   ARGS hopf --units m)
+# Every command's JSON and CSV carry the same numbers (tests/cli/json_csv_same.py;
+# the user-system commands are compared in cli_plugin_lorenz).
+if(HUNTING_PYTHON3)
+  function(hunting_cli_add_same_test name)
+    add_test(NAME cli_json_csv_same_${name}
+      COMMAND ${HUNTING_PYTHON3} ${HUNTING_CLI_TEST_DIR}/json_csv_same.py
+              $<TARGET_FILE:hunting_cli> ${ARGN})
+    set_tests_properties(cli_json_csv_same_${name} PROPERTIES TIMEOUT 60 LABELS cli)
+  endfunction()
+  hunting_cli_add_same_test(hopf hopf --preset lma-50k)
+  hunting_cli_add_same_test(eig eig --speed 40)
+  hunting_cli_add_same_test(cycles cycles --vmax 60)
+  hunting_cli_add_same_test(cycles_50k cycles --preset lma-50k)
+  hunting_cli_add_same_test(simulate simulate --speed 40 --t1 0.5 --samples 5)
+  hunting_cli_add_same_test(simulate_from_cycle simulate --speed 44 --from-cycle --t1 0.1
+                            --samples 3)
+  hunting_cli_add_same_test(hopf_curve hopf-curve --param K1x --from 1e6 --to 6e6)
+  hunting_cli_add_same_test(critical_line critical-line --params K1x,K1y)
+  hunting_cli_add_same_test(map map --params K1x,K1y --range1 1e6:4e6 --range2 1e6:4e6
+                            --grid 4x3 --critical-line)
+  hunting_cli_add_same_test(map_failed map --params lam_scale,K1y --range1 1:1e308 --grid 3x2)
+  hunting_cli_add_same_test(conicity conicity --delta-r
+                            ${PROJECT_SOURCE_DIR}/tests/data/delta_r_linear.csv --amplitudes 1:3:1)
+  hunting_cli_add_same_test(conicity_profiles conicity --wheel s1002 --rail 60e1)
+endif()

@@ -653,9 +653,9 @@ static void cycles_print_csv(const struct cli_options *o, const hunting_system *
     csv_section("special");
     csv_special_points(r);
     csv_section("branches");
-    puts("branch,period_multiple,from_type,from_speed_mps,stop_reason");
+    puts("period_multiple,from_type,from_speed_mps,stop_reason"); /* row K: "branch K" */
     for (k = 0; k < r->nsubs; k++) {
-        printf("%zu,%zu,PD,", k + 1, r->subs[k].multiple);
+        printf("%zu,PD,", r->subs[k].multiple);
         cli_csv_number(stdout, r->subs[k].from_speed);
         putchar(',');
         csv_text(stop_name(r->subs[k].stop));

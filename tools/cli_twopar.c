@@ -1296,6 +1296,7 @@ static int map_print_json(const struct cli_options *o, const hunting_system *sys
         cli_json_put_real(line, "from", m->line.from);
         cli_json_put(line, "points", cline_json_points(o, &m->line));
         cli_json_put(line, "supercritical_side", cline_json_side(o, &m->line));
+        cli_json_put_int(line, "points_outside_speed_range", (long long)m->line.dropped);
         cli_json_put_text(line, "note", m->line.note);
         cli_json_put(root, "critical_line", line);
     }

@@ -105,6 +105,46 @@ static json_t *json_user_system(const struct cli_options *o, const hunting_syste
     return obj;
 }
 
+/* The CSV sections of json_user_system: system, parameters. */
+static void csv_user_system(const struct cli_options *o, const hunting_system *sys)
+{
+    size_t i, n = hunting_system_nparams(sys);
+
+    csv_section("system");
+    puts("plugin,dimension");
+    csv_text(o->system_spec);
+    printf(",%zu\n", hunting_system_dim(sys));
+    csv_section("parameters");
+    puts("parameter,value");
+    for (i = 0; i < n; i++) {
+        double v = NAN;
+        hunting_system_get_param(sys, i, &v);
+        csv_text(hunting_system_param_name(sys, i));
+        putchar(',');
+        cli_csv_number(stdout, v);
+        putchar('\n');
+    }
+}
+
+/* A CSV section of one row x0,x1,... holding v. */
+static void csv_state(const char *section, const double *v, size_t n)
+{
+    size_t j;
+
+    csv_section(section);
+    for (j = 0; j < n; j++) {
+        printf(j == 0 ? "x%zu" : ",x%zu", j);
+    }
+    putchar('\n');
+    for (j = 0; j < n; j++) {
+        if (j > 0) {
+            putchar(',');
+        }
+        cli_csv_number(stdout, v[j]);
+    }
+    putchar('\n');
+}
+
 /* --primary and its range.  Returns an exit code. */
 static int user_primary(const struct cli_options *o, const hunting_system *sys, size_t *ip)
 {
@@ -184,8 +224,9 @@ int run_user_hopf(const struct cli_options *o)
                        o->primary, comp, comp, o->primary);
             }
         } else if (o->format == FMT_CSV) {
-            printf("param,omega,frequency,l1,c1_real,type,unstable_count,%s,amplitude_side\n",
-                   amp_head);
+            csv_section("hopf");
+            printf("param,omega,frequency,l1,c1_real,type,unstable_count,amplitude_component,"
+                   "%s,amplitude_side\n", amp_head);
         }
         for (i = 0; i < n; i++) {
             double p, om, l1, c1, amp = 0.0, side = 0.0;
@@ -230,7 +271,7 @@ int run_user_hopf(const struct cli_options *o)
                 cli_csv_number(stdout, l1);
                 putchar(',');
                 cli_csv_number(stdout, c1);
-                printf(",%s,%zu,", tn, unstable);
+                printf(",%s,%zu,%zu,", tn, unstable, comp);
                 cli_csv_number(stdout, amp);
                 printf(",%s\n", user_side_name(side));
             } else {
@@ -252,6 +293,17 @@ int run_user_hopf(const struct cli_options *o)
             if (cli_json_print(stdout, root) != 0) {
                 rc = CLI_EXIT_NUMERIC;
             }
+        } else if (o->format == FMT_CSV) {
+            csv_section("range");
+            puts("parameter,min,max");
+            csv_text(o->primary);
+            putchar(',');
+            cli_csv_number(stdout, o->vmin);
+            putchar(',');
+            cli_csv_number(stdout, o->vmax);
+            putchar('\n');
+            csv_state("x0", x0, hunting_system_dim(sys));
+            csv_user_system(o, sys);
         }
     }
 
@@ -306,6 +358,7 @@ int run_user_eig(const struct cli_options *o)
             rc = CLI_EXIT_NUMERIC;
         }
     } else if (o->format == FMT_CSV) {
+        csv_section("eigenvalues");
         puts("re_per_time,im_rad_per_time");
         for (i = 0; i < n; i++) {
             cli_csv_number(stdout, re[i]);
@@ -313,6 +366,10 @@ int run_user_eig(const struct cli_options *o)
             cli_csv_number(stdout, im[i]);
             putchar('\n');
         }
+        csv_state("state", x, n);
+        csv_section("summary");
+        printf("stable\n%d\n", unstable == 0);
+        csv_user_system(o, sys);
     } else {
         printf("Eigenvalues of the Jacobian of %s at x =", o->system_spec);
         for (i = 0; i < n; i++) {
@@ -372,6 +429,7 @@ int run_user_simulate(const struct cli_options *o)
         cli_json_put_real(root, "rtol", o->rtol);
         cli_json_put_real(root, "atol", CLI_SIMULATE_ATOL);
     } else if (o->format == FMT_CSV) {
+        csv_section("samples");
         fputs("t", stdout);
         for (j = 0; j < n; j++) {
             printf(",x%zu", j);
@@ -410,6 +468,18 @@ int run_user_simulate(const struct cli_options *o)
             }
             putchar('\n');
         }
+    }
+    if (o->format == FMT_CSV) {
+        csv_state("x0", x0, n);
+        csv_section("summary");
+        puts("t1,rtol,atol");
+        cli_csv_number(stdout, o->t1);
+        putchar(',');
+        cli_csv_number(stdout, o->rtol);
+        putchar(',');
+        cli_csv_number(stdout, CLI_SIMULATE_ATOL);
+        putchar('\n');
+        csv_user_system(o, sys);
     }
     if (root != NULL) {
         cli_json_put(root, "samples", samples);

@@ -56,6 +56,14 @@ r2 = json.loads(out)["hopf"][0]["param"]
 assert abs(r2 - 16.0 * 23.0 / 11.0) < 1e-10 * r2, r2
 print("with ARGS sigma=16,b=4: r_H = %.17g (closed form %.17g)" % (r2, 16.0 * 23.0 / 11.0))
 
+# JSON and CSV carry the same numbers for the user-system commands too
+same = os.path.join(os.path.dirname(os.path.abspath(__file__)), "json_csv_same.py")
+for args in (["hopf", "--system", so, "--primary", "r", "--pmin", "2", "--pmax", "40",
+              "--x0", x0],
+             ["eig", "--system", so, "--set", "r=30", "--x0", "0,0,0"],
+             ["simulate", "--system", so, "--x0", "1,1,1", "--t1", "0.5", "--samples", "4"]):
+    subprocess.run([sys.executable, same, hunting] + args, check=True)
+
 # a wheelset-only option on a user system is a usage error
 p = subprocess.run([hunting, "hopf", "--system", so, "--preset", "lma-50k", "--primary", "r",
                     "--pmin", "2", "--pmax", "40"], capture_output=True, text=True)
