@@ -127,12 +127,6 @@ int parse_set(struct cli_options *o, const char *text)
     }
     memcpy(s->name, text, len);
     s->name[len] = '\0';
-    if (strcmp(s->name, "v") == 0) {
-        fprintf(stderr, "hunting: --set %s: the speed is not set with --set; use --vmin/--vmax "
-                        "(hopf, cycles, hopf-curve, critical-line, map) or --speed (eig, "
-                        "simulate)\n", text);
-        return -1;
-    }
     if (parse_number("--set", eq + 1, &s->value) != 0) {
         return -1;
     }

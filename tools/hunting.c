@@ -723,6 +723,14 @@ static int check_model_kind(struct cli_options *o, const unsigned char *seen)
         }
         return 0;
     }
+    for (k = 0; k < o->nsets; k++) {
+        if (strcmp(o->sets[k].name, "v") == 0) {
+            fprintf(stderr, "hunting: --set %.80s: the speed is not set with --set; use "
+                            "--vmin/--vmax (hopf, cycles, hopf-curve, critical-line, map) or "
+                            "--speed (eig, simulate)\n", o->sets[k].text);
+            return -1;
+        }
+    }
     if (o->nx0 > 0 || o->component_given) {
         fprintf(stderr, "hunting %s: --x0 and --component are options for a user system "
                         "(--system); the wheelset starts from straight running\n",

@@ -1,25 +1,44 @@
 #!/usr/bin/env python3
-"""Build examples/plugins/lorenz.c against the INSTALLED libhunting (the
-consumer_install prefix) and check `hunting hopf --system lorenz.so` against
-the closed form of the Lorenz Hopf point:
+"""Build the example plugins examples/plugins/lorenz.c and bogie.c against the
+INSTALLED libhunting (the consumer_install prefix) and check them:
 
-  r_H = sigma (sigma + b + 3) / (sigma - b - 1) = 470/19   (sigma = 10, b = 8/3)
-  omega_H^2 = b (sigma + r_H)                          (the imaginary pair)
+- `hunting hopf --system lorenz.so` against the closed form of the Lorenz
+  Hopf point: r_H = sigma (sigma + b + 3) / (sigma - b - 1) = 470/19
+  (sigma = 10, b = 8/3) and omega_H^2 = b (sigma + r_H);
+- the bogie with a = 0 against the built-in wheelset (an independent model):
+  its antisymmetric Hopf speed is the wheelset's with K1y = Ky, K1x = Kpsi
+  (b1 = 1), its symmetric one the wheelset's with the series stiffnesses
+  Ky Ks / (2 Ky + Ks) and Kpsi Kspsi / (2 Kpsi + Kspsi) (bogie.c);
+- the default bogie: stable below its first Hopf speed, unstable above.
 
-usage: plugin_check.py CC PREFIX LIBDIR SOURCE HUNTING WORKDIR"""
+usage: plugin_check.py CC PREFIX LIBDIR SOURCE_DIR HUNTING WORKDIR"""
 import json
 import math
 import os
 import subprocess
 import sys
 
-cc, prefix, libdir, source, hunting, work = sys.argv[1:7]
+cc, prefix, libdir, source_dir, hunting, work = sys.argv[1:7]
 os.makedirs(work, exist_ok=True)
-so = os.path.join(work, "lorenz.so")
 lib = os.path.join(prefix, libdir)
-subprocess.run([cc, "-shared", "-fPIC", "-Wall", "-Wextra", "-Werror", "-o", so, source,
-                "-I" + os.path.join(prefix, "include"), "-L" + lib, "-lhunting",
-                "-Wl,-rpath," + lib], check=True)
+
+
+def build(name):
+    so = os.path.join(work, name + ".so")
+    subprocess.run([cc, "-shared", "-fPIC", "-Wall", "-Wextra", "-Werror", "-o", so,
+                    os.path.join(source_dir, name + ".c"),
+                    "-I" + os.path.join(prefix, "include"), "-L" + lib, "-lhunting",
+                    "-Wl,-rpath," + lib], check=True)
+    return so
+
+
+def hopf_json(*args):
+    out = subprocess.run([hunting, "hopf"] + list(args) + ["--format", "json"], check=True,
+                         capture_output=True, text=True).stdout
+    return json.loads(out)
+
+
+so = build("lorenz")
 
 sigma, b = 10.0, 8.0 / 3.0
 r0 = 2.0
@@ -68,4 +87,31 @@ for args in (["hopf", "--system", so, "--primary", "r", "--pmin", "2", "--pmax",
 p = subprocess.run([hunting, "hopf", "--system", so, "--preset", "lma-50k", "--primary", "r",
                     "--pmin", "2", "--pmax", "40"], capture_output=True, text=True)
 assert p.returncode == 2 and "--preset describes the built-in wheelset" in p.stderr, p.stderr
+
+# the bogie: a = 0 against the built-in wheelset
+bogie = build("bogie")
+ky, kpsi, ks, kspsi = 2e6, 2e6, 1e6, 2e6
+pts = hopf_json("--system", bogie, "--primary", "v", "--pmin", "5", "--pmax", "200",
+                "--set", "a=0")["hopf"]
+v_b = sorted(p["param"] for p in pts)
+wheel = []
+for k1y, k1x in ((ky * ks / (2 * ky + ks), kpsi * kspsi / (2 * kpsi + kspsi)), (ky, kpsi)):
+    w = hopf_json("--conicity", "constant:0.2", "--flange", "none", "--set", "K1y=%.17g" % k1y,
+                  "--set", "K1x=%.17g" % k1x)["hopf"]
+    assert len(w) == 1, w
+    wheel.append(w[0]["speed"])
+assert len(v_b) == 2, v_b
+for vb, vw in zip(v_b, wheel):
+    print("bogie (a = 0) V_H = %.17g, wheelset %.17g, relative difference %.2g"
+          % (vb, vw, abs(vb - vw) / vw))
+    assert abs(vb - vw) <= 1e-10 * vw, (vb, vw)
+
+# the default bogie: the eigenvalues agree with the first Hopf point
+v1 = min(p["param"] for p in hopf_json("--system", bogie, "--primary", "v", "--pmin", "5",
+                                        "--pmax", "200")["hopf"])
+for v, stable in ((0.99 * v1, True), (1.01 * v1, False)):
+    out = subprocess.run([hunting, "eig", "--system", bogie, "--set", "v=%.17g" % v,
+                          "--format", "json"], check=True, capture_output=True, text=True).stdout
+    assert json.loads(out)["stable"] is stable, (v, out)
+print("default bogie: V_H = %.10g m/s, stable below, unstable above" % v1)
 print("ok")
