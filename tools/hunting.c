@@ -68,7 +68,21 @@ static void print_model_help(FILE *out)
           "                              m [kg] J [kg m^2] r0 [m] b [m] b1 [m] K1x [N/m]\n"
           "                              K1y [N/m] f11 [N] f22 [N] W [N] (Table 1 defaults)\n"
           "                              lam_scale [1] conicity factor (default 1)\n"
-          "  --format text|json|csv    output format (default text)\n",
+          "  --format text|json|csv    output format (default text; CSV in sections: a\n"
+          "                            \"# NAME\" line before each table, units in the\n"
+          "                            headers)\n"
+          "\n"
+          "User models (hopf, eig and simulate):\n"
+          "  --system PATH.so[:ARGS]   a model from a shared object exporting\n"
+          "                            int hunting_user_system(hunting_system **out,\n"
+          "                            const char *args) (ARGS passed verbatim);\n"
+          "                            the wheelset options above are then errors\n"
+          "  --primary NAME            the continuation parameter (the wheelset's: v)\n"
+          "  --pmin A, --pmax B        its range (for the wheelset: --vmin, --vmax)\n"
+          "  --x0 V1,V2,...            the starting equilibrium (eig: the state;\n"
+          "                            simulate: the initial state; default 0)\n"
+          "  --component K             the state whose amplitude hopf predicts (default 0)\n"
+          "  --set NAME=VALUE          any parameter of the model\n",
           out);
 }
 
@@ -407,8 +421,8 @@ struct cli_option_def {
     {name, OPT_ID_NUMBER, 1, commands, offsetof(struct cli_options, field), given, unit}
 #define GIVEN(field) offsetof(struct cli_options, field)
 static const struct cli_option_def cli_option_table[] = {
-    OPT("--help", OPT_ID_HELP, 0, OPT_ALL | OPT_CON),
-    OPT("-h", OPT_ID_HELP, 0, OPT_ALL | OPT_CON),
+    OPT("--help", OPT_ID_HELP, 0, OPT_ALL | OPT_CON | OPT_MODEL),
+    OPT("-h", OPT_ID_HELP, 0, OPT_ALL | OPT_CON | OPT_MODEL),
     OPT("--preset", OPT_ID_PRESET, 1, OPT_ALL | OPT_MODEL),
     OPT("--conicity", OPT_ID_CONICITY, 1, OPT_ALL | OPT_MODEL),
     OPT("--flange", OPT_ID_FLANGE, 1, OPT_ALL | OPT_MODEL),
