@@ -144,7 +144,7 @@ hunting_cli_add_json_check(hopf_curve_json 0
          "d['special'][0]['type'] == 'GH'" "d['special'][0]['K1x'] == d['gh'][0]['K1x']"
   ARGS hopf-curve --param K1x --from 1e6 --to 6e6 --preset lma-100k --format json)
 hunting_cli_add_test(hopf_curve_text 0
-  STDOUT "K1x  V_H .m/s.*\nspecial points:\n  GH  at K1x = 357[0-9]*\\.[0-9]*, V_H = 91\\.0.*l1 < 0 .supercritical. for K1x from 1e.06 to 3\\.57.*l1 > 0 .subcritical."
+  STDOUT "K1x .N/m.  V_H .m/s.*\nspecial points:\n  GH  at K1x = 357[0-9]*\\.[0-9]*, V_H = 91\\.0.*l1 < 0 .supercritical. for K1x from 1e.06 to 3\\.57.*l1 > 0 .subcritical."
   ARGS hopf-curve --param K1x --from 1e6 --to 6e6)
 hunting_cli_add_test(hopf_curve_csv 0 STDOUT "^# points\nK1x_N_per_m,speed_mps,omega_rad_per_s,l1,c1_real\n1000000,35\\.7.*\n\n# gh\nK1x_N_per_m,speed_mps,l2,c2_real\n357[0-9]+[.0-9]*,91\\.0[0-9]*,[^\n]+\n\n# special\ntype,K1x_N_per_m,speed_mps\nGH,357"
   ARGS hopf-curve --param K1x --from 1e6 --to 6e6 --format csv)

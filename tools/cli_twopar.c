@@ -192,8 +192,12 @@ static void hcurve_print_text(const struct cli_options *o, const struct hcurve_r
         printf("No Hopf point: %s.\n", r->note);
         return;
     }
-    printf("   # %14s  V_H [m/s]  omega [rad/s]  l1 (Kuznetsov)  c1_real (MatCont)  onset\n",
-           o->param);
+    {
+        char label[64];
+        param_label(label, sizeof label, o->param);
+        printf("   # %14s  V_H [m/s]  omega [rad/s]  l1 (Kuznetsov)  c1_real (MatCont)  onset\n",
+               label);
+    }
     for (i = 0; i < d->n; i++) {
         const struct curve_row *p = &d->pts[i];
         printf("%4zu %14.6g %10.4f %14.4f %15.6g %18.6g  %s\n", i, p->p2, p->p1, p->omega, p->l1,
@@ -922,7 +926,10 @@ static void cline_print_text(const struct cli_options *o, const struct cline_res
            o->vmin, o->vmax);
     printf("model: conicity %s, flange %s\n\n", desc, o->flange);
     if (r->n > 0) {
-        printf("   # %14s %14s  V [m/s]  omega [rad/s]\n", o->params[0], o->params[1]);
+        char l1[64], l2[64];
+        param_label(l1, sizeof l1, o->params[0]);
+        param_label(l2, sizeof l2, o->params[1]);
+        printf("   # %14s %14s  V [m/s]  omega [rad/s]\n", l1, l2);
         for (i = 0; i < r->n; i++) {
             const struct curve_row *p = &r->pts[i];
             printf("%4zu %14.6g %14.6g %8.4f %14.4f\n", i, p->p2, p->p3, p->p1, p->omega);
