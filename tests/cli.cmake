@@ -537,3 +537,9 @@ if(HUNTING_PYTHON3)
                             ${PROJECT_SOURCE_DIR}/tests/data/delta_r_linear.csv --amplitudes 1:3:1)
   hunting_cli_add_same_test(conicity_profiles conicity --wheel s1002 --rail 60e1)
 endif()
+# The paper's Fig. 5: lambda(y) of the three wear states in one picture
+# (PNG and PDF, valid files with the layout's curves).
+hunting_cli_add_picture_test(lambda_plot_png lambda_fig5.png
+  ARGS conicity --preset lma-50k --overlay lma-100k --overlay lma-200k)
+hunting_cli_add_picture_test(lambda_plot_pdf lambda_fig5.pdf
+  ARGS conicity --preset lma-50k --overlay lma-100k --overlay lma-200k --journal)

@@ -53,3 +53,34 @@ hunting_cli_add_test(hopf_conicity_option_unknown 2 STDERR "unknown key \"foo\""
   ARGS hopf --conicity profiles:s1002,60e1 --conicity-option foo=1)
 hunting_cli_add_test(hopf_conicity_option_misplaced 2 STDERR "applies to the delta-r: and profiles:"
   ARGS hopf --preset lma-50k --conicity-option roll=0)
+
+# conicity --lambda: lambda(y) and d lambda / dy of model conicity sources.
+# Constant 0.2: lambda = 0.2 and the slope 0 exactly; the shipped table
+# examples/data/lma-100k-table.csv (the preset sampled to 12 digits every
+# 0.25 mm) must give the preset's values at its knots.
+hunting_cli_add_json_check(lambda_constant 0
+  CHECKS "all(p['lambda'] == 0.2 and p['dlambda_dy_per_mm'] == 0 for p in d['sources'][0]['points'])"
+         "len(d['sources'][0]['points']) == 401" "d['y_range_mm'] == [-10, 10]"
+  ARGS conicity --conicity constant:0.2 --format json)
+hunting_cli_add_json_check(lambda_table_vs_preset 0
+  CHECKS "[s['title'] for s in d['sources']] == ['100,000 km', 'conicity table lma-100k-table.csv']"
+         "len(d['sources'][0]['points']) == 81"
+         "max(abs(a['lambda'] - b['lambda']) for a, b in zip(d['sources'][0]['points'], d['sources'][1]['points'])) < 1e-11"
+  ARGS conicity --preset lma-100k --overlay table:${PROJECT_SOURCE_DIR}/examples/data/lma-100k-table.csv
+       --ymax 10 --ystep 0.25 --format json)
+hunting_cli_add_test(lambda_text 0
+  STDOUT "\\(1\\) preset:lma-50k: 50,000 km\n  \\(2\\) preset:lma-100k: 100,000 km\n.*y .mm.   lambda \\(1\\)  dl/dy \\(1\\) .1/mm."
+  ARGS conicity --preset lma-50k --overlay lma-100k --ymax 1 --ystep 0.5)
+hunting_cli_add_test(lambda_and_profiles 2 STDERR "give one kind"
+  ARGS conicity --preset lma-50k --wheel s1002 --rail 60e1)
+hunting_cli_add_test(lambda_plot_needs_mode 2 STDERR "options of the lambda.y. mode"
+  ARGS conicity --wheel s1002 --rail 60e1 --plot x.svg)
+hunting_cli_add_test(lambda_bad_overlay 2 STDERR "--overlay: unknown preset \"lma-7k\""
+  ARGS conicity --preset lma-50k --overlay lma-7k)
+if(HUNTING_PYTHON3)
+  add_test(NAME cli_json_csv_same_lambda
+    COMMAND ${HUNTING_PYTHON3} ${HUNTING_CLI_TEST_DIR}/json_csv_same.py
+            $<TARGET_FILE:hunting_cli> conicity --preset lma-50k --overlay lma-200k --ymax 5
+            --ystep 0.5)
+  set_tests_properties(cli_json_csv_same_lambda PROPERTIES TIMEOUT 60 LABELS cli)
+endif()

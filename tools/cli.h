@@ -121,6 +121,12 @@ struct cli_options {
     const char *model_file;              /* --model FILE.json */
     int dump;                            /* model --dump */
     int units_mm;                        /* --units mm: a conicity table is as meant */
+    /* conicity --lambda (cli_lambda.c) */
+    int lambda;                          /* the lambda(y) mode */
+    const char **overlays;               /* --overlay SOURCE, in order */
+    size_t noverlays;
+    double lambda_ymax, lambda_step;     /* --ymax MM, --ystep MM */
+    int lambda_ymax_given, lambda_step_given;
 };
 
 /* ---------------------------------------------- cli_model.c: parsing */
@@ -208,6 +214,13 @@ int run_critical_line(const struct cli_options *o);
 int run_map(const struct cli_options *o);
 int run_conicity(const struct cli_options *o);   /* cli_conicity.c */
 int run_model(const struct cli_options *o);      /* model_file.c */
+/* cli_lambda.c: conicity --lambda (lambda(y), d lambda / dy, --overlay). */
+int run_conicity_lambda(const struct cli_options *o);
+void print_lambda_help(FILE *out);
+/* hunting.c: the help of the picture options. */
+void print_picture_help(FILE *out);
+/* The model's conicity from o's conicity source.  Returns an exit code. */
+int build_conicity(const struct cli_options *o, hunting_conicity **con);
 void print_model_file_help(FILE *out);
 /* --model FILE.json into o (command-line values kept over the file's);
  * returns an exit code.  model_file_release frees what the file holds. */

@@ -52,8 +52,10 @@ void print_conicity_help(FILE *out)
           "  --delta-r FILE            a Delta r table instead of profiles\n"
           "  --amplitudes FROM:TO:STEP amplitudes [mm] (default 0.5:10:0.5)\n"
           "  --method M                klingel (default), regression or harmonic\n"
-          "  --format text|json|csv    output format (default text)\n",
+          "  --format text|json|csv    output format (default text)\n"
+          "\n",
           out);
+    print_lambda_help(out);
 }
 
 void conicity_defaults(struct cli_con_options *c)

@@ -345,7 +345,7 @@ void conicity_title(const struct cli_options *o, char *buf, size_t size)
     snprintf(buf, size, "%s", o->con_arg);
 }
 
-static int make_conicity(const struct cli_options *o, hunting_conicity **con)
+int build_conicity(const struct cli_options *o, hunting_conicity **con)
 {
     int st = HUNTING_OK;
 
@@ -441,7 +441,7 @@ int build_system(const struct cli_options *o, double speed, hunting_system **sys
         }
     }
 
-    rc = make_conicity(o, &con);
+    rc = build_conicity(o, &con);
     if (rc != CLI_EXIT_OK) {
         goto done;
     }

@@ -86,7 +86,7 @@ static void print_model_help(FILE *out)
           out);
 }
 
-static void print_picture_help(FILE *out)
+void print_picture_help(FILE *out)
 {
     fputs("                            (.svg, .png or .pdf, by the extension; DejaVu Sans)\n"
           "  --size WxH                picture size in mm or px: 160x0mm (default; H 0 or\n"
@@ -403,7 +403,7 @@ enum cli_option_id {
     OPT_ID_RANGE1, OPT_ID_RANGE2, OPT_ID_GRID, OPT_ID_THREADS, OPT_ID_CRITICAL_LINE,
     OPT_ID_CON, OPT_ID_CON_OPTION, OPT_ID_SIZE, OPT_ID_JOURNAL, OPT_ID_PLOT_LAYOUT,
     OPT_ID_FROM_CYCLE, OPT_ID_CYCLE, OPT_ID_SYSTEM, OPT_ID_PRIMARY, OPT_ID_X0,
-    OPT_ID_COMPONENT, OPT_ID_MODEL, OPT_ID_DUMP, OPT_ID_UNITS
+    OPT_ID_COMPONENT, OPT_ID_MODEL, OPT_ID_DUMP, OPT_ID_UNITS, OPT_ID_LAMBDA, OPT_ID_OVERLAY
 };
 #define NO_FIELD ((size_t)-1)
 struct cli_option_def {
@@ -423,14 +423,18 @@ struct cli_option_def {
 static const struct cli_option_def cli_option_table[] = {
     OPT("--help", OPT_ID_HELP, 0, OPT_ALL | OPT_CON | OPT_MODEL),
     OPT("-h", OPT_ID_HELP, 0, OPT_ALL | OPT_CON | OPT_MODEL),
-    OPT("--preset", OPT_ID_PRESET, 1, OPT_ALL | OPT_MODEL),
-    OPT("--conicity", OPT_ID_CONICITY, 1, OPT_ALL | OPT_MODEL),
+    OPT("--preset", OPT_ID_PRESET, 1, OPT_ALL | OPT_MODEL | OPT_CON),
+    OPT("--conicity", OPT_ID_CONICITY, 1, OPT_ALL | OPT_MODEL | OPT_CON),
     OPT("--flange", OPT_ID_FLANGE, 1, OPT_ALL | OPT_MODEL),
-    OPT("--set", OPT_ID_SET, 1, OPT_ALL | OPT_MODEL),
-    OPT("--conicity-option", OPT_ID_CON_OPTION, 1, OPT_ALL | OPT_MODEL),
+    OPT("--set", OPT_ID_SET, 1, OPT_ALL | OPT_MODEL | OPT_CON),
+    OPT("--conicity-option", OPT_ID_CON_OPTION, 1, OPT_ALL | OPT_MODEL | OPT_CON),
+    OPT("--lambda", OPT_ID_LAMBDA, 0, OPT_CON),
+    OPT("--overlay", OPT_ID_OVERLAY, 1, OPT_CON),
+    OPT_NUM("--ymax", OPT_CON, lambda_ymax, GIVEN(lambda_ymax_given), " mm"),
+    OPT_NUM("--ystep", OPT_CON, lambda_step, GIVEN(lambda_step_given), " mm"),
     OPT("--model", OPT_ID_MODEL, 1, OPT_ALL | OPT_MODEL),
     OPT("--dump", OPT_ID_DUMP, 0, OPT_MODEL),
-    OPT("--units", OPT_ID_UNITS, 1, OPT_ALL | OPT_MODEL),
+    OPT("--units", OPT_ID_UNITS, 1, OPT_ALL | OPT_MODEL | OPT_CON),
     OPT("--system", OPT_ID_SYSTEM, 1, OPT_ALL),
     OPT("--primary", OPT_ID_PRIMARY, 1, OPT_HOPF | OPT_CYCLES | OPT_TWOPAR),
     OPT("--x0", OPT_ID_X0, 1, OPT_ALL),
@@ -447,11 +451,12 @@ static const struct cli_option_def cli_option_table[] = {
     OPT_NUM("--max-steps", OPT_CYCLES, max_steps, GIVEN(max_steps_given), ""),
     OPT_NUM("--max-evals", OPT_CYCLES, max_evals, GIVEN(max_evals_given), ""),
     OPT_NUM("--pd-depth", OPT_CYCLES, pd_depth, GIVEN(pd_depth_given), NULL),
-    OPT("--plot", OPT_ID_PLOT, 1, OPT_CYCLES | OPT_TWOPAR),
-    OPT("--size", OPT_ID_SIZE, 1, OPT_CYCLES | OPT_TWOPAR),
-    OPT_NUM("--font-size", OPT_CYCLES | OPT_TWOPAR, page.font_pt, GIVEN(font_given), " pt"),
-    OPT("--journal", OPT_ID_JOURNAL, 0, OPT_CYCLES | OPT_TWOPAR),
-    OPT("--plot-layout", OPT_ID_PLOT_LAYOUT, 1, OPT_CYCLES | OPT_TWOPAR),
+    OPT("--plot", OPT_ID_PLOT, 1, OPT_CYCLES | OPT_TWOPAR | OPT_CON),
+    OPT("--size", OPT_ID_SIZE, 1, OPT_CYCLES | OPT_TWOPAR | OPT_CON),
+    OPT_NUM("--font-size", OPT_CYCLES | OPT_TWOPAR | OPT_CON, page.font_pt, GIVEN(font_given),
+            " pt"),
+    OPT("--journal", OPT_ID_JOURNAL, 0, OPT_CYCLES | OPT_TWOPAR | OPT_CON),
+    OPT("--plot-layout", OPT_ID_PLOT_LAYOUT, 1, OPT_CYCLES | OPT_TWOPAR | OPT_CON),
     OPT_NUM("--y0", OPT_SIM, y0_mm, GIVEN(y0_given), NULL),
     OPT_NUM("--psi0", OPT_SIM, psi0_mrad, GIVEN(psi0_given), NULL),
     OPT_NUM("--dy0", OPT_SIM, dy0, GIVEN(dy0_given), NULL),
@@ -654,6 +659,17 @@ static int apply_option(const struct cli_option_def *def, const char *value,
         return 0;
     case OPT_ID_DUMP:
         o->dump = 1;
+        return 0;
+    case OPT_ID_LAMBDA:
+        o->lambda = 1;
+        return 0;
+    case OPT_ID_OVERLAY:
+        if (value[0] == '\0') {
+            fprintf(stderr, "hunting: --overlay: empty conicity source\n");
+            return -1;
+        }
+        o->overlays[o->noverlays++] = value;
+        o->lambda = 1;
         return 0;
     case OPT_ID_UNITS:
         if (strcmp(value, "mm") != 0) {
@@ -869,6 +885,28 @@ static int run_command(const struct cli_command_def *cmd, struct cli_options *o)
             return CLI_EXIT_USAGE;
         }
     }
+    if (cmd->id == CMD_CONICITY) {
+        int profile_mode = o->con.wheel[0] != NULL || o->con.rail[0] != NULL ||
+                           o->con.delta_r != NULL;
+        if (o->con_given || o->nsets > 0 || o->ncon_opts > 0) {
+            o->lambda = 1; /* a model conicity source: its lambda(y) */
+        }
+        if (o->lambda && profile_mode) {
+            fprintf(stderr, "hunting conicity: --lambda (or a model conicity source, "
+                            "--overlay) shows lambda(y) of --preset/--conicity sources; the "
+                            "profile and Delta r options (--wheel, --rail, --delta-r) compute "
+                            "tan gamma_e: give one kind\n");
+            return CLI_EXIT_USAGE;
+        }
+        if (o->lambda) {
+            return run_conicity_lambda(o);
+        }
+        if (o->plot != NULL || o->lambda_ymax_given || o->lambda_step_given || o->units_mm) {
+            fprintf(stderr, "hunting conicity: --plot, --ymax, --ystep and --units are options "
+                            "of the lambda(y) mode (--lambda)\n");
+            return CLI_EXIT_USAGE;
+        }
+    }
     if (o->model_file != NULL) {
         int rc = apply_model_file(o);
         if (rc != CLI_EXIT_OK) {
@@ -948,9 +986,11 @@ int main(int argc, char **argv)
     set_defaults(&o, cmd);
     o.sets = calloc((size_t)argc, sizeof *o.sets);
     o.con_opts = calloc((size_t)argc, sizeof *o.con_opts);
-    if (o.sets == NULL || o.con_opts == NULL) {
+    o.overlays = calloc((size_t)argc, sizeof *o.overlays);
+    if (o.sets == NULL || o.con_opts == NULL || o.overlays == NULL) {
         free(o.sets);
         free(o.con_opts);
+        free(o.overlays);
         fprintf(stderr, "hunting: out of memory\n");
         return CLI_EXIT_NUMERIC;
     }
@@ -963,12 +1003,14 @@ int main(int argc, char **argv)
         free(o.sets);
         free(o.con_opts);
         free(o.x0);
+        free(o.overlays);
         return rc > 0 ? CLI_EXIT_OK : CLI_EXIT_USAGE;
     }
     rc = run_command(cmd, &o);
     free(o.sets);
     free(o.con_opts);
     free(o.x0);
+    free(o.overlays);
     model_file_release();
 
     if (fflush(stdout) != 0 || ferror(stdout)) {
