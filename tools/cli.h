@@ -202,6 +202,9 @@ struct hopf_row {
 int read_hopf_rows(const hunting_hopf_list *list, const char *what, struct hopf_row **rows_out,
                    size_t *n_out);
 json_t *json_hopf_points(const struct hopf_row *rows, size_t n);
+/* Eigenvalues: a JSON array of {re, im}; a CSV section "eigenvalues". */
+json_t *json_eigenvalues(const double *re, const double *im, size_t n);
+void csv_eigenvalues(const double *re, const double *im, size_t n, const char *header);
 void csv_hopf_table(const struct hopf_row *rows, size_t n);
 
 /* The commands: each returns an exit code. */

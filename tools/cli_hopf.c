@@ -201,6 +201,34 @@ done:
 
 /* --------------------------------------------------------------- eig */
 
+json_t *json_eigenvalues(const double *re, const double *im, size_t n)
+{
+    json_t *arr = cli_json_array();
+    size_t i;
+
+    for (i = 0; i < n; i++) {
+        json_t *e = cli_json_object();
+        cli_json_put_real(e, "re", re[i]);
+        cli_json_put_real(e, "im", im[i]);
+        cli_json_push(arr, e);
+    }
+    return arr;
+}
+
+void csv_eigenvalues(const double *re, const double *im, size_t n, const char *header)
+{
+    size_t i;
+
+    csv_section("eigenvalues");
+    puts(header);
+    for (i = 0; i < n; i++) {
+        cli_csv_number(stdout, re[i]);
+        putchar(',');
+        cli_csv_number(stdout, im[i]);
+        putchar('\n');
+    }
+}
+
 int run_eig(const struct cli_options *o)
 {
     hunting_system *sys = NULL;
@@ -252,29 +280,16 @@ int run_eig(const struct cli_options *o)
             printf("\nunstable: %zu eigenvalue%s with Re > 0\n", unstable, unstable == 1 ? "" : "s");
         }
     } else if (o->format == FMT_JSON) {
-        json_t *root = cli_json_object(), *arr = cli_json_array();
+        json_t *root = cli_json_object();
         cli_json_put_real(root, "speed", o->speed);
-        for (i = 0; i < n; i++) {
-            json_t *e = cli_json_object();
-            cli_json_put_real(e, "re", re[i]);
-            cli_json_put_real(e, "im", im[i]);
-            cli_json_push(arr, e);
-        }
-        cli_json_put(root, "eigenvalues", arr);
+        cli_json_put(root, "eigenvalues", json_eigenvalues(re, im, n));
         cli_json_put_bool(root, "stable", unstable == 0);
         cli_json_put(root, "model", json_model_value(o, sys));
         if (cli_json_print(stdout, root) != 0) {
             rc = CLI_EXIT_NUMERIC;
         }
     } else {
-        csv_section("eigenvalues");
-        puts("re_per_s,im_rad_per_s");
-        for (i = 0; i < n; i++) {
-            cli_csv_number(stdout, re[i]);
-            putchar(',');
-            cli_csv_number(stdout, im[i]);
-            putchar('\n');
-        }
+        csv_eigenvalues(re, im, n, "re_per_s,im_rad_per_s");
         csv_section("summary");
         puts("speed_mps,stable");
         cli_csv_number(stdout, o->speed);

@@ -343,29 +343,16 @@ int run_user_eig(const struct cli_options *o)
         unstable += re[i] > 0;
     }
     if (o->format == FMT_JSON) {
-        json_t *root = cli_json_object(), *arr = cli_json_array();
+        json_t *root = cli_json_object();
         cli_json_put(root, "state", cli_json_reals(x, n));
-        for (i = 0; i < n; i++) {
-            json_t *e = cli_json_object();
-            cli_json_put_real(e, "re", re[i]);
-            cli_json_put_real(e, "im", im[i]);
-            cli_json_push(arr, e);
-        }
-        cli_json_put(root, "eigenvalues", arr);
+        cli_json_put(root, "eigenvalues", json_eigenvalues(re, im, n));
         cli_json_put_bool(root, "stable", unstable == 0);
         cli_json_put(root, "system", json_user_system(o, sys));
         if (cli_json_print(stdout, root) != 0) {
             rc = CLI_EXIT_NUMERIC;
         }
     } else if (o->format == FMT_CSV) {
-        csv_section("eigenvalues");
-        puts("re_per_time,im_rad_per_time");
-        for (i = 0; i < n; i++) {
-            cli_csv_number(stdout, re[i]);
-            putchar(',');
-            cli_csv_number(stdout, im[i]);
-            putchar('\n');
-        }
+        csv_eigenvalues(re, im, n, "re_per_time,im_rad_per_time");
         csv_state("state", x, n);
         csv_section("summary");
         printf("stable\n%d\n", unstable == 0);

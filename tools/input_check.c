@@ -23,12 +23,34 @@ static int inside(const hunting_conicity *c, double y)
            (d[1] != 0.0 || d[2] != 0.0 || d[3] != 0.0);
 }
 
+/* Sample c on [-span, span]: the largest lambda (and where; the smallest
+ * |y| on ties), whether any sample is inside the table and the largest |y|
+ * inside. */
+static void scan(const hunting_conicity *c, double span, double *lam_max, double *y_at,
+                 int *any_inside, double *ext)
+{
+    size_t k;
+
+    for (k = 0; k < CHECK_SAMPLES; k++) {
+        double y = -span + 2.0 * span * (double)k / (CHECK_SAMPLES - 1);
+        double d[4];
+        if (hunting_conicity_eval(c, y, d) == HUNTING_OK &&
+            (d[0] > *lam_max || (d[0] == *lam_max && fabs(y) < fabs(*y_at)))) {
+            *lam_max = d[0];
+            *y_at = y;
+        }
+        if (inside(c, y)) {
+            *any_inside = 1;
+            *ext = fmax(*ext, fabs(y));
+        }
+    }
+}
+
 int check_conicity_table(const struct cli_options *o)
 {
     hunting_conicity *c = NULL;
     double lam_max = -INFINITY, y_at = 0.0, ext = 0.0;
     int st, any_inside = 0;
-    size_t k;
 
     if (o->units_mm) {
         return CLI_EXIT_OK;
@@ -38,33 +60,10 @@ int check_conicity_table(const struct cli_options *o)
     if (st != HUNTING_OK) {
         return CLI_EXIT_OK; /* the caller's reading reports the error */
     }
-    for (k = 0; k < CHECK_SAMPLES; k++) {
-        double y = -CHECK_SPAN_M + 2.0 * CHECK_SPAN_M * (double)k / (CHECK_SAMPLES - 1);
-        double d[4];
-        if (hunting_conicity_eval(c, y, d) == HUNTING_OK &&
-            (d[0] > lam_max || (d[0] == lam_max && fabs(y) < fabs(y_at)))) {
-            lam_max = d[0];
-            y_at = y;
-        }
-        if (inside(c, y)) {
-            any_inside = 1;
-            ext = fmax(ext, fabs(y));
-        }
-    }
-    /* finer near zero: a table in metres lies within +-0.1 mm */
-    for (k = 0; k < CHECK_SAMPLES; k++) {
-        double y = -CHECK_Y_MIN_M + 2.0 * CHECK_Y_MIN_M * (double)k / (CHECK_SAMPLES - 1);
-        double d[4];
-        if (hunting_conicity_eval(c, y, d) == HUNTING_OK &&
-            (d[0] > lam_max || (d[0] == lam_max && fabs(y) < fabs(y_at)))) {
-            lam_max = d[0];
-            y_at = y;
-        }
-        if (inside(c, y)) {
-            any_inside = 1;
-            ext = fmax(ext, fabs(y));
-        }
-    }
+    /* the table's extent up to 100 mm, then finer near zero: a table in
+     * metres lies within +-0.1 mm */
+    scan(c, CHECK_SPAN_M, &lam_max, &y_at, &any_inside, &ext);
+    scan(c, CHECK_Y_MIN_M, &lam_max, &y_at, &any_inside, &ext);
     hunting_conicity_free(c);
     if (any_inside && ext < CHECK_Y_MIN_M) {
         fprintf(stderr, "hunting: %s: \"%.80s\": the y column spans only |y| < %.3g mm: it looks "

@@ -24,7 +24,7 @@ execute_process(COMMAND ${CMAKE_COMMAND} -E env "PATH=${stubs}:$ENV{PATH}" HUNTI
 if(NOT code EQUAL 1)
   message(FATAL_ERROR "HUNTING_NO_INSTALL=1 with packages missing: exit ${code}, not 1\n${out}${err}")
 endif()
-if(NOT err MATCHES "missing required packages: build-essential cmake pkg-config liblapacke-dev libopenblas-dev libcmocka-dev libcairo2-dev fonts-dejavu-core abigail-tools\n")
+if(NOT err MATCHES "missing required packages: build-essential cmake pkg-config liblapacke-dev libopenblas-dev libcmocka-dev libcairo2-dev fonts-dejavu-core libjansson-dev abigail-tools\n")
   message(FATAL_ERROR "HUNTING_NO_INSTALL=1: the missing packages are not named:\n${err}")
 endif()
 if(NOT out MATCHES "missing optional packages .some tests are skipped without them.: poppler-utils librsvg2-bin")
