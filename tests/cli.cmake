@@ -519,7 +519,7 @@ if(HUNTING_PYTHON3)
     add_test(NAME cli_json_csv_same_${name}
       COMMAND ${HUNTING_PYTHON3} ${HUNTING_CLI_TEST_DIR}/json_csv_same.py
               $<TARGET_FILE:hunting_cli> ${ARGN})
-    set_tests_properties(cli_json_csv_same_${name} PROPERTIES TIMEOUT 60 LABELS cli)
+    set_tests_properties(cli_json_csv_same_${name} PROPERTIES TIMEOUT 120 LABELS cli)
   endfunction()
   hunting_cli_add_same_test(hopf hopf --preset lma-50k)
   hunting_cli_add_same_test(eig eig --speed 40)

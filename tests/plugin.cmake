@@ -9,7 +9,7 @@ if(NOT TARGET hunting_cli OR NOT HUNTING_CONSUMER_PREFIX)
 endif()
 get_target_property(_plugin_lib_type hunting TYPE)
 find_program(HUNTING_PYTHON3 NAMES python3)
-if(_plugin_lib_type STREQUAL "SHARED_LIBRARY" AND HUNTING_PYTHON3 AND NOT HUNTING_SANITIZE)
+if(_plugin_lib_type STREQUAL "SHARED_LIBRARY" AND HUNTING_PYTHON3)
   add_test(NAME cli_plugin_lorenz
     COMMAND ${HUNTING_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/cli/plugin_check.py
             ${CMAKE_C_COMPILER} ${HUNTING_CONSUMER_PREFIX} ${CMAKE_INSTALL_LIBDIR}
