@@ -543,3 +543,11 @@ hunting_cli_add_picture_test(lambda_plot_png lambda_fig5.png
   ARGS conicity --preset lma-50k --overlay lma-100k --overlay lma-200k)
 hunting_cli_add_picture_test(lambda_plot_pdf lambda_fig5.pdf
   ARGS conicity --preset lma-50k --overlay lma-100k --overlay lma-200k --journal)
+string(REPEAT "9" 300 _long_number)
+string(REPEAT "9" 80 _n80)
+hunting_cli_add_test(long_number 2 STDERR "--vmin: \"${_n80}\" is not a number"
+  ARGS hopf --vmin ${_long_number}x)
+hunting_cli_add_test(long_set 2 STDERR "--set: \"${_n80}\" is not a number"
+  ARGS hopf --set m=${_long_number}x)
+unset(_long_number)
+unset(_n80)

@@ -44,17 +44,17 @@ int parse_number(const char *option, const char *text, double *out)
         return -1;
     }
     if (isspace((unsigned char)text[0])) {
-        fprintf(stderr, "hunting: %s: \"%s\" is not a number\n", option, text);
+        fprintf(stderr, "hunting: %s: \"%.80s\" is not a number\n", option, text);
         return -1;
     }
     errno = 0;
     v = strtod(text, &end);
     if (end == text || *end != '\0') {
-        fprintf(stderr, "hunting: %s: \"%s\" is not a number\n", option, text);
+        fprintf(stderr, "hunting: %s: \"%.80s\" is not a number\n", option, text);
         return -1;
     }
     if (!isfinite(v)) {
-        fprintf(stderr, "hunting: %s: \"%s\" is not a finite number\n", option, text);
+        fprintf(stderr, "hunting: %s: \"%.80s\" is not a finite number\n", option, text);
         return -1;
     }
     *out = v;
@@ -65,7 +65,7 @@ int set_conicity_source(struct cli_options *o, const char *option, enum cli_coni
                         const char *arg)
 {
     if (o->con_given) {
-        fprintf(stderr, "hunting: %s: a conicity source was already given (%s %s); give only one\n",
+        fprintf(stderr, "hunting: %s: a conicity source was already given (%s %.80s); give only one\n",
                 option, o->con_option, o->con_arg);
         return -1;
     }
@@ -94,7 +94,7 @@ int parse_conicity_spec(struct cli_options *o, const char *spec)
         if (strncmp(spec, kinds[k].prefix, len) == 0) {
             const char *arg = spec + len;
             if (arg[0] == '\0') {
-                fprintf(stderr, "hunting: --conicity: \"%s\" has nothing after the colon\n", spec);
+                fprintf(stderr, "hunting: --conicity: \"%.80s\" has nothing after the colon\n", spec);
                 return -1;
             }
             if (kinds[k].kind == CON_CONSTANT && parse_number("--conicity", arg, &o->con_value) != 0) {
@@ -104,7 +104,7 @@ int parse_conicity_spec(struct cli_options *o, const char *spec)
         }
     }
     fprintf(stderr,
-            "hunting: --conicity: \"%s\" is not a conicity source; expected constant:VALUE, "
+            "hunting: --conicity: \"%.80s\" is not a conicity source; expected constant:VALUE, "
             "table:FILE, gaussian:FILE, preset:NAME, delta-r:FILE or profiles:WHEEL,RAIL\n",
             spec);
     return -1;
@@ -117,12 +117,12 @@ int parse_set(struct cli_options *o, const char *text)
     size_t len;
 
     if (eq == NULL || eq == text) {
-        fprintf(stderr, "hunting: --set: \"%s\" is not of the form NAME=VALUE\n", text);
+        fprintf(stderr, "hunting: --set: \"%.80s\" is not of the form NAME=VALUE\n", text);
         return -1;
     }
     len = (size_t)(eq - text);
     if (len >= sizeof s->name) {
-        fprintf(stderr, "hunting: --set %s: unknown parameter\n", text);
+        fprintf(stderr, "hunting: --set %.80s: unknown parameter\n", text);
         return -1;
     }
     memcpy(s->name, text, len);
@@ -142,19 +142,19 @@ int parse_params(struct cli_options *o, const char *text)
     size_t len1, len2;
 
     if (comma == NULL || strchr(comma + 1, ',') != NULL) {
-        fprintf(stderr, "hunting: --params: \"%s\" is not two parameter names P1,P2 (e.g. "
+        fprintf(stderr, "hunting: --params: \"%.80s\" is not two parameter names P1,P2 (e.g. "
                         "K1x,K1y)\n", text);
         return -1;
     }
     len1 = (size_t)(comma - text);
     len2 = strlen(comma + 1);
     if (len1 == 0 || len2 == 0) {
-        fprintf(stderr, "hunting: --params: \"%s\" has an empty parameter name; expected "
+        fprintf(stderr, "hunting: --params: \"%.80s\" has an empty parameter name; expected "
                         "P1,P2\n", text);
         return -1;
     }
     if (len1 >= CLI_NAME_SIZE || len2 >= CLI_NAME_SIZE) {
-        fprintf(stderr, "hunting: --params: \"%s\": unknown parameter (name too long)\n", text);
+        fprintf(stderr, "hunting: --params: \"%.80s\": unknown parameter (name too long)\n", text);
         return -1;
     }
     memcpy(o->params[0], text, len1);
@@ -206,12 +206,12 @@ int parse_range(const char *option, const char *text, double *r)
     size_t len;
 
     if (colon == NULL || strchr(colon + 1, ':') != NULL) {
-        fprintf(stderr, "hunting: %s: \"%s\" is not a range A:B\n", option, text);
+        fprintf(stderr, "hunting: %s: \"%.80s\" is not a range A:B\n", option, text);
         return -1;
     }
     len = (size_t)(colon - text);
     if (len >= sizeof a) {
-        fprintf(stderr, "hunting: %s: \"%s\" is not a range A:B\n", option, text);
+        fprintf(stderr, "hunting: %s: \"%.80s\" is not a range A:B\n", option, text);
         return -1;
     }
     memcpy(a, text, len);
@@ -220,7 +220,7 @@ int parse_range(const char *option, const char *text, double *r)
         return -1;
     }
     if (!(r[0] < r[1])) {
-        fprintf(stderr, "hunting: %s: the range %s is empty; A must be less than B\n", option,
+        fprintf(stderr, "hunting: %s: the range %.80s is empty; A must be less than B\n", option,
                 text);
         return -1;
     }
@@ -236,7 +236,7 @@ static int parse_grid_count(const char *text, const char *part, size_t *n)
         return -1;
     }
     if (!(v >= 1 && v <= CLI_MAX_GRID && v == floor(v))) {
-        fprintf(stderr, "hunting: --grid: %s: \"%s\" must be a whole number from 1 to %.0f\n",
+        fprintf(stderr, "hunting: --grid: %s: \"%.80s\" must be a whole number from 1 to %.0f\n",
                 text, part, CLI_MAX_GRID);
         return -1;
     }
@@ -253,7 +253,7 @@ int parse_whole(const char *option, const char *text, double lo, const char *lo_
         return -1;
     }
     if (!(n >= lo && n <= hi && n == floor(n))) {
-        fprintf(stderr, "hunting: %s: \"%s\" must be a whole number from %s to %.0f\n", option,
+        fprintf(stderr, "hunting: %s: \"%.80s\" must be a whole number from %s to %.0f\n", option,
                 text, lo_text, hi);
         return -1;
     }
@@ -269,7 +269,7 @@ int parse_grid(const char *text, size_t *grid)
     size_t len;
 
     if (x == NULL || strpbrk(x + 1, "xX") != NULL || (size_t)(x - text) >= sizeof a) {
-        fprintf(stderr, "hunting: --grid: \"%s\" is not of the form NxM (e.g. 32x24)\n", text);
+        fprintf(stderr, "hunting: --grid: \"%.80s\" is not of the form NxM (e.g. 32x24)\n", text);
         return -1;
     }
     len = (size_t)(x - text);
@@ -279,7 +279,7 @@ int parse_grid(const char *text, size_t *grid)
         return -1;
     }
     if ((double)grid[0] * (double)grid[1] > CLI_MAX_GRID_POINTS) {
-        fprintf(stderr, "hunting: --grid: %s has more than %.0f points\n", text,
+        fprintf(stderr, "hunting: --grid: %.80s has more than %.0f points\n", text,
                 CLI_MAX_GRID_POINTS);
         return -1;
     }
@@ -359,7 +359,7 @@ int build_conicity(const struct cli_options *o, hunting_conicity **con)
     case CON_PRESET:
         st = hunting_conicity_create_preset(con, o->con_arg);
         if (st == HUNTING_EUNKNOWN) {
-            fprintf(stderr, "hunting: %s: unknown preset \"%s\" (known: ", o->con_option, o->con_arg);
+            fprintf(stderr, "hunting: %s: unknown preset \"%.80s\" (known: ", o->con_option, o->con_arg);
             print_presets(stderr);
             fputs(")\n", stderr);
             return CLI_EXIT_USAGE;
@@ -394,7 +394,7 @@ int build_conicity(const struct cli_options *o, hunting_conicity **con)
             if (detail == NULL) {
                 detail = "";
             }
-            fprintf(stderr, "hunting: %s: cannot load %s file \"%s\": %s%s%s\n", o->con_option,
+            fprintf(stderr, "hunting: %s: cannot load %s file \"%.80s\": %s%s%s\n", o->con_option,
                     o->con_kind == CON_TABLE ? "table" : "gaussian", o->con_arg,
                     text, detail[0] != '\0' ? ": " : "", detail);
         } else {
@@ -427,7 +427,7 @@ int build_system(const struct cli_options *o, double speed, hunting_system **sys
         }
         st = hunting_vehicle_set_by_name(veh, s->name, s->value);
         if (st == HUNTING_EUNKNOWN) {
-            fprintf(stderr, "hunting: --set %s: unknown parameter \"%s\" (known: m J r0 b b1 K1x "
+            fprintf(stderr, "hunting: --set %.80s: unknown parameter \"%.80s\" (known: m J r0 b b1 K1x "
                             "K1y f11 f22 W lam_scale)\n", s->text, s->name);
             rc = CLI_EXIT_USAGE;
             goto done;
@@ -448,7 +448,7 @@ int build_system(const struct cli_options *o, double speed, hunting_system **sys
 
     st = hunting_flange_create_by_name(&fl, o->flange);
     if (st == HUNTING_EUNKNOWN) {
-        fprintf(stderr, "hunting: --flange: unknown flange law \"%s\" (known: exponential, deadband, "
+        fprintf(stderr, "hunting: --flange: unknown flange law \"%.80s\" (known: exponential, deadband, "
                         "smooth-deadband, none)\n", o->flange);
         rc = CLI_EXIT_USAGE;
         goto done;
@@ -587,13 +587,13 @@ int resolve_param(const hunting_system *sys, const char *option, const char *nam
                   size_t *idx)
 {
     if (hunting_system_param_index(sys, name, idx) != HUNTING_OK) {
-        fprintf(stderr, "hunting: %s: unknown parameter \"%s\" (known: ", option, name);
+        fprintf(stderr, "hunting: %s: unknown parameter \"%.80s\" (known: ", option, name);
         print_param_names(stderr, sys, HUNTING_WHEELSET_V);
         fputs(")\n", stderr);
         return CLI_EXIT_USAGE;
     }
     if (*idx == HUNTING_WHEELSET_V) {
-        fprintf(stderr, "hunting: %s: \"%s\" is the speed, in which the Hopf points are sought; "
+        fprintf(stderr, "hunting: %s: \"%.80s\" is the speed, in which the Hopf points are sought; "
                         "name another parameter (see --vmin/--vmax for the speed)\n",
                 option, name);
         return CLI_EXIT_USAGE;
@@ -683,7 +683,7 @@ int open_plot(const struct cli_options *o, FILE **plot)
     }
     *plot = fopen(o->plot, "wb");
     if (*plot == NULL) {
-        fprintf(stderr, "hunting: --plot: cannot open \"%s\" for writing: %s\n", o->plot,
+        fprintf(stderr, "hunting: --plot: cannot open \"%.80s\" for writing: %s\n", o->plot,
                 strerror(errno));
         return CLI_EXIT_USAGE;
     }
@@ -699,12 +699,12 @@ int close_plot(const struct cli_options *o, FILE *plot, int ok, int written, int
         return rc;
     }
     if (ok && !written) {
-        fprintf(stderr, "hunting: --plot: error writing \"%s\"\n", o->plot);
+        fprintf(stderr, "hunting: --plot: error writing \"%.80s\"\n", o->plot);
         ok = 0;
         rc = CLI_EXIT_NUMERIC;
     }
     if (fclose(plot) != 0 && ok) {
-        fprintf(stderr, "hunting: --plot: error writing \"%s\"\n", o->plot);
+        fprintf(stderr, "hunting: --plot: error writing \"%.80s\"\n", o->plot);
         ok = 0;
         rc = CLI_EXIT_NUMERIC;
     }

@@ -688,7 +688,7 @@ static int apply_option(const struct cli_option_def *def, const char *value,
         } else if (strcmp(value, "csv") == 0) {
             o->format = FMT_CSV;
         } else {
-            fprintf(stderr, "hunting: --format: unknown format \"%s\" (text, json or csv)\n",
+            fprintf(stderr, "hunting: --format: unknown format \"%.80s\" (text, json or csv)\n",
                     value);
             return -1;
         }
