@@ -2,6 +2,7 @@
 # white-box tests both use those objects.
 set(HUNTING_SOURCES
   core/error.c
+  core/options.c
   core/version.c
   core/linalg.c
   core/table.c

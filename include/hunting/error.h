@@ -30,7 +30,9 @@ enum hunting_status {
     HUNTING_ECALLBACK = -14,   /* a user callback returned a non-zero status */
     HUNTING_ENOTHOPF = -15,    /* the point given is not a Hopf point */
     HUNTING_EDIM = -16,        /* a dimension is zero or does not match */
-    HUNTING_EBUDGET = -17      /* a deterministic step or evaluation budget ran out (since 0.3.0) */
+    HUNTING_EBUDGET = -17,     /* a deterministic step or evaluation budget ran out (since 0.3.0) */
+    HUNTING_ECANCELLED = -18   /* a progress callback asked to stop: the result handle is
+                                  returned holding the partial result (since 1.0.0) */
 };
 
 /* Fixed English text for a status code; never NULL, static storage. */
@@ -42,6 +44,12 @@ HUNTING_API const char *hunting_strerror(int status);
  * thread (successful calls leave it alone; so do hunting_strerror() and this
  * function) and emptied by hunting_clear_error(). */
 HUNTING_API const char *hunting_last_error(void);
+
+/* The non-zero value a user callback last returned that made a libhunting
+ * call of the calling thread fail with HUNTING_ECANCELLED (a progress
+ * callback, options.h) or HUNTING_ECALLBACK; 0 if none yet.  Per thread;
+ * replaced by the next such failure. */
+HUNTING_API int hunting_last_callback_status(void);
 
 /* Forget the calling thread's last error detail. */
 HUNTING_API void hunting_clear_error(void);

@@ -6,6 +6,7 @@
 #include "export.h"
 #include "version.h"
 #include "error.h"
+#include "options.h"
 #include "system.h"
 #include "vehicle.h"
 #include "conicity.h"

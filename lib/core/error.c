@@ -2,6 +2,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "core/options.h"
 #include "core/status.h"
 
 #define HX_MSG_LEN 512
@@ -31,11 +32,18 @@ const char *hunting_strerror(int status)
     case HUNTING_ENOTHOPF: return "the point is not a Hopf point";
     case HUNTING_EDIM: return "dimension is zero or does not match";
     case HUNTING_EBUDGET: return "the step or evaluation budget ran out";
+    case HUNTING_ECANCELLED: return "cancelled by the progress callback";
     default: return "unknown status code";
     }
 }
 
 const char *hunting_last_error(void) { return hx_last_msg; }
+
+static _Thread_local int hx_callback_status;
+
+int hunting_last_callback_status(void) { return hx_callback_status; }
+
+void hx_set_callback_status(int value) { hx_callback_status = value; }
 
 void hunting_clear_error(void) { hx_last_msg[0] = '\0'; }
 

@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "core/linalg.h"
+#include "core/options.h"
 #include "core/status.h"
 #include "systems/system_impl.h"
 
@@ -16,6 +17,7 @@ size_t hx_eval_work(size_t n) { return 2 * n * n + 6 * n; }
  * as the cause (a user callback's last error may be stale, so it is not). */
 static int callback_failed(const hunting_system *s, const char *which, int rc)
 {
+    if (rc < 0) hx_set_callback_status(rc);
     const char *cause = s->ops != NULL ? hunting_last_error() : "";
     const char *sep = cause[0] != '\0' ? ": " : "";
     if (rc > 0)
@@ -25,8 +27,35 @@ static int callback_failed(const hunting_system *s, const char *which, int rc)
                    rc, sep, cause);
 }
 
+/* the calling thread's model evaluations (core/options.h) */
+static _Thread_local struct hx_evals hx_evals_count;
+
+void hx_evals_now(struct hx_evals *e) { *e = hx_evals_count; }
+
+void hx_evals_since(const struct hx_evals *mark, struct hx_evals *d)
+{
+    d->rhs = hx_evals_count.rhs - mark->rhs;
+    d->jac = hx_evals_count.jac - mark->jac;
+}
+
+void hx_evals_add(const struct hx_evals *d)
+{
+    hx_evals_count.rhs += d->rhs;
+    hx_evals_count.jac += d->jac;
+}
+
+int hx_evaluations_out(const struct hx_evals *e, long long steps, long long *rhs, long long *jac,
+                       long long *nsteps)
+{
+    if (rhs) *rhs = e->rhs;
+    if (jac) *jac = e->jac;
+    if (nsteps) *nsteps = steps;
+    return HUNTING_OK;
+}
+
 int hx_eval_rhs(const hunting_system *s, const double *x, const double *p, double *f)
 {
+    hx_evals_count.rhs++;
     int rc = s->rhs(x, p, f, s->user);
     return rc ? callback_failed(s, "right-hand side", rc) : HUNTING_OK;
 }
@@ -58,6 +87,7 @@ int hx_eval_jac(const hunting_system *s, const double *x, const double *p, doubl
 {
     size_t n = s->n;
     if (s->jac) {
+        hx_evals_count.jac++;
         int rc = s->jac(x, p, jac, s->user);
         return rc ? callback_failed(s, "Jacobian", rc) : HUNTING_OK;
     }
