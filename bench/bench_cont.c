@@ -121,7 +121,7 @@ static void bench_generic(size_t n)
     int hreps = n <= 12 ? 20 : 1;
     size_t found = 0;
     for (int r = 0; r < hreps; r++) {
-        check(hunting_hopf_find(s, 0, 0.0, 1.0, NULL, 0, &h), "hopf");
+        check(hunting_hopf_find(s, 0, 0.0, 1.0, NULL, NULL, &h), "hopf");
         found = hunting_hopf_count(h);
         if (r + 1 < hreps) hunting_hopf_list_free(h);
     }
@@ -182,7 +182,7 @@ int main(int argc, char **argv)
         double vh = 0, l1 = 0, t0 = cpu();
         for (int r = 0; r < reps; r++) {
             hunting_hopf_list *h;
-            check(hunting_hopf_find(s, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, 0, &h), "hopf");
+            check(hunting_hopf_find(s, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, NULL, &h), "hopf");
             hunting_hopf_param(h, 0, &vh);
             hunting_hopf_lyapunov(h, 0, &l1, NULL);
             hunting_hopf_list_free(h);

@@ -71,22 +71,22 @@ int main(int argc, char **argv)
         check(hunting_conicity_create_preset(&con, presets[k]), "preset");
         check(hunting_flange_create_by_name(&fl, "exponential"), "flange");
         check(hunting_wheelset_create(&sys, veh, con, fl, 40.0), "wheelset");
-        check(hunting_hopf_find(sys, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, 0, &h), "hopf");
+        check(hunting_hopf_find(sys, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, NULL, &h), "hopf");
         const double ntst[2] = {60, 120};
         for (int r = 0; r < 2; r++) {
-            hunting_cycle_options *o;
+            hunting_options *o;
             hunting_cycle_branch *b;
-            check(hunting_cycle_options_create(&o), "options");
-            check(hunting_cycle_options_wheelset(o), "opt");
-            check(hunting_cycle_options_set(o, HUNTING_CYCLE_PMAX, pmax), "opt");
-            check(hunting_cycle_options_set(o, HUNTING_CYCLE_NTST, ntst[r]), "opt");
+            check(hunting_options_create(&o, HUNTING_ANALYSIS_CYCLES), "options");
+            check(hunting_options_wheelset(o), "opt");
+            check(hunting_options_set_double(o, HUNTING_CYCLES_OPT_PMAX, pmax), "opt");
+            check(hunting_options_set_int(o, HUNTING_CYCLES_OPT_NTST, (long long)(ntst[r])), "opt");
             double t0 = cpu();
             check(hunting_cycles_from_hopf(sys, HUNTING_WHEELSET_V, h, 0, o, &b), "cycles");
             double t = cpu() - t0;
             total[r] += t;
             int found, at_fold;
             double vn;
-            long nrhs, njac;
+            long long nrhs, njac;
             check(hunting_cycle_nonlinear_critical(b, &found, &vn, NULL, &at_fold), "V_N");
             check(hunting_cycle_evaluations(b, &nrhs, &njac, NULL), "evaluations");
             char settings[40], vns[32];
@@ -101,10 +101,10 @@ int main(int argc, char **argv)
                 np += hunting_cycle_count(sub);
                 nsp += hunting_cycle_special_count(sub);
             }
-            printf("%-9s %-16s %6zu %4zu %14s %9.1f %8.3f %9ld %9ld %4zu\n", presets[k], settings, np,
+            printf("%-9s %-16s %6zu %4zu %14s %9.1f %8.3f %9lld %9lld %4zu\n", presets[k], settings, np,
                    nsp, vns, 1e3 * t, 1e3 * t / (double)np, nrhs, njac, hunting_cycle_branch_count(b));
             hunting_cycle_branch_free(b);
-            hunting_cycle_options_free(o);
+            hunting_options_free(o);
         }
         hunting_hopf_list_free(h);
         hunting_system_free(sys);
@@ -125,21 +125,21 @@ int main(int argc, char **argv)
         double mu0 = -0.1, *x0 = calloc(n, sizeof *x0);
         hunting_system *s;
         hunting_hopf_list *h;
-        hunting_cycle_options *o;
+        hunting_options *o;
         hunting_cycle_branch *b;
         check(hunting_system_create(&s, n, 1, names, &mu0, chain_rhs, &dims[k]), "system");
         check(hunting_system_set_jacobian(s, chain_jac), "jacobian");
-        check(hunting_hopf_find(s, 0, -0.5, 0.5, x0, 0, &h), "hopf");
-        check(hunting_cycle_options_create(&o), "options");
-        check(hunting_cycle_options_set(o, HUNTING_CYCLE_MAX_POINTS, 40), "opt");
-        check(hunting_cycle_options_set(o, HUNTING_CYCLE_DS_MAX, 0.05), "opt");
+        check(hunting_hopf_find(s, 0, -0.5, 0.5, x0, NULL, &h), "hopf");
+        check(hunting_options_create(&o, HUNTING_ANALYSIS_CYCLES), "options");
+        check(hunting_options_set_int(o, HUNTING_CYCLES_OPT_MAX_POINTS, (long long)(40)), "opt");
+        check(hunting_options_set_double(o, HUNTING_CYCLES_OPT_DS_MAX, 0.05), "opt");
         double t0 = cpu();
         check(hunting_cycles_from_hopf(s, 0, h, 0, o, &b), "cycles");
         double t = (cpu() - t0) / (double)hunting_cycle_count(b);
         if (k == 0) base = t;
         printf("%4zu %10.3f %12.1f\n", n, 1e3 * t, t / base);
         hunting_cycle_branch_free(b);
-        hunting_cycle_options_free(o);
+        hunting_options_free(o);
         hunting_hopf_list_free(h);
         hunting_system_free(s);
         free(x0);

@@ -13,6 +13,19 @@
 
 #include "hunting/hunting.h"
 
+/* hunting_hopf_find with the option ngrid (0: the default). */
+static inline int hopf_find_ngrid(const hunting_system *s, size_t ipar, double pmin, double pmax,
+                                  const double *x0, long long ngrid, hunting_hopf_list **out)
+{
+    hunting_options *o = NULL;
+    int rc = hunting_options_create(&o, HUNTING_ANALYSIS_HOPF);
+    if (!rc && ngrid) rc = hunting_options_set_int(o, HUNTING_HOPF_OPT_NGRID, ngrid);
+    if (!rc) rc = hunting_hopf_find(s, ipar, pmin, pmax, x0, o, out);
+    hunting_options_free(o);
+    return rc;
+}
+
+
 static double now(void)
 {
     struct timespec t;
@@ -77,7 +90,7 @@ int main(int argc, char **argv)
     });
 
     hunting_hopf_list *h;
-    check(hunting_hopf_find(sys, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, 0, &h), "hopf");
+    check(hunting_hopf_find(sys, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, NULL, &h), "hopf");
     double vh, om, l1, c1;
     check(hunting_hopf_param(h, 0, &vh), "param");
     check(hunting_hopf_omega(h, 0, &om), "omega");
@@ -90,7 +103,7 @@ int main(int argc, char **argv)
         snprintf(label, sizeof label, "Hopf search [5, 200] m/s, ngrid %zu%s, with l1", ngrid,
                  ngrid == 16 ? " (default)" : "");
         TIME_IT(label, 500, {
-            check(hunting_hopf_find(sys, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, ngrid, &h), "hopf");
+            check(hopf_find_ngrid(sys, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, ngrid, &h), "hopf");
             sink += (double)hunting_hopf_count(h);
             hunting_hopf_list_free(h);
         });

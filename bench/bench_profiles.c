@@ -101,7 +101,7 @@ int main(void)
         hunting_flange_create_none(&f);
         hunting_wheelset_create(&s, v, con, f, 40.0);
         hunting_hopf_list *h;
-        if (check(hunting_hopf_find(s, HUNTING_WHEELSET_V, 5.0, 300.0, NULL, 0, &h), "hopf")) return 1;
+        if (check(hunting_hopf_find(s, HUNTING_WHEELSET_V, 5.0, 300.0, NULL, NULL, &h), "hopf")) return 1;
         if (hunting_hopf_count(h) > 0) hunting_hopf_param(h, 0, &vh);
         tch[k] = (cpu() - t0) * 1e3;
         hunting_hopf_list_free(h);

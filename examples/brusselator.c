@@ -65,7 +65,7 @@ int main(void)
     }
 
     /* Follow the equilibrium from x0 over B in [1, 10] and find Hopf points. */
-    if ((st = hunting_hopf_find(sys, ib, bmin, bmax, x0, 0, &hopf)) != 0) {
+    if ((st = hunting_hopf_find(sys, ib, bmin, bmax, x0, NULL, &hopf)) != 0) {
         goto fail;
     }
     if (hunting_hopf_count(hopf) != 1) {

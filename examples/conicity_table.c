@@ -50,7 +50,7 @@ static int critical_speed(const hunting_conicity *con, double *v_h)
     if ((st = hunting_vehicle_create(&veh)) == 0 &&
         (st = hunting_flange_create_by_name(&fl, "exponential")) == 0 &&
         (st = hunting_wheelset_create(&sys, veh, con, fl, 5.0)) == 0 &&
-        (st = hunting_hopf_find(sys, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, 0, &hopf)) == 0) {
+        (st = hunting_hopf_find(sys, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, NULL, &hopf)) == 0) {
         st = hunting_hopf_count(hopf) > 0 ? hunting_hopf_param(hopf, 0, v_h) : -1;
     }
     hunting_hopf_list_free(hopf);

@@ -38,7 +38,7 @@ int main(int argc, char **argv)
     hunting_flange *fl = NULL;
     hunting_system *sys = NULL;
     hunting_hopf_list *hopf = NULL;
-    hunting_cycle_options *opt = NULL;
+    hunting_options *opt = NULL;
     hunting_cycle_branch *br = NULL;
     double v_h, v_n, a_n;
     size_t i, j, n;
@@ -49,7 +49,7 @@ int main(int argc, char **argv)
     TRY(hunting_conicity_create_preset(&con, preset));
     TRY(hunting_flange_create_by_name(&fl, "exponential"));
     TRY(hunting_wheelset_create(&sys, veh, con, fl, 5.0));
-    TRY(hunting_hopf_find(sys, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, 0, &hopf));
+    TRY(hunting_hopf_find(sys, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, NULL, &hopf));
     if (hunting_hopf_count(hopf) == 0) {
         printf("%s: no Hopf point in [5, 200] m/s, so no hunting cycles\n", preset);
         rc = 0;
@@ -58,14 +58,14 @@ int main(int argc, char **argv)
     TRY(hunting_hopf_param(hopf, 0, &v_h));
 
     /* 2. Continuation options: the wheelset's (the library's
-     *    hunting_cycle_options_wheelset): stop beyond 15 mm of lateral
+     *    hunting_options_wheelset): stop beyond 15 mm of lateral
      *    amplitude, measure the amplitude in y, and scale the arclength so
      *    that one unit is about 1 mm of amplitude (1e-3 m) or 1 m/s of
      *    speed: the step control then treats both alike.  Here the speed
      *    range is cut to 5..80 m/s. */
-    TRY(hunting_cycle_options_create(&opt));
-    TRY(hunting_cycle_options_wheelset(opt));
-    TRY(hunting_cycle_options_set(opt, HUNTING_CYCLE_PMAX, 80.0));
+    TRY(hunting_options_create(&opt, HUNTING_ANALYSIS_CYCLES));
+    TRY(hunting_options_wheelset(opt));
+    TRY(hunting_options_set_double(opt, HUNTING_CYCLES_OPT_PMAX, 80.0));
 
     /* 3. The branch from the first (lowest-speed) Hopf point.  On
      *    HUNTING_ECONVERGE the branch computed so far is still returned. */
@@ -129,7 +129,7 @@ int main(int argc, char **argv)
 
 done:
     hunting_cycle_branch_free(br);
-    hunting_cycle_options_free(opt);
+    hunting_options_free(opt);
     hunting_hopf_list_free(hopf);
     hunting_system_free(sys);
     hunting_flange_free(fl);

@@ -151,7 +151,7 @@ int main(int argc, char **argv)
     hunting_flange *fl = NULL;
     hunting_system *sys = NULL;
     hunting_hopf_list *hopf = NULL;
-    hunting_cycle_options *opt = NULL;
+    hunting_options *opt = NULL;
     hunting_cycle_branch *br = NULL;
     double v_h, v_n = 0.0, lo[MAX_WINDOWS], hi[MAX_WINDOWS];
     double x_big[HUNTING_WHEELSET_DIM], T_big = 0.0, a_big = 0.0;
@@ -170,15 +170,15 @@ int main(int argc, char **argv)
     TRY(hunting_conicity_create_preset(&con, preset));
     TRY(hunting_flange_create_by_name(&fl, "exponential"));
     TRY(hunting_wheelset_create(&sys, veh, con, fl, 5.0));
-    TRY(hunting_hopf_find(sys, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, 0, &hopf));
+    TRY(hunting_hopf_find(sys, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, NULL, &hopf));
     if (hunting_hopf_count(hopf) == 0) {
         printf("%s: no Hopf point in [5, 200] m/s\n", preset);
         rc = 0;
         goto done;
     }
     TRY(hunting_hopf_param(hopf, 0, &v_h));
-    TRY(hunting_cycle_options_create(&opt));
-    TRY(hunting_cycle_options_wheelset(opt));
+    TRY(hunting_options_create(&opt, HUNTING_ANALYSIS_CYCLES));
+    TRY(hunting_options_wheelset(opt));
     TRY(hunting_cycles_from_hopf(sys, HUNTING_WHEELSET_V, hopf, 0, opt, &br));
     TRY(hunting_cycle_nonlinear_critical(br, &found, &v_n, NULL, NULL));
 
@@ -279,7 +279,7 @@ int main(int argc, char **argv)
 
 done:
     hunting_cycle_branch_free(br);
-    hunting_cycle_options_free(opt);
+    hunting_options_free(opt);
     hunting_hopf_list_free(hopf);
     hunting_system_free(sys);
     hunting_flange_free(fl);

@@ -58,7 +58,7 @@ int main(int argc, char **argv)
     TRY(hunting_conicity_create_preset(&con, preset));
     TRY(hunting_flange_create_by_name(&fl, "exponential"));
     TRY(hunting_wheelset_create(&sys, veh, con, fl, 5.0));
-    TRY(hunting_hopf_find(sys, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, 0, &hopf));
+    TRY(hunting_hopf_find(sys, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, NULL, &hopf));
     if (hunting_hopf_count(hopf) == 0) {
         printf("%s: no Hopf point in [5, 200] m/s\n", preset);
         rc = 0;

@@ -37,7 +37,6 @@
 #define VMAX 300.0 /* GH speeds can be high */
 #define NPRESETS 3
 #define NPLANES 3
-#define NSLICES 15 /* other starting slices tried when the Table 1 one has no GH point */
 #define NMAP 25    /* a NMAP x NMAP map of the sign of l1 as a check */
 
 static const char *const presets[NPRESETS] = {"lma-50k", "lma-100k", "lma-200k"};
@@ -95,23 +94,32 @@ static hunting_system *make_wheelset(const char *preset)
     return s;
 }
 
-/* The critical line in (ip1, ip2) on the ranges r, started at P2 = from.
- * Only the part with the speed inside [VMIN, VMAX] around the start point
- * is kept (the start point is the one at P2 = from).  An empty line is not
- * an error: then there is no GH point on the Hopf curve at P2 = from. */
+/* The critical line in (ip1, ip2) on the ranges r.  The library's starting
+ * policy (twopar.h) starts it at the model's (Table 1) value of P2 and,
+ * when that slice has no GH point, at other slices across the range.  Only
+ * the part with the speed inside [VMIN, VMAX] around the start point is
+ * kept.  An empty line is not an error: then no slice had a GH point. */
 static int compute_line(const hunting_system *s, const size_t *ip, const double r[2][2],
-                        double from, struct line *l)
+                        struct line *l)
 {
     hunting_curve *c = NULL;
+    hunting_options *o = NULL;
     size_t n, k, start = 0, lo, hi;
-    double dbest = INFINITY;
+    double table1;
     int st;
 
     memset(l, 0, sizeof *l);
-    l->from = from;
-    st = hunting_critical_line(s, HUNTING_WHEELSET_V, ip[0], ip[1], VMIN, VMAX, NULL, r[0][0],
-                               r[0][1], r[1][0], r[1][1], from, 0, &c);
+    hunting_system_get_param(s, ip[1], &table1);
+    if ((st = hunting_options_create(&o, HUNTING_ANALYSIS_CRITICAL_LINE)) == HUNTING_OK &&
+        (st = hunting_options_set_double(o, HUNTING_CRITICAL_LINE_OPT_P2_MIN, r[0][0])) == 0 &&
+        (st = hunting_options_set_double(o, HUNTING_CRITICAL_LINE_OPT_P2_MAX, r[0][1])) == 0 &&
+        (st = hunting_options_set_double(o, HUNTING_CRITICAL_LINE_OPT_P3_MIN, r[1][0])) == 0 &&
+        (st = hunting_options_set_double(o, HUNTING_CRITICAL_LINE_OPT_P3_MAX, r[1][1])) == 0) {
+        st = hunting_critical_line(s, HUNTING_WHEELSET_V, ip[0], ip[1], VMIN, VMAX, NULL, o, &c);
+    }
+    hunting_options_free(o);
     if (check(st, "hunting_critical_line") != HUNTING_OK) {
+        hunting_curve_free(c);
         return st;
     }
     n = hunting_curve_count(c);
@@ -130,11 +138,10 @@ static int compute_line(const hunting_system *s, const size_t *ip, const double 
     /* For a critical line, p1 of a point is the speed, p2 and p3 the plane. */
     for (k = 0; k < n; k++) {
         hunting_curve_point(c, k, &l->v[k], &l->p1[k], &l->p2[k], NULL, NULL, NULL);
-        if (fabs(l->p2[k] - from) < dbest) {
-            dbest = fabs(l->p2[k] - from);
-            start = k;
-        }
     }
+    hunting_curve_start(c, &start);
+    l->from = l->p2[start];
+    l->fallback = l->from != table1;
     hunting_curve_free(c);
     lo = hi = start;
     while (lo > 0 && l->v[lo - 1] >= VMIN && l->v[lo - 1] <= VMAX) {
@@ -160,7 +167,7 @@ static double l1_at(const hunting_system *s, const size_t *ip, double a, double 
 
     if (hunting_system_copy(&w, s) == HUNTING_OK && hunting_system_set_param(w, ip[0], a) == 0 &&
         hunting_system_set_param(w, ip[1], b) == 0 &&
-        hunting_hopf_find(w, HUNTING_WHEELSET_V, VMIN, VMAX, NULL, 0, &h) == HUNTING_OK) {
+        hunting_hopf_find(w, HUNTING_WHEELSET_V, VMIN, VMAX, NULL, NULL, &h) == HUNTING_OK) {
         for (k = 0; k < hunting_hopf_count(h); k++) {
             double v, lk;
             hunting_hopf_param(h, k, &v);
@@ -215,18 +222,34 @@ static const char *side_word(int s)
 static int sign_map(const hunting_system *s, const size_t *ip, const double r[2][2],
                     size_t count[3])
 {
-    static double v[NMAP * NMAP], l1[NMAP * NMAP];
-    size_t k;
-    int st = hunting_map(s, HUNTING_WHEELSET_V, ip[0], ip[1], VMIN, VMAX, NULL, r[0][0], r[0][1],
-                         NMAP, r[1][0], r[1][1], NMAP, 0, v, l1);
+    hunting_options *o = NULL;
+    hunting_map_result *m = NULL;
+    size_t i, j;
+    int st;
 
     count[0] = count[1] = count[2] = 0;
+    if ((st = hunting_options_create(&o, HUNTING_ANALYSIS_MAP)) == HUNTING_OK &&
+        (st = hunting_options_set_double(o, HUNTING_MAP_OPT_P2_MIN, r[0][0])) == 0 &&
+        (st = hunting_options_set_double(o, HUNTING_MAP_OPT_P2_MAX, r[0][1])) == 0 &&
+        (st = hunting_options_set_int(o, HUNTING_MAP_OPT_N2, NMAP)) == 0 &&
+        (st = hunting_options_set_double(o, HUNTING_MAP_OPT_P3_MIN, r[1][0])) == 0 &&
+        (st = hunting_options_set_double(o, HUNTING_MAP_OPT_P3_MAX, r[1][1])) == 0 &&
+        (st = hunting_options_set_int(o, HUNTING_MAP_OPT_N3, NMAP)) == 0) {
+        st = hunting_map(s, HUNTING_WHEELSET_V, ip[0], ip[1], VMIN, VMAX, NULL, o, &m);
+    }
+    hunting_options_free(o);
     if (check(st, "hunting_map") != HUNTING_OK) {
+        hunting_map_result_free(m);
         return st;
     }
-    for (k = 0; k < NMAP * NMAP; k++) {
-        count[isnan(l1[k]) ? 2 : l1[k] < 0 ? 0 : 1]++;
+    for (j = 0; j < NMAP; j++) {
+        for (i = 0; i < NMAP; i++) {
+            double l1;
+            hunting_map_cell(m, i, j, NULL, NULL, NULL, &l1, NULL);
+            count[isnan(l1) ? 2 : l1 < 0 ? 0 : 1]++;
+        }
     }
+    hunting_map_result_free(m);
     return HUNTING_OK;
 }
 
@@ -428,18 +451,11 @@ int main(int argc, char **argv)
                 r[j][0] = 0.25 * table1[j];
                 r[j][1] = 4.0 * table1[j];
             }
-            /* 2. The line from the Table 1 slice P2 = table1[1]. */
-            if ((st = compute_line(sys[p], idx, (const double(*)[2])r, table1[1], l)) != 0) {
+            /* 2. The line: from the Table 1 slice P2 = table1[1] or, when that
+             *    slice has no GH point, from another slice across the range
+             *    (the library's starting policy). */
+            if ((st = compute_line(sys[p], idx, (const double(*)[2])r, l)) != 0) {
                 goto done;
-            }
-            /* 3. Nothing there: the line may still cross the plane elsewhere,
-             *    so try other slices of P2 across the range. */
-            for (j = 0; l->n == 0 && j < NSLICES; j++) {
-                double from = r[1][0] + (r[1][1] - r[1][0]) * (j + 0.5) / NSLICES;
-                if ((st = compute_line(sys[p], idx, (const double(*)[2])r, from, l)) != 0) {
-                    goto done;
-                }
-                l->fallback = l->n > 0;
             }
             /* 4. A coarse map of the sign of l1, to see the whole plane. */
             if (sign_map(sys[p], idx, (const double(*)[2])r, count) != HUNTING_OK) {

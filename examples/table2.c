@@ -56,7 +56,7 @@ static int analyse(const struct paper_row *row, struct vn_result *vn)
     hunting_flange *fl = NULL;
     hunting_system *sys = NULL;
     hunting_hopf_list *hopf = NULL;
-    hunting_cycle_options *opt = NULL;
+    hunting_options *opt = NULL;
     hunting_cycle_branch *br = NULL;
     double v_h = 0, omega = 0, l1 = 0, c1 = 0, a_y = 0, side = 0;
     size_t i, j, n, unstable = 1;
@@ -74,7 +74,7 @@ static int analyse(const struct paper_row *row, struct vn_result *vn)
     /* 2. Every Hopf point of the straight-running branch for 5 <= v <= 200
      *    m/s.  NULL: follow the equilibrium from the origin; 0: default grid.
      *    "None found" would be a success with an empty list. */
-    TRY(hunting_hopf_find(sys, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, 0, &hopf), "Hopf search");
+    TRY(hunting_hopf_find(sys, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, NULL, &hopf), "Hopf search");
 
     /* 3. The points come in increasing speed.  Straight running loses its
      *    stability at the first one with no other unstable eigenvalue
@@ -105,8 +105,8 @@ static int analyse(const struct paper_row *row, struct vn_result *vn)
     /* 5. The cycles born there: continue the branch over 5..200 m/s up to
      *    15 mm of lateral amplitude, measuring the amplitude in y with 1 mm
      *    and 1 m/s as the units of arclength (tutorial ./cycles). */
-    TRY(hunting_cycle_options_create(&opt), "cycle options");
-    TRY(hunting_cycle_options_wheelset(opt), "wheelset options");
+    TRY(hunting_options_create(&opt, HUNTING_ANALYSIS_CYCLES), "cycle options");
+    TRY(hunting_options_wheelset(opt), "wheelset options");
     TRY(hunting_cycles_from_hopf(sys, HUNTING_WHEELSET_V, hopf, i, opt, &br), "cycle branch");
     TRY(hunting_cycle_nonlinear_critical(br, &vn->found, &vn->v_n, &vn->amp, &vn->at_fold), "V_N");
     /* For the notes: every special point along the branch (folds LPC,
@@ -142,7 +142,7 @@ static int analyse(const struct paper_row *row, struct vn_result *vn)
 
 done:
     hunting_cycle_branch_free(br);
-    hunting_cycle_options_free(opt);
+    hunting_options_free(opt);
     hunting_hopf_list_free(hopf);
     hunting_system_free(sys);
     hunting_flange_free(fl);

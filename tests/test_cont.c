@@ -409,7 +409,7 @@ static void test_lorenz_every_ngrid(void **state)
     double rh = 470.0 / 19.0, wh = sqrt(1760.0 / 19.0), xh = sqrt(b * (rh - 1.0));
     for (size_t ngrid = 1; ngrid <= 16; ngrid++) {
         hunting_hopf_list *h;
-        assert_ok(hunting_hopf_find(s, 0, 2.0, 40.0, x0, ngrid, &h));
+        assert_ok(hopf_find_ngrid(s, 0, 2.0, 40.0, x0, ngrid, &h));
         if (hunting_hopf_count(h) != 1) fail_msg("ngrid %zu: %zu Hopf points", ngrid, hunting_hopf_count(h));
         double p, w, x[3], l1;
         int type;
@@ -481,7 +481,7 @@ static void check_blocks(struct blocks *B, double pmin, double pmax, size_t ngri
     assert_ok(hunting_system_create(&s, n, 1, names, &p0, blocks_rhs, B));
     assert_ok(hunting_system_set_jacobian(s, blocks_jac));
     hunting_hopf_list *h;
-    assert_ok(hunting_hopf_find(s, 0, pmin, pmax, NULL, ngrid, &h));
+    assert_ok(hopf_find_ngrid(s, 0, pmin, pmax, NULL, ngrid, &h));
     if (hunting_hopf_count(h) != B->k)
         fail_msg("n = %zu, ngrid %zu: %zu Hopf points, expected %zu", n, ngrid, hunting_hopf_count(h),
                  B->k);
@@ -603,7 +603,7 @@ static void test_D4_nan_rhs_never_converges(void **state)
     double pv[2] = {0.0, 1.0}, xs[4];
     assert_status(hunting_equilibrium_follow(s, 0, 2, pv, NULL, xs), HUNTING_ENONFINITE);
     hunting_hopf_list *h = NULL;
-    assert_status(hunting_hopf_find(s, 0, 0.0, 1.0, NULL, 0, &h), HUNTING_ENONFINITE);
+    assert_status(hunting_hopf_find(s, 0, 0.0, 1.0, NULL, NULL, &h), HUNTING_ENONFINITE);
     assert_null(h);
     hunting_system_free(s);
 }
@@ -628,7 +628,7 @@ static void test_D9_rounding_level_is_not_a_crossing(void **state)
         assert_ok(hunting_wheelset_create(&s, veh, c, fl, 5.0));
         assert_ok(hunting_system_set_param(s, HUNTING_WHEELSET_F11, 1e-308));
         hunting_hopf_list *h;
-        assert_ok(hunting_hopf_find(s, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, 0, &h));
+        assert_ok(hunting_hopf_find(s, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, NULL, &h));
         for (size_t i = 0; i < hunting_hopf_count(h); i++) {
             double v, dmu, x[4] = {0, 0, 0, 0}, re[2][4], im[4];
             assert_ok(hunting_hopf_param(h, i, &v));
@@ -683,17 +683,17 @@ static void test_no_nonfinite_success(void **state)
     hunting_system *s;
     hunting_hopf_list *h = NULL;
     assert_ok(hunting_system_create(&s, 2, 1, names, &p0, sl1_rhs, NULL));
-    assert_ok(hunting_hopf_find(s, 0, -1.0, 1.0, NULL, 0, &h)); /* the clean system: fine */
+    assert_ok(hunting_hopf_find(s, 0, -1.0, 1.0, NULL, NULL, &h)); /* the clean system: fine */
     assert_int_equal(hunting_hopf_count(h), 1);
     hunting_hopf_list_free(h);
     h = NULL;
     assert_ok(hunting_system_set_d3(s, nan_d3));
-    int rc = hunting_hopf_find(s, 0, -1.0, 1.0, NULL, 0, &h);
+    int rc = hunting_hopf_find(s, 0, -1.0, 1.0, NULL, NULL, &h);
     assert_true(rc != HUNTING_OK);
     assert_null(h);
     hunting_system_free(s);
     assert_ok(hunting_system_create(&s, 2, 1, names, &p0, nan_beyond_rhs, NULL));
-    assert_status(hunting_hopf_find(s, 0, -1.0, 1.0, NULL, 0, &h), HUNTING_ENONFINITE);
+    assert_status(hunting_hopf_find(s, 0, -1.0, 1.0, NULL, NULL, &h), HUNTING_ENONFINITE);
     assert_null(h);
     hunting_system_free(s);
 }

@@ -21,8 +21,8 @@ static void test_stuart_landau_branch(void **state)
     double pv[4] = {-0.2, 1.3, -0.8, 0.6};
     hunting_system *s;
     assert_ok(oracle_make(&s, ORACLE_STUART_LANDAU, 3, pv));
-    hunting_cycle_options *o = options(-1.0, 0.9);
-    assert_ok(hunting_cycle_options_set(o, HUNTING_CYCLE_RTOL, 1e-12));
+    hunting_options *o = options(-1.0, 0.9);
+    assert_ok(hunting_options_set_double(o, HUNTING_CYCLES_OPT_RTOL, 1e-12));
     hunting_cycle_branch *b = branch_of(s, 0, -1.0, 1.0, NULL, o);
     size_t n = hunting_cycle_count(b);
     assert_true(n > 8);
@@ -51,7 +51,7 @@ static void test_stuart_landau_branch(void **state)
     assert_ok(hunting_cycle_nonlinear_critical(b, &found, NULL, NULL, NULL));
     assert_int_equal(found, 0); /* the branch never goes below mu = 0 */
     hunting_cycle_branch_free(b);
-    hunting_cycle_options_free(o);
+    hunting_options_free(o);
     hunting_system_free(s);
 }
 
@@ -67,8 +67,8 @@ static void test_bautin_fold(void **state)
         double b2 = pv[1], sq = pv[2], fold = b2 * b2 / (4 * sq), r2 = -b2 / (2 * sq);
         hunting_system *s;
         assert_ok(oracle_make(&s, ORACLE_BAUTIN, 3, pv));
-        hunting_cycle_options *o = options(-1.0, 0.3);
-        assert_ok(hunting_cycle_options_set(o, HUNTING_CYCLE_RTOL, 1e-12));
+        hunting_options *o = options(-1.0, 0.3);
+        assert_ok(hunting_options_set_double(o, HUNTING_CYCLES_OPT_RTOL, 1e-12));
         hunting_cycle_branch *b = branch_of(s, 0, -0.5, 0.5, NULL, o);
         assert_int_equal(hunting_cycle_special_count(b), 1);
         int type, found, at_fold;
@@ -90,7 +90,7 @@ static void test_bautin_fold(void **state)
         assert_int_equal(st1, 0);
         assert_int_equal(stl, 1);
         hunting_cycle_branch_free(b);
-        hunting_cycle_options_free(o);
+        hunting_options_free(o);
         hunting_system_free(s);
     }
 }
@@ -120,8 +120,8 @@ static void test_neimark_sacker(void **state)
     double mu0 = -0.2;
     hunting_system *s;
     assert_ok(hunting_system_create(&s, 4, 1, names, &mu0, torus_rhs, NULL));
-    hunting_cycle_options *o = options(-1.0, 0.6);
-    assert_ok(hunting_cycle_options_set(o, HUNTING_CYCLE_RTOL, 1e-11));
+    hunting_options *o = options(-1.0, 0.6);
+    assert_ok(hunting_options_set_double(o, HUNTING_CYCLES_OPT_RTOL, 1e-11));
     hunting_cycle_branch *b = branch_of(s, 0, -0.5, 0.5, NULL, o);
     size_t nns = 0;
     for (size_t j = 0; j < hunting_cycle_special_count(b); j++) {
@@ -143,7 +143,7 @@ static void test_neimark_sacker(void **state)
     }
     assert_int_equal(nns, 1);
     hunting_cycle_branch_free(b);
-    hunting_cycle_options_free(o);
+    hunting_options_free(o);
     hunting_system_free(s);
 }
 
@@ -158,17 +158,17 @@ static int fragile_rhs(const double *x, const double *p, double *f, void *user)
 static void test_bad_input(void **state)
 {
     (void)state;
-    hunting_cycle_options *o;
+    hunting_options *o;
     double v;
-    assert_ok(hunting_cycle_options_create(&o));
-    assert_status(hunting_cycle_options_set(o, 99, 1.0), HUNTING_EINVAL);
-    assert_status(hunting_cycle_options_set(o, HUNTING_CYCLE_DS, 0.0), HUNTING_ERANGE);
-    assert_status(hunting_cycle_options_set(o, HUNTING_CYCLE_DS, NAN), HUNTING_ENONFINITE);
-    assert_status(hunting_cycle_options_set(o, HUNTING_CYCLE_RTOL, 1e-3), HUNTING_ERANGE);
-    assert_status(hunting_cycle_options_set(o, HUNTING_CYCLE_SEGMENTS, 2.5), HUNTING_ERANGE);
-    assert_status(hunting_cycle_options_set(o, HUNTING_CYCLE_MAX_POINTS, 1), HUNTING_ERANGE);
-    assert_ok(hunting_cycle_options_set(o, HUNTING_CYCLE_PMAX, INFINITY));
-    assert_ok(hunting_cycle_options_get(o, HUNTING_CYCLE_DS, &v));
+    assert_ok(hunting_options_create(&o, HUNTING_ANALYSIS_CYCLES));
+    assert_status(hunting_options_set_double(o, 99, 1.0), HUNTING_EINVAL);
+    assert_status(hunting_options_set_double(o, HUNTING_CYCLES_OPT_DS, 0.0), HUNTING_ERANGE);
+    assert_status(hunting_options_set_double(o, HUNTING_CYCLES_OPT_DS, NAN), HUNTING_ENONFINITE);
+    assert_status(hunting_options_set_double(o, HUNTING_CYCLES_OPT_RTOL, 1e-3), HUNTING_ERANGE);
+    assert_status(hunting_options_set_double(o, HUNTING_CYCLES_OPT_NTST, 60.0), HUNTING_EINVAL);
+    assert_status(hunting_options_set_int(o, HUNTING_CYCLES_OPT_MAX_POINTS, (long long)(1)), HUNTING_ERANGE);
+    assert_ok(hunting_options_set_double(o, HUNTING_CYCLES_OPT_PMAX, INFINITY));
+    assert_ok(hunting_options_get_double(o, HUNTING_CYCLES_OPT_DS, &v));
     assert_true(v == 0.05);
 
     double pv[4] = {-0.2, 1.0, -1.0, 0.0}, x0[2] = {0, 0};
@@ -179,12 +179,12 @@ static void test_bad_input(void **state)
     assert_status(hunting_cycles_from_point(s, 0, -0.2, x0, o, &b), HUNTING_ENOTHOPF);
     assert_null(b);
     /* a parameter range that excludes the Hopf point */
-    assert_ok(hunting_cycle_options_set(o, HUNTING_CYCLE_PMIN, 0.1));
+    assert_ok(hunting_options_set_double(o, HUNTING_CYCLES_OPT_PMIN, 0.1));
     assert_status(hunting_cycles_from_point(s, 0, 0.0, x0, o, &b), HUNTING_ERANGE);
     assert_null(b);
-    assert_ok(hunting_cycle_options_set(o, HUNTING_CYCLE_PMIN, -INFINITY));
+    assert_ok(hunting_options_set_double(o, HUNTING_CYCLES_OPT_PMIN, -INFINITY));
     /* from a Hopf point given by hand */
-    assert_ok(hunting_cycle_options_set(o, HUNTING_CYCLE_PMAX, 0.5));
+    assert_ok(hunting_options_set_double(o, HUNTING_CYCLES_OPT_PMAX, 0.5));
     assert_ok(hunting_cycles_from_point(s, 0, 1e-9, x0, o, &b));
     assert_true(hunting_cycle_count(b) > 5);
     hunting_cycle_branch_free(b);
@@ -198,7 +198,7 @@ static void test_bad_input(void **state)
         const char *names[] = {"mu", "w0", "a", "b"};
         assert_ok(hunting_system_create(&fr, 2, 4, names, pv, fragile_rhs, &code));
         assert_ok(hunting_system_set_jacobian(fr, sl_jac));
-        assert_ok(hunting_cycle_options_set(o, HUNTING_CYCLE_DS_MIN, 1e-4));
+        assert_ok(hunting_options_set_double(o, HUNTING_CYCLES_OPT_DS_MIN, 1e-4));
         assert_status(hunting_cycles_from_point(fr, 0, 0.0, x0, o, &b), expect[k]);
         assert_non_null(b);
         assert_true(hunting_cycle_count(b) >= 2);
@@ -214,16 +214,16 @@ static void test_bad_input(void **state)
         hunting_system_free(fr);
     }
     hunting_hopf_list *h;
-    assert_ok(hunting_hopf_find(s, 0, -1.0, 1.0, NULL, 0, &h));
+    assert_ok(hunting_hopf_find(s, 0, -1.0, 1.0, NULL, NULL, &h));
     assert_status(hunting_cycles_from_hopf(s, 99, h, 0, o, &b), HUNTING_EINVAL);
     assert_status(hunting_cycles_from_hopf(s, 0, h, 3, o, &b), HUNTING_EINVAL);
     assert_status(hunting_cycles_from_hopf(NULL, 0, h, 0, o, &b), HUNTING_ENULL);
     hunting_hopf_list_free(h);
     hunting_cycle_branch_free(NULL);
-    hunting_cycle_options_free(NULL);
+    hunting_options_free(NULL);
     assert_int_equal(hunting_cycle_count(NULL), 0);
     assert_status(hunting_cycle_point(NULL, 0, NULL, NULL, NULL), HUNTING_ENULL);
-    hunting_cycle_options_free(o);
+    hunting_options_free(o);
     hunting_system_free(s);
 }
 
@@ -265,15 +265,15 @@ static void test_lorenz_homoclinic(void **state)
     double x0[3] = {sqrt(b * 19), sqrt(b * 19), 19};
     hunting_hopf_list *h;
     hunting_cycle_branch *br;
-    assert_ok(hunting_hopf_find(s, 0, 20, 30, x0, 0, &h));
+    assert_ok(hunting_hopf_find(s, 0, 20, 30, x0, NULL, &h));
     assert_int_equal(hunting_hopf_count(h), 1);
     double rh;
     assert_ok(hunting_hopf_param(h, 0, &rh));
     assert_close(rh, sg * (sg + b + 3) / (sg - b - 1), 1e-9);
-    hunting_cycle_options *o = options(13.0, 30.0);
-    assert_ok(hunting_cycle_options_set(o, HUNTING_CYCLE_NTST, 80));
-    assert_ok(hunting_cycle_options_set(o, HUNTING_CYCLE_RTOL, 1e-12));
-    assert_ok(hunting_cycle_options_set(o, HUNTING_CYCLE_MAX_POINTS, 50));
+    hunting_options *o = options(13.0, 30.0);
+    assert_ok(hunting_options_set_int(o, HUNTING_CYCLES_OPT_NTST, (long long)(80)));
+    assert_ok(hunting_options_set_double(o, HUNTING_CYCLES_OPT_RTOL, 1e-12));
+    assert_ok(hunting_options_set_int(o, HUNTING_CYCLES_OPT_MAX_POINTS, (long long)(50)));
     assert_ok(hunting_cycles_from_hopf(s, 0, h, 0, o, &br));
     size_t n = hunting_cycle_count(br);
     double r, T, lu = 0.5 * (-(sg + 1) + sqrt((sg + 1) * (sg + 1) + 4 * sg * (r_hom - 1))), slope = lu - b;
@@ -308,7 +308,7 @@ static void test_lorenz_homoclinic(void **state)
     print_message("trivial multiplier within 1e-6 of 1 up to T = %.3f\n", T_resolved);
     assert_true(T_resolved >= 6.0);
     hunting_cycle_branch_free(br);
-    hunting_cycle_options_free(o);
+    hunting_options_free(o);
     hunting_hopf_list_free(h);
     hunting_system_free(s);
 }
@@ -339,8 +339,8 @@ static void D5_transient_failure_is_retried(void **state)
     hunting_hopf_list *h;
     assert_ok(hunting_system_create(&s, 2, 4, names, pv, flaky_rhs, &fk));
     assert_ok(hunting_system_set_jacobian(s, sl_jac));
-    assert_ok(hunting_hopf_find(s, 0, -1.0, 1.0, x0, 0, &h));
-    hunting_cycle_options *o = options(-1.0, 0.5);
+    assert_ok(hunting_hopf_find(s, 0, -1.0, 1.0, x0, NULL, &h));
+    hunting_options *o = options(-1.0, 0.5);
     /* the first three right-hand sides of the cycle computation fail */
     fk.calls = 0;
     fk.fail_first = 3;
@@ -357,7 +357,7 @@ static void D5_transient_failure_is_retried(void **state)
     assert_close(mu, 0.5, 1e-12);
     assert_close(hypot(x[0], x[1]), sqrt(0.5), 1e-8);
     hunting_cycle_branch_free(b);
-    hunting_cycle_options_free(o);
+    hunting_options_free(o);
     hunting_system_free(s);
 }
 
@@ -372,7 +372,7 @@ static void D5_failure_in_first_steps_keeps_branch(void **state)
     hunting_cycle_branch *b = NULL;
     assert_ok(hunting_system_create(&s, 2, 4, names, pv, flaky_rhs, &fk));
     assert_ok(hunting_system_set_jacobian(s, sl_jac));
-    hunting_cycle_options *o = options(-1.0, 0.5);
+    hunting_options *o = options(-1.0, 0.5);
     assert_status(hunting_cycles_from_point(s, 0, 0.0, x0, o, &b), HUNTING_ECONVERGE);
     assert_non_null(b);
     assert_int_equal(hunting_cycle_count(b), 1); /* the Hopf point */
@@ -391,7 +391,7 @@ static void D5_failure_in_first_steps_keeps_branch(void **state)
     assert_ok(hunting_cycle_state(b, hunting_cycle_count(b) - 1, x));
     assert_true(hypot(x[0], x[1]) <= 0.05);
     hunting_cycle_branch_free(b);
-    hunting_cycle_options_free(o);
+    hunting_options_free(o);
     hunting_system_free(s);
 }
 

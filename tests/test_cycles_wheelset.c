@@ -12,15 +12,15 @@
 
 static hunting_cycle_branch *wheelset_branch(hunting_system *s, double pmax, double ntst, double ncol)
 {
-    hunting_cycle_options *o = options(5.0, pmax);
-    assert_ok(hunting_cycle_options_wheelset(o));
-    assert_ok(hunting_cycle_options_set(o, HUNTING_CYCLE_PMAX, pmax));
-    assert_ok(hunting_cycle_options_set(o, HUNTING_CYCLE_NTST, ntst));
-    assert_ok(hunting_cycle_options_set(o, HUNTING_CYCLE_NCOL, ncol));
+    hunting_options *o = options(5.0, pmax);
+    assert_ok(hunting_options_wheelset(o));
+    assert_ok(hunting_options_set_double(o, HUNTING_CYCLES_OPT_PMAX, pmax));
+    assert_ok(hunting_options_set_int(o, HUNTING_CYCLES_OPT_NTST, (long long)(ntst)));
+    assert_ok(hunting_options_set_int(o, HUNTING_CYCLES_OPT_NCOL, (long long)(ncol)));
     /* the period-2 branches are tested on their own */
-    assert_ok(hunting_cycle_options_set(o, HUNTING_CYCLE_PD_DEPTH, 0));
+    assert_ok(hunting_options_set_int(o, HUNTING_CYCLES_OPT_PD_DEPTH, (long long)(0)));
     hunting_cycle_branch *b = branch_of(s, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, o);
-    hunting_cycle_options_free(o);
+    hunting_options_free(o);
     return b;
 }
 
@@ -165,25 +165,25 @@ static void D8_stiff_flange_budget(void **state)
     hunting_system *s = wheelset_preset("lma-100k");
     assert_ok(hunting_system_set_param_by_name(s, "f11", 1e12));
     hunting_hopf_list *h;
-    assert_ok(hunting_hopf_find(s, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, 0, &h));
+    assert_ok(hunting_hopf_find(s, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, NULL, &h));
     assert_true(hunting_hopf_count(h) >= 1);
     const double budgets[2] = {2e7, 2e5};
     for (int k = 0; k < 2; k++) {
-        hunting_cycle_options *o = options(5.0, 80.0);
-        assert_ok(hunting_cycle_options_set(o, HUNTING_CYCLE_AMPLITUDE_SCALE, 1e-3));
-        assert_ok(hunting_cycle_options_set(o, HUNTING_CYCLE_MAX_AMPLITUDE, 15e-3));
-        assert_ok(hunting_cycle_options_set(o, HUNTING_CYCLE_MAX_EVALS, budgets[k]));
+        hunting_options *o = options(5.0, 80.0);
+        assert_ok(hunting_options_set_double(o, HUNTING_CYCLES_OPT_AMPLITUDE_SCALE, 1e-3));
+        assert_ok(hunting_options_set_double(o, HUNTING_CYCLES_OPT_MAX_AMPLITUDE, 15e-3));
+        assert_ok(hunting_options_set_int(o, HUNTING_CYCLES_OPT_MAX_EVALS, (long long)(budgets[k])));
         hunting_cycle_branch *b = NULL;
         int rc = hunting_cycles_from_hopf(s, HUNTING_WHEELSET_V, h, 0, o, &b);
-        long nrhs, njac, steps;
+        long long nrhs, njac, steps;
         assert_non_null(b);
         assert_ok(hunting_cycle_evaluations(b, &nrhs, &njac, &steps));
         int reason;
         assert_ok(hunting_cycle_stop_reason(b, &reason));
-        print_message("f11 = 1e12, MAX_EVALS %.0e: status %d, %zu points, %ld + %ld evaluations, %ld steps\n",
+        print_message("f11 = 1e12, MAX_EVALS %.0e: status %d, %zu points, %lld + %lld evaluations, %lld steps\n",
                       budgets[k], rc, hunting_cycle_count(b), nrhs, njac, steps);
         /* one linearisation (NTST NCOL (3 rhs + 1 Jacobian)) past the budget at most */
-        assert_true(nrhs + njac <= (long)budgets[k] + 40 * 5 * 4);
+        assert_true(nrhs + njac <= (long long)budgets[k] + 40 * 5 * 4);
         if (k == 0) {
             assert_int_equal(rc, HUNTING_OK);
             assert_int_equal(reason, HUNTING_CYCLE_STOP_PARAM);
@@ -191,10 +191,10 @@ static void D8_stiff_flange_budget(void **state)
             assert_int_equal(rc, HUNTING_EBUDGET);
             assert_int_equal(reason, HUNTING_CYCLE_STOP_BUDGET);
             assert_true(hunting_cycle_count(b) >= 2);
-            assert_true(nrhs + njac > (long)budgets[k]);
+            assert_true(nrhs + njac > (long long)budgets[k]);
         }
         hunting_cycle_branch_free(b);
-        hunting_cycle_options_free(o);
+        hunting_options_free(o);
     }
     hunting_hopf_list_free(h);
     hunting_system_free(s);
@@ -211,16 +211,16 @@ static void test_50k_period_two(void **state)
 {
     (void)state;
     hunting_system *s = wheelset_preset("lma-50k");
-    hunting_cycle_options *o;
-    assert_ok(hunting_cycle_options_create(&o));
-    assert_ok(hunting_cycle_options_wheelset(o));
-    double v;
-    assert_ok(hunting_cycle_options_get(o, HUNTING_CYCLE_PD_DEPTH, &v));
-    assert_true(v == 1.0); /* period-2 branches followed by default */
-    assert_ok(hunting_cycle_options_get(o, HUNTING_CYCLE_AMPLITUDE_COMPONENT, &v));
+    hunting_options *o;
+    assert_ok(hunting_options_create(&o, HUNTING_ANALYSIS_CYCLES));
+    assert_ok(hunting_options_wheelset(o));
+    long long v;
+    assert_ok(hunting_options_get_int(o, HUNTING_CYCLES_OPT_PD_DEPTH, &v));
+    assert_true(v == 1); /* period-2 branches followed by default */
+    assert_ok(hunting_options_get_int(o, HUNTING_CYCLES_OPT_AMPLITUDE_COMPONENT, &v));
     assert_true(v == HUNTING_WHEELSET_Y);
     hunting_cycle_branch *b = branch_of(s, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, o);
-    hunting_cycle_options_free(o);
+    hunting_options_free(o);
     assert_int_equal(hunting_cycle_branch_count(b), 1);
     const hunting_cycle_branch *sub;
     assert_ok(hunting_cycle_secondary(b, 0, &sub));

@@ -18,7 +18,7 @@ static void test_stuart_landau_between_points(void **state)
     double pv[4] = {-0.2, 1.3, -0.8, 0.6};
     hunting_system *s;
     assert_ok(oracle_make(&s, ORACLE_STUART_LANDAU, 3, pv));
-    hunting_cycle_options *o = options(-1.0, 0.9);
+    hunting_options *o = options(-1.0, 0.9);
     hunting_cycle_branch *b = branch_of(s, 0, -1.0, 1.0, NULL, o);
     size_t n = hunting_cycle_count(b), checked = 0;
     assert_true(n > 8);
@@ -39,7 +39,7 @@ static void test_stuart_landau_between_points(void **state)
     }
     assert_true(checked >= 3);
     hunting_cycle_branch_free(b);
-    hunting_cycle_options_free(o);
+    hunting_options_free(o);
     hunting_system_free(s);
 }
 
@@ -54,7 +54,7 @@ static void test_bautin_two_cycles(void **state)
     double rs = sqrt((1 - sqrt(1 + 4 * beta1)) / 2), rl = sqrt((1 + sqrt(1 + 4 * beta1)) / 2);
     hunting_system *s;
     assert_ok(oracle_make(&s, ORACLE_BAUTIN, 3, pv));
-    hunting_cycle_options *o = options(-1.0, 0.3);
+    hunting_options *o = options(-1.0, 0.3);
     hunting_cycle_branch *b = branch_of(s, 0, -0.5, 0.5, NULL, o);
     size_t n = hunting_cycle_count(b);
     int small = 0, large = 0;
@@ -87,7 +87,7 @@ static void test_bautin_two_cycles(void **state)
     assert_int_equal(small, 1);
     assert_int_equal(large, 1);
     hunting_cycle_branch_free(b);
-    hunting_cycle_options_free(o);
+    hunting_options_free(o);
     hunting_system_free(s);
 }
 
@@ -97,7 +97,7 @@ static void test_errors(void **state)
     double pv[4] = {-0.2, 1.3, -0.8, 0.6}, x[2], pa;
     hunting_system *s;
     assert_ok(oracle_make(&s, ORACLE_STUART_LANDAU, 3, pv));
-    hunting_cycle_options *o = options(-1.0, 0.5);
+    hunting_options *o = options(-1.0, 0.5);
     hunting_cycle_branch *b = branch_of(s, 0, -1.0, 1.0, NULL, o);
     size_t n = hunting_cycle_count(b);
     assert_ok(hunting_cycle_point(b, 1, &pa, NULL, NULL));
@@ -119,7 +119,7 @@ static void test_errors(void **state)
     assert_ok(hunting_cycle_at_param(s, 0, b, 1, pa, o, x, &T, NULL, NULL, NULL, NULL));
     assert_close(T, Tb, 1e-9);
     hunting_cycle_branch_free(b);
-    hunting_cycle_options_free(o);
+    hunting_options_free(o);
     hunting_system_free(s);
 }
 

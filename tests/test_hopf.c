@@ -69,7 +69,7 @@ static void test_closed_form_constant_conicity(void **state)
                 assert_ok(hunting_conicity_create_constant(&c, lams[l]));
                 hunting_system *s = make_wheelset(&sets[k], c, fl ? expo : none);
                 hunting_hopf_list *h;
-                assert_ok(hunting_hopf_find(s, HUNTING_WHEELSET_V, 1.0, 1000.0, NULL, 0, &h));
+                assert_ok(hunting_hopf_find(s, HUNTING_WHEELSET_V, 1.0, 1000.0, NULL, NULL, &h));
                 assert_int_equal(hunting_hopf_count(h), 1);
                 double v, w;
                 assert_ok(hunting_hopf_param(h, 0, &v));
@@ -98,7 +98,7 @@ static void test_model_md_values(void **state)
         assert_ok(hunting_conicity_create_constant(&c, lams[l]));
         hunting_system *s = make_wheelset(&table1, c, f);
         hunting_hopf_list *h;
-        assert_ok(hunting_hopf_find(s, HUNTING_WHEELSET_V, 5.0, 300.0, NULL, 0, &h));
+        assert_ok(hunting_hopf_find(s, HUNTING_WHEELSET_V, 5.0, 300.0, NULL, NULL, &h));
         assert_int_equal(hunting_hopf_count(h), 1);
         double v;
         assert_ok(hunting_hopf_param(h, 0, &v));
@@ -125,7 +125,7 @@ static void test_paper_hopf_speeds(void **state)
         hunting_hopf_list *h;
         assert_ok(hunting_conicity_create_preset(&c, presets[k]));
         assert_ok(hunting_wheelset_create(&s, veh, c, f, 50.0));
-        assert_ok(hunting_hopf_find(s, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, 0, &h));
+        assert_ok(hunting_hopf_find(s, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, NULL, &h));
         assert_true(hunting_hopf_count(h) >= 1);
         double v, w;
         size_t nu;
@@ -156,7 +156,7 @@ static void check_l1(int which, int order, const double *pv, size_t ipar, double
     hunting_system *s;
     assert_ok(oracle_make(&s, which, order, pv));
     hunting_hopf_list *h;
-    assert_ok(hunting_hopf_find(s, ipar, pmin, pmax, x0, 0, &h));
+    assert_ok(hunting_hopf_find(s, ipar, pmin, pmax, x0, NULL, &h));
     assert_int_equal(hunting_hopf_count(h), 1);
     double p, w, l1, c1;
     int type;
@@ -260,8 +260,8 @@ static void test_wheelset_l1_analytic_vs_fd(void **state)
         const char *names[] = {"v"};
         double v0 = 50.0;
         assert_ok(hunting_system_create(&fd, 4, 1, names, &v0, ws_rhs_only, ws));
-        assert_ok(hunting_hopf_find(ws, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, 0, &ha));
-        assert_ok(hunting_hopf_find(fd, 0, 5.0, 200.0, NULL, 0, &hf));
+        assert_ok(hunting_hopf_find(ws, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, NULL, &ha));
+        assert_ok(hunting_hopf_find(fd, 0, 5.0, 200.0, NULL, NULL, &hf));
         assert_int_equal(hunting_hopf_count(ha), hunting_hopf_count(hf));
         double la, lf, va, vf;
         int ta, tf;
@@ -299,7 +299,7 @@ static void test_amplitude_prediction(void **state)
         hunting_system *s;
         assert_ok(oracle_make(&s, ORACLE_STUART_LANDAU, 3, pv));
         hunting_hopf_list *h;
-        assert_ok(hunting_hopf_find(s, 0, -1.0, 1.0, NULL, 0, &h));
+        assert_ok(hunting_hopf_find(s, 0, -1.0, 1.0, NULL, NULL, &h));
         assert_int_equal(hunting_hopf_count(h), 1);
         double coeff, side, dmu;
         assert_ok(hunting_hopf_transversality(h, 0, &dmu));
@@ -335,7 +335,7 @@ static void test_neutral_saddle_is_not_hopf(void **state)
     hunting_system *s;
     assert_ok(hunting_system_create(&s, 4, 1, names, pv, saddle_rhs, NULL));
     hunting_hopf_list *h;
-    assert_ok(hunting_hopf_find(s, 0, 0.0, 5.0, NULL, 0, &h));
+    assert_ok(hunting_hopf_find(s, 0, 0.0, 5.0, NULL, NULL, &h));
     assert_int_equal(hunting_hopf_count(h), 1);
     double p;
     assert_ok(hunting_hopf_param(h, 0, &p));
@@ -362,7 +362,7 @@ static void test_close_pair(void **state)
     hunting_system *s;
     assert_ok(hunting_system_create(&s, 2, 1, names, pv, close_pair_rhs, NULL));
     hunting_hopf_list *h;
-    assert_ok(hunting_hopf_find(s, 0, 0.0, 10.0, NULL, 0, &h));
+    assert_ok(hunting_hopf_find(s, 0, 0.0, 10.0, NULL, NULL, &h));
     assert_int_equal(hunting_hopf_count(h), 2);
     double p0, p1;
     assert_ok(hunting_hopf_param(h, 0, &p0));
@@ -386,22 +386,22 @@ static void test_none_in_range(void **state)
     assert_ok(hunting_conicity_create_preset(&c, "lma-100k"));
     assert_ok(hunting_flange_create_exponential(&f, HUNTING_FLANGE_EXP_P1, HUNTING_FLANGE_EXP_Q1));
     assert_ok(hunting_wheelset_create(&s, veh, c, f, 20.0));
-    assert_ok(hunting_hopf_find(s, HUNTING_WHEELSET_V, 5.0, 40.0, NULL, 0, &h));
+    assert_ok(hunting_hopf_find(s, HUNTING_WHEELSET_V, 5.0, 40.0, NULL, NULL, &h));
     assert_non_null(h);
     assert_int_equal(hunting_hopf_count(h), 0);
     hunting_hopf_list_free(h);
 
     /* bad input */
-    assert_status(hunting_hopf_find(s, HUNTING_WHEELSET_V, 50.0, 40.0, NULL, 0, &h), HUNTING_ERANGE);
+    assert_status(hunting_hopf_find(s, HUNTING_WHEELSET_V, 50.0, 40.0, NULL, NULL, &h), HUNTING_ERANGE);
     assert_null(h);
-    assert_status(hunting_hopf_find(s, HUNTING_WHEELSET_V, 0.0, 40.0, NULL, 0, &h), HUNTING_ERANGE);
-    assert_status(hunting_hopf_find(s, HUNTING_WHEELSET_V, NAN, 40.0, NULL, 0, &h), HUNTING_ENONFINITE);
-    assert_status(hunting_hopf_find(s, HUNTING_WHEELSET_V, 5.0, INFINITY, NULL, 0, &h), HUNTING_ENONFINITE);
-    assert_status(hunting_hopf_find(s, 99, 5.0, 40.0, NULL, 0, &h), HUNTING_EINVAL);
-    assert_status(hunting_hopf_find(NULL, 0, 5.0, 40.0, NULL, 0, &h), HUNTING_ENULL);
-    assert_status(hunting_hopf_find(s, 0, 5.0, 40.0, NULL, 0, NULL), HUNTING_ENULL);
+    assert_status(hunting_hopf_find(s, HUNTING_WHEELSET_V, 0.0, 40.0, NULL, NULL, &h), HUNTING_ERANGE);
+    assert_status(hunting_hopf_find(s, HUNTING_WHEELSET_V, NAN, 40.0, NULL, NULL, &h), HUNTING_ENONFINITE);
+    assert_status(hunting_hopf_find(s, HUNTING_WHEELSET_V, 5.0, INFINITY, NULL, NULL, &h), HUNTING_ENONFINITE);
+    assert_status(hunting_hopf_find(s, 99, 5.0, 40.0, NULL, NULL, &h), HUNTING_EINVAL);
+    assert_status(hunting_hopf_find(NULL, 0, 5.0, 40.0, NULL, NULL, &h), HUNTING_ENULL);
+    assert_status(hunting_hopf_find(s, 0, 5.0, 40.0, NULL, NULL, NULL), HUNTING_ENULL);
     double xbad[4] = {0, NAN, 0, 0};
-    assert_status(hunting_hopf_find(s, 0, 5.0, 40.0, xbad, 0, &h), HUNTING_ENONFINITE);
+    assert_status(hunting_hopf_find(s, 0, 5.0, 40.0, xbad, NULL, &h), HUNTING_ENONFINITE);
     double v;
     assert_status(hunting_hopf_param(NULL, 0, &v), HUNTING_ENULL);
     hunting_hopf_list_free(NULL);
@@ -439,7 +439,7 @@ static void test_non_normal_3d_and_degenerate(void **state)
     hunting_system *s;
     assert_ok(hunting_system_create(&s, 3, 1, names, pv, shear_rhs, NULL));
     hunting_hopf_list *h;
-    assert_ok(hunting_hopf_find(s, 0, -1.0, 0.77, NULL, 0, &h));
+    assert_ok(hunting_hopf_find(s, 0, -1.0, 0.77, NULL, NULL, &h));
     assert_int_equal(hunting_hopf_count(h), 1);
     double p, w, coeff, side;
     int type;

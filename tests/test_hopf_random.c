@@ -113,7 +113,7 @@ static void test_random_systems(void **st)
         assert_ok(hunting_system_create(&s, N, 1, names, &pv, rnd_rhs, NULL));
         for (size_t g = 0; g < sizeof grids / sizeof *grids; g++) {
             hunting_hopf_list *h;
-            assert_ok(hunting_hopf_find(s, 0, -3.0, 3.0, NULL, grids[g], &h));
+            assert_ok(hopf_find_ngrid(s, 0, -3.0, 3.0, NULL, grids[g], &h));
             size_t nf = hunting_hopf_count(h);
             double found[MAXT];
             for (size_t i = 0; i < nf && i < MAXT; i++) assert_ok(hunting_hopf_param(h, i, &found[i]));
@@ -171,7 +171,7 @@ static void test_close_pair_all_grids(void **st)
         assert_ok(hunting_system_create(&s, 2, 1, names, &pv, close_pair_rhs, NULL));
         for (size_t g = 1; g <= 16; g++) {
             hunting_hopf_list *h;
-            assert_ok(hunting_hopf_find(s, 0, 0.0, 10.0, NULL, g, &h));
+            assert_ok(hopf_find_ngrid(s, 0, 0.0, 10.0, NULL, g, &h));
             size_t nf = hunting_hopf_count(h);
             double q0 = NAN, q1 = NAN;
             if (nf == 2) {

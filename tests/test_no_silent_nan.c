@@ -177,7 +177,7 @@ static void chk_hopf_list(const hunting_hopf_list *h)
 static int a_hopf_find(const hunting_system *s)
 {
     hunting_hopf_list *h = NULL;
-    int rc = hunting_hopf_find(s, B1, -0.5, 0.7, NULL, 12, &h);
+    int rc = hopf_find_ngrid(s, B1, -0.5, 0.7, NULL, 12, &h);
     if (rc == HUNTING_OK) chk_hopf_list(h);
     hunting_hopf_list_free(h);
     return rc;
@@ -268,15 +268,15 @@ static void chk_branch(const hunting_cycle_branch *b)
 
 static int a_cycles(const hunting_system *s)
 {
-    hunting_cycle_options *o = NULL;
-    assert_ok(hunting_cycle_options_create(&o));
-    assert_ok(hunting_cycle_options_set(o, HUNTING_CYCLE_MAX_POINTS, 6));
-    assert_ok(hunting_cycle_options_set(o, HUNTING_CYCLE_DS, 0.05));
+    hunting_options *o = NULL;
+    assert_ok(hunting_options_create(&o, HUNTING_ANALYSIS_CYCLES));
+    assert_ok(hunting_options_set_int(o, HUNTING_CYCLES_OPT_MAX_POINTS, (long long)(6)));
+    assert_ok(hunting_options_set_double(o, HUNTING_CYCLES_OPT_DS, 0.05));
     hunting_cycle_branch *b = NULL;
     int rc = hunting_cycles_from_point(s, B1, 0.0, X0, o, &b);
     if (rc == HUNTING_OK) chk_branch(b);
     hunting_cycle_branch_free(b);
-    hunting_cycle_options_free(o);
+    hunting_options_free(o);
     return rc;
 }
 
@@ -300,7 +300,7 @@ static void chk_curve(const hunting_curve *c)
 static int a_hopf_curve(const hunting_system *s)
 {
     hunting_curve *c = NULL;
-    int rc = hunting_hopf_curve(s, B1, B2, -0.5, 0.7, NULL, -1.0, 0.5, 1.0, 1.0, 40, &c);
+    int rc = hopf_curve_sc(s, B1, B2, -0.5, 0.7, NULL, -1.0, 0.5, 1.0, 1.0, 40, &c);
     if (rc == HUNTING_OK) chk_curve(c);
     hunting_curve_free(c);
     return rc;
@@ -309,7 +309,7 @@ static int a_hopf_curve(const hunting_system *s)
 static int a_critical_line(const hunting_system *s)
 {
     hunting_curve *c = NULL;
-    int rc = hunting_critical_line(s, B1, B2, S, -0.5, 0.7, NULL, -1.0, 0.5, -1.5, -0.5, -1.0, 20,
+    int rc = critical_line_r(s, B1, B2, S, -0.5, 0.7, NULL, -1.0, 0.5, -1.5, -0.5, -1.0, 20,
                                    &c);
     if (rc == HUNTING_OK) chk_curve(c);
     hunting_curve_free(c);
@@ -321,7 +321,7 @@ static int a_critical_line(const hunting_system *s)
 static int a_map(const hunting_system *s)
 {
     double p1[4], l1[4];
-    int rc = hunting_map(s, B1, B2, S, -0.5, 0.7, NULL, -1.0, -0.5, 2, -1.5, -0.5, 2, 1, p1, l1);
+    int rc = map_arrays(s, B1, B2, S, -0.5, 0.7, NULL, -1.0, -0.5, 2, -1.5, -0.5, 2, 1, p1, l1, NULL);
     if (rc == HUNTING_OK) chk(4, p1), chk(4, l1);
     return rc;
 }
@@ -480,7 +480,7 @@ static void test_nan_jacobian_beside_the_hopf_point(void **state)
     hunting_hopf_list *h = NULL;
     nfinite_bad = 0;
     hunting_clear_error();
-    int rc = hunting_hopf_find(s, 0, -1.0, 1.5, NULL, 10, &h);
+    int rc = hopf_find_ngrid(s, 0, -1.0, 1.5, NULL, 10, &h);
     if (rc == HUNTING_OK) chk_hopf_list(h);
     hunting_hopf_list_free(h);
     hunting_system_free(s);
@@ -516,7 +516,7 @@ static void test_nan_transversality_fails(void **state)
         assert_ok(hunting_system_set_jacobian(s, NULL));
         hunting_hopf_list *h = NULL;
         /* the clean system: one Hopf point at mu = 0 with mu' = 1 */
-        assert_ok(hunting_hopf_find(s, 0, -1.0, 1.5, NULL, ngrid, &h));
+        assert_ok(hopf_find_ngrid(s, 0, -1.0, 1.5, NULL, ngrid, &h));
         assert_int_equal(hunting_hopf_count(h), 1);
         double dmu;
         assert_ok(hunting_hopf_transversality(h, 0, &dmu));
@@ -525,7 +525,7 @@ static void test_nan_transversality_fails(void **state)
         h = NULL;
         assert_ok(hunting_system_set_jacobian(s, sl2_jac_nan_at_h));
         hunting_clear_error();
-        int rc = hunting_hopf_find(s, 0, -1.0, 1.5, NULL, ngrid, &h);
+        int rc = hopf_find_ngrid(s, 0, -1.0, 1.5, NULL, ngrid, &h);
         if (rc != HUNTING_ENONFINITE)
             fail_msg("ngrid %zu: status %d (%zu points), not HUNTING_ENONFINITE", ngrid, rc,
                      hunting_hopf_count(h));

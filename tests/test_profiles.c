@@ -521,7 +521,7 @@ static void test_cone_chain_hopf(void **state)
         assert_ok(hunting_flange_create_none(&f));
         assert_ok(hunting_wheelset_create(&s, v, con, f, 40.0));
         hunting_hopf_list *h;
-        assert_ok(hunting_hopf_find(s, HUNTING_WHEELSET_V, 5.0, 300.0, NULL, 0, &h));
+        assert_ok(hunting_hopf_find(s, HUNTING_WHEELSET_V, 5.0, 300.0, NULL, NULL, &h));
         assert_int_equal(hunting_hopf_count(h), 1);
         double vh;
         assert_ok(hunting_hopf_param(h, 0, &vh));

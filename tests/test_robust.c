@@ -135,7 +135,7 @@ static void D1_gaussian_overflow_fails_hopf_find(void **state)
     hunting_system *s = wheelset_with(c);
     hunting_hopf_list *h = NULL;
     hunting_clear_error();
-    int rc = hunting_hopf_find(s, 0, 5.0, 150.0, NULL, 40, &h);
+    int rc = hopf_find_ngrid(s, 0, 5.0, 150.0, NULL, 40, &h);
     if (rc == HUNTING_OK) {
         /* not acceptable unless every reported point is finite */
         for (size_t i = 0; i < hunting_hopf_count(h); i++) {
@@ -173,7 +173,7 @@ static void D1_nan_jacobian_in_l1_step_fails(void **state)
     assert_close(om, 2.0, 1e-9); /* finite-difference Jacobian: error below 1e-9 */
     assert_close(l1, -1.0, 1e-6);
     hunting_hopf_list *h = NULL;
-    assert_ok(hunting_hopf_find(s, NF_MU, -1.0, 1.5, NULL, 10, &h));
+    assert_ok(hopf_find_ngrid(s, NF_MU, -1.0, 1.5, NULL, 10, &h));
     assert_int_equal(hunting_hopf_count(h), 1);
     hunting_hopf_list_free(h);
     h = NULL;
@@ -181,7 +181,7 @@ static void D1_nan_jacobian_in_l1_step_fails(void **state)
     assert_ok(hunting_system_set_jacobian(s, nf_jac_nan_off_origin));
     assert_status(hunting_lyapunov_first(s, x0, &om, &l1, NULL), HUNTING_ENONFINITE);
     hunting_clear_error();
-    int rc = hunting_hopf_find(s, NF_MU, -1.0, 1.5, NULL, 10, &h);
+    int rc = hopf_find_ngrid(s, NF_MU, -1.0, 1.5, NULL, 10, &h);
     if (rc == HUNTING_OK) {
         double dmu = 0;
         int type = -1;

@@ -19,7 +19,7 @@ static void test_brusselator_hopf_curve(void **state)
     assert_ok(oracle_make(&s, ORACLE_BRUSSELATOR, 3, pv));
     hunting_curve *c;
     /* p1 = B (index 1), p2 = A (index 0), from A = 1 to 3 */
-    assert_ok(hunting_hopf_curve(s, 1, 0, 0.5, 20.0, x0, 1.0, 3.0, 1.0, 1.0, 0, &c));
+    assert_ok(hopf_curve_sc(s, 1, 0, 0.5, 20.0, x0, 1.0, 3.0, 1.0, 1.0, 0, &c));
     size_t n = hunting_curve_count(c);
     assert_true(n > 10);
     for (size_t i = 0; i < n; i++) {
@@ -52,7 +52,7 @@ static void test_bautin_gh(void **state)
         hunting_system *s;
         assert_ok(oracle_make(&s, ORACLE_BAUTIN, 3, pv));
         hunting_curve *c;
-        assert_ok(hunting_hopf_curve(s, 0, 1, -1.0, 1.0, NULL, -0.3, 0.4, 1.0, 1.0, 0, &c));
+        assert_ok(hopf_curve_sc(s, 0, 1, -1.0, 1.0, NULL, -0.3, 0.4, 1.0, 1.0, 0, &c));
         size_t ngh = 0;
         for (size_t j = 0; j < hunting_curve_special_count(c); j++) {
             int type;
@@ -80,7 +80,7 @@ static void test_bautin_fold_curve(void **state)
     hunting_system *s;
     assert_ok(oracle_make(&s, ORACLE_BAUTIN, 3, pv));
     hunting_curve *hc, *fc;
-    assert_ok(hunting_hopf_curve(s, 0, 1, -1.0, 1.0, NULL, -0.3, 0.4, 1.0, 1.0, 0, &hc));
+    assert_ok(hopf_curve_sc(s, 0, 1, -1.0, 1.0, NULL, -0.3, 0.4, 1.0, 1.0, 0, &hc));
     size_t igh = 99;
     for (size_t j = 0; j < hunting_curve_special_count(hc); j++) {
         int type;
@@ -88,10 +88,10 @@ static void test_bautin_fold_curve(void **state)
         if (type == HUNTING_CURVE_GH) igh = j;
     }
     assert_true(igh != 99);
-    hunting_cycle_options *o;
-    assert_ok(hunting_cycle_options_create(&o));
-    assert_ok(hunting_cycle_options_set(o, HUNTING_CYCLE_RTOL, 1e-12));
-    assert_ok(hunting_fold_curve(s, 0, 1, -1.0, 1.0, NULL, hc, igh, 0.5, 5, o, &fc));
+    hunting_options *o;
+    assert_ok(hunting_options_create(&o, HUNTING_ANALYSIS_CYCLES));
+    assert_ok(hunting_options_set_double(o, HUNTING_CYCLES_OPT_RTOL, 1e-12));
+    assert_ok(fold_curve_n(s, hc, igh, 0.5, 5, o, &fc));
     assert_int_equal(hunting_curve_count(fc), 6);
     for (size_t i = 0; i < 6; i++) {
         double b1, b2, amp, w;
@@ -108,11 +108,11 @@ static void test_bautin_fold_curve(void **state)
     }
     /* towards the supercritical side there is no fold: the curve ends at once */
     hunting_curve_free(fc);
-    assert_ok(hunting_fold_curve(s, 0, 1, -1.0, 1.0, NULL, hc, igh, -0.2, 3, o, &fc));
+    assert_ok(fold_curve_n(s, hc, igh, -0.2, 3, o, &fc));
     assert_int_equal(hunting_curve_count(fc), 1);
     hunting_curve_free(fc);
-    assert_status(hunting_fold_curve(s, 0, 1, -1.0, 1.0, NULL, hc, 99, 0.5, 3, o, &fc), HUNTING_EINVAL);
-    hunting_cycle_options_free(o);
+    assert_status(fold_curve_n(s, hc, 99, 0.5, 3, o, &fc), HUNTING_EINVAL);
+    hunting_options_free(o);
     hunting_curve_free(hc);
     hunting_system_free(s);
 }
@@ -161,7 +161,7 @@ static void test_bt_start_one_ulp_off(void **state)
     const double a0[2] = {nextafter(1.0, 0.0), nextafter(1.0, 2.0)};
     for (int i = 0; i < 2; i++) {
         hunting_curve *c;
-        assert_ok(hunting_hopf_curve(s, 1, 0, 0.5, 5.0, x0, a0[i], 1e-6, 1.0, 1.0, 0, &c));
+        assert_ok(hopf_curve_sc(s, 1, 0, 0.5, 5.0, x0, a0[i], 1e-6, 1.0, 1.0, 0, &c));
         assert_true(first_special(c, HUNTING_CURVE_BT, &p1, &p2));
         assert_true(p2 < 1e-3 && p2 > 0);
         assert_close(p1, 1.0 + p2 * p2, 1e-9);
@@ -184,11 +184,11 @@ static void test_success_keeps_last_error(void **state)
     char before[512];
     snprintf(before, sizeof before, "%s", hunting_last_error());
     assert_true(before[0] != '\0');
-    assert_ok(hunting_hopf_curve(s, 1, 0, 0.5, 5.0, x0, 1.0, 1e-6, 1.0, 1.0, 0, &c));
+    assert_ok(hopf_curve_sc(s, 1, 0, 0.5, 5.0, x0, 1.0, 1e-6, 1.0, 1.0, 0, &c));
     assert_string_equal(hunting_last_error(), before);
     hunting_curve_free(c);
     hunting_hopf_list *h = NULL;
-    assert_ok(hunting_hopf_find(s, 1, 0.5, 5.0, x0, 40, &h));
+    assert_ok(hopf_find_ngrid(s, 1, 0.5, 5.0, x0, 40, &h));
     assert_string_equal(hunting_last_error(), before);
     hunting_hopf_list_free(h);
     hunting_system_free(s);
@@ -201,7 +201,7 @@ static void test_codim2_detection(void **state)
     hunting_system *s;
     hunting_curve *c;
     assert_ok(oracle_make(&s, ORACLE_BRUSSELATOR, 3, pv));
-    assert_ok(hunting_hopf_curve(s, 1, 0, 0.5, 5.0, x0, 1.0, 1e-6, 1.0, 1.0, 0, &c));
+    assert_ok(hopf_curve_sc(s, 1, 0, 0.5, 5.0, x0, 1.0, 1e-6, 1.0, 1.0, 0, &c));
     assert_true(first_special(c, HUNTING_CURVE_BT, &p1, &p2));
     assert_true(p2 < 1e-3 && p2 > 0);
     assert_close(p1, 1.0, 1e-5);
@@ -211,7 +211,7 @@ static void test_codim2_detection(void **state)
     const char *names[] = {"p1", "p2"};
     double q[2] = {0.0, -1.0};
     assert_ok(hunting_system_create(&s, 3, 2, names, q, zh_rhs, NULL));
-    assert_ok(hunting_hopf_curve(s, 0, 1, -1.0, 1.0, NULL, -1.0, 1.0, 1.0, 1.0, 0, &c));
+    assert_ok(hopf_curve_sc(s, 0, 1, -1.0, 1.0, NULL, -1.0, 1.0, 1.0, 1.0, 0, &c));
     assert_true(first_special(c, HUNTING_CURVE_ZH, &p1, &p2));
     assert_true(p2 > 0 && p2 < 0.2); /* reported at the first point after p2 = 0 */
     assert_false(first_special(c, HUNTING_CURVE_HH, NULL, NULL));
@@ -219,7 +219,7 @@ static void test_codim2_detection(void **state)
     hunting_system_free(s);
 
     assert_ok(hunting_system_create(&s, 4, 2, names, q, hh_rhs, NULL));
-    assert_ok(hunting_hopf_curve(s, 0, 1, -1.0, 1.0, NULL, -1.0, 1.0, 1.0, 1.0, 0, &c));
+    assert_ok(hopf_curve_sc(s, 0, 1, -1.0, 1.0, NULL, -1.0, 1.0, 1.0, 1.0, 0, &c));
     assert_true(first_special(c, HUNTING_CURVE_HH, &p1, &p2));
     /* located: the second pair (mu = p2) crosses the axis at p2 = 0 */
     assert_near(p2, 0.0, 1e-9);
@@ -256,7 +256,7 @@ static void test_D7_hopf_curve_partial(void **state)
     assert_ok(hunting_system_create(&s, 2, 2, names, q, d7_rhs, NULL));
     assert_ok(hunting_system_set_jacobian(s, d7_jac));
     hunting_curve *c = NULL;
-    assert_status(hunting_hopf_curve(s, 0, 1, -1.0, 1.0, NULL, 0.0, 1.0, 1.0, 1.0, 0, &c),
+    assert_status(hopf_curve_sc(s, 0, 1, -1.0, 1.0, NULL, 0.0, 1.0, 1.0, 1.0, 0, &c),
                   HUNTING_ENONFINITE);
     assert_non_null(c);
     size_t n = hunting_curve_count(c);
@@ -281,7 +281,7 @@ static void one_param(hunting_system *s, size_t ip2, double p2, size_t ip3, doub
     assert_ok(hunting_system_copy(&w, s));
     assert_ok(hunting_system_set_param(w, ip2, p2));
     if (ip3 != ip2) assert_ok(hunting_system_set_param(w, ip3, p3));
-    assert_ok(hunting_hopf_find(w, HUNTING_WHEELSET_V, 5.0, 300.0, NULL, 0, &h));
+    assert_ok(hunting_hopf_find(w, HUNTING_WHEELSET_V, 5.0, 300.0, NULL, NULL, &h));
     assert_true(hunting_hopf_count(h) >= 1);
     assert_ok(hunting_hopf_param(h, 0, v));
     assert_ok(hunting_hopf_lyapunov(h, 0, l1, NULL));
@@ -294,7 +294,7 @@ static void test_wheelset_hopf_curve(void **state)
     (void)state;
     hunting_system *s = wheelset_preset("lma-100k");
     hunting_curve *c;
-    assert_ok(hunting_hopf_curve(s, HUNTING_WHEELSET_V, HUNTING_WHEELSET_K1X, 5.0, 300.0, NULL,
+    assert_ok(hopf_curve_sc(s, HUNTING_WHEELSET_V, HUNTING_WHEELSET_K1X, 5.0, 300.0, NULL,
                                  1e6, 6e6, 10.0, 5e6, 0, &c));
     size_t n = hunting_curve_count(c);
     assert_true(n > 20);
@@ -330,7 +330,7 @@ static void test_critical_line(void **state)
     (void)state;
     hunting_system *s = wheelset_preset("lma-100k");
     hunting_curve *c;
-    assert_ok(hunting_critical_line(s, HUNTING_WHEELSET_V, HUNTING_WHEELSET_K1X, HUNTING_WHEELSET_K1Y,
+    assert_ok(critical_line_r(s, HUNTING_WHEELSET_V, HUNTING_WHEELSET_K1X, HUNTING_WHEELSET_K1Y,
                                     5.0, 300.0, NULL, 0.5e6, 8e6, 0.5e6, 8e6, 2e6, 0, &c));
     size_t n = hunting_curve_count(c);
     assert_true(n > 10);
@@ -345,7 +345,7 @@ static void test_critical_line(void **state)
     hunting_curve_free(c);
     /* a plane without a critical line in range: an empty curve, no error */
     hunting_system *s50 = wheelset_preset("lma-50k");
-    assert_ok(hunting_critical_line(s50, HUNTING_WHEELSET_V, HUNTING_WHEELSET_W, HUNTING_WHEELSET_M,
+    assert_ok(critical_line_r(s50, HUNTING_WHEELSET_V, HUNTING_WHEELSET_W, HUNTING_WHEELSET_M,
                                     5.0, 300.0, NULL, 6e4, 8e4, 1700, 1900, 1780, 0, &c));
     assert_int_equal(hunting_curve_count(c), 0);
     hunting_curve_free(c);
@@ -375,15 +375,15 @@ static void test_D2_map_failed_cells(void **state)
     double v[N2 * N3], l1[N2 * N3], v2[N2 * N3], l2[N2 * N3];
     int st[N2 * N3], st2[N2 * N3];
     /* d over {0, 0.5, 1} (columns), w0 over {1, 2} (rows) */
-    int rc = hunting_map(s, 0, 4, 1, -0.37, 0.5, NULL, 0.0, 1.0, N2, 1.0, 2.0, N3, 1, v, l1);
+    int rc = map_arrays(s, 0, 4, 1, -0.37, 0.5, NULL, 0.0, 1.0, N2, 1.0, 2.0, N3, 1, v, l1, NULL);
     assert_int_equal(rc, HUNTING_ECONVERGE); /* 0.2.0: HUNTING_OK, the failed cells NaN */
     assert_non_null(strstr(hunting_last_error(), "2 of 6 grid points failed"));
     assert_non_null(strstr(hunting_last_error(), "d = 1"));
-    assert_status(hunting_map_status(s, 0, 4, 1, -0.37, 0.5, NULL, 0.0, 1.0, N2, 1.0, 2.0, N3, 2,
+    assert_status(map_arrays(s, 0, 4, 1, -0.37, 0.5, NULL, 0.0, 1.0, N2, 1.0, 2.0, N3, 2,
                                      v2, l2, st2), HUNTING_ECONVERGE);
     char msg[512];
     snprintf(msg, sizeof msg, "%s", hunting_last_error());
-    assert_status(hunting_map_status(s, 0, 4, 1, -0.37, 0.5, NULL, 0.0, 1.0, N2, 1.0, 2.0, N3, 1,
+    assert_status(map_arrays(s, 0, 4, 1, -0.37, 0.5, NULL, 0.0, 1.0, N2, 1.0, 2.0, N3, 1,
                                      v, l1, st), HUNTING_ECONVERGE);
     assert_string_equal(msg, hunting_last_error()); /* the same first failure on 1 or 2 threads */
     assert_memory_equal(st, st2, sizeof st);
@@ -409,15 +409,15 @@ static void test_D2_map_failed_cells(void **state)
     assert_ok(hunting_system_param_index(ws, "lam_scale", &ilam));
     double wv[4], wl[4];
     int ws_st[4];
-    rc = hunting_map_status(ws, HUNTING_WHEELSET_V, ilam, HUNTING_WHEELSET_K1Y, 5.0, 300.0, NULL,
+    rc = map_arrays(ws, HUNTING_WHEELSET_V, ilam, HUNTING_WHEELSET_K1Y, 5.0, 300.0, NULL,
                             1e307, 1e308, 2, 0.5e6, 8e6, 2, 1, wv, wl, ws_st);
     assert_true(rc != HUNTING_OK);
     for (int k = 0; k < 4; k++) {
         assert_true(ws_st[k] != HUNTING_OK);
         assert_true(isnan(wv[k]) && isnan(wl[k]));
     }
-    assert_true(hunting_map(ws, HUNTING_WHEELSET_V, ilam, HUNTING_WHEELSET_K1Y, 5.0, 300.0, NULL,
-                            1e307, 1e308, 2, 0.5e6, 8e6, 2, 2, wv, wl) != HUNTING_OK);
+    assert_true(map_arrays(ws, HUNTING_WHEELSET_V, ilam, HUNTING_WHEELSET_K1Y, 5.0, 300.0, NULL,
+                            1e307, 1e308, 2, 0.5e6, 8e6, 2, 2, wv, wl, NULL) != HUNTING_OK);
     assert_non_null(strstr(hunting_last_error(), "4 of 4 grid points failed"));
     hunting_system_free(ws);
 }
@@ -478,7 +478,7 @@ static void test_critical_line_bautin(void **state)
     (void)state;
     hunting_system *s = bautin_d_system(NULL);
     hunting_curve *c;
-    assert_ok(hunting_critical_line(s, 0, 1, 3, -1.0, 1.0, NULL, -0.5, 0.5, -0.4, 0.4, 0.0, 0, &c));
+    assert_ok(critical_line_r(s, 0, 1, 3, -1.0, 1.0, NULL, -0.5, 0.5, -0.4, 0.4, 0.0, 0, &c));
     size_t n = hunting_curve_count(c);
     assert_true(n > 10);
     double dmin = 1, dmax = -1;
@@ -502,7 +502,7 @@ static void test_critical_line_bautin(void **state)
     double limit = -0.1;
     s = bautin_d_system(&limit);
     c = NULL;
-    assert_status(hunting_critical_line(s, 0, 1, 3, -1.0, 1.0, NULL, -0.5, 0.5, -0.4, 0.4, 0.0, 0, &c),
+    assert_status(critical_line_r(s, 0, 1, 3, -1.0, 1.0, NULL, -0.5, 0.5, -0.4, 0.4, 0.0, 0, &c),
                   HUNTING_ENONFINITE);
     assert_null(c);
     hunting_system_free(s);
@@ -514,10 +514,10 @@ static void test_map_threads(void **state)
     hunting_system *s = wheelset_preset("lma-200k");
     enum { N2 = 9, N3 = 7 };
     double v1[N2 * N3], l1[N2 * N3], v2[N2 * N3], l2[N2 * N3];
-    assert_ok(hunting_map(s, HUNTING_WHEELSET_V, HUNTING_WHEELSET_K1X, HUNTING_WHEELSET_F11, 5.0,
-                          300.0, NULL, 1e6, 5e6, N2, 0.5e6, 3e6, N3, 1, v1, l1));
-    assert_ok(hunting_map(s, HUNTING_WHEELSET_V, HUNTING_WHEELSET_K1X, HUNTING_WHEELSET_F11, 5.0,
-                          300.0, NULL, 1e6, 5e6, N2, 0.5e6, 3e6, N3, 2, v2, l2));
+    assert_ok(map_arrays(s, HUNTING_WHEELSET_V, HUNTING_WHEELSET_K1X, HUNTING_WHEELSET_F11, 5.0,
+                          300.0, NULL, 1e6, 5e6, N2, 0.5e6, 3e6, N3, 1, v1, l1, NULL));
+    assert_ok(map_arrays(s, HUNTING_WHEELSET_V, HUNTING_WHEELSET_K1X, HUNTING_WHEELSET_F11, 5.0,
+                          300.0, NULL, 1e6, 5e6, N2, 0.5e6, 3e6, N3, 2, v2, l2, NULL));
     assert_memory_equal(v1, v2, sizeof v1);
     assert_memory_equal(l1, l2, sizeof l1);
     /* spot check against one-parameter solves */
@@ -526,15 +526,23 @@ static void test_map_threads(void **state)
     assert_true(v == v1[4 + N2 * 3]);
     assert_true(l == l1[4 + N2 * 3]);
     /* bad input */
-    assert_status(hunting_map(s, 0, 6, 6, 5.0, 300.0, NULL, 1, 2, 2, 1, 2, 2, 1, v1, l1), HUNTING_EINVAL);
-    assert_status(hunting_map(s, 0, 6, 8, 5.0, 300.0, NULL, 1, 2, 0, 1, 2, 2, 1, v1, l1), HUNTING_EEMPTY);
-    assert_status(hunting_map(s, 0, 6, 8, 300.0, 5.0, NULL, 1, 2, 2, 1, 2, 2, 1, v1, l1), HUNTING_ERANGE);
-    assert_status(hunting_map(s, 0, 6, 8, 5.0, 300.0, NULL, 1, 2, 2, 1, 2, 2, 1, NULL, l1), HUNTING_ENULL);
+    assert_status(map_arrays(s, 0, 6, 6, 5.0, 300.0, NULL, 1, 2, 2, 1, 2, 2, 1, v1, l1, NULL), HUNTING_EINVAL);
+    /* an empty grid: n2 = 0 is outside the option's bounds (since 1.0.0) */
+    assert_status(map_arrays(s, 0, 6, 8, 5.0, 300.0, NULL, 1, 2, 0, 1, 2, 2, 1, v1, l1, NULL), HUNTING_ERANGE);
+    /* p2_min > p2_max */
+    assert_status(map_arrays(s, 0, 6, 8, 5.0, 300.0, NULL, 2, 1, 2, 1, 2, 2, 1, v1, l1, NULL), HUNTING_ERANGE);
+    assert_status(map_arrays(s, 0, 6, 8, 300.0, 5.0, NULL, 1, 2, 2, 1, 2, 2, 1, v1, l1, NULL), HUNTING_ERANGE);
+    assert_status(hunting_map(s, 0, 6, 8, 5.0, 300.0, NULL, NULL, NULL), HUNTING_ENULL);
+    {
+        hunting_map_result *m = NULL;
+        assert_status(hunting_map(NULL, 0, 6, 8, 5.0, 300.0, NULL, NULL, &m), HUNTING_ENULL);
+        assert_null(m);
+    }
     hunting_curve *c = NULL;
-    assert_status(hunting_hopf_curve(s, 0, 0, 5.0, 300.0, NULL, 1, 2, 1, 1, 0, &c), HUNTING_EINVAL);
-    assert_status(hunting_hopf_curve(s, 0, 6, 5.0, 300.0, NULL, 1e6, 2e6, 0, 1, 0, &c), HUNTING_ERANGE);
-    assert_status(hunting_hopf_curve(s, 0, 6, 5.0, 300.0, NULL, 1e6, NAN, 1, 1, 0, &c), HUNTING_ENONFINITE);
-    assert_status(hunting_hopf_curve(s, 0, 6, 5.0, 20.0, NULL, 1e6, 2e6, 1, 1, 0, &c), HUNTING_ENOTHOPF);
+    assert_status(hopf_curve_sc(s, 0, 0, 5.0, 300.0, NULL, 1, 2, 1, 1, 0, &c), HUNTING_EINVAL);
+    assert_status(hopf_curve_sc(s, 0, 6, 5.0, 300.0, NULL, 1e6, 2e6, 0, 1, 0, &c), HUNTING_ERANGE);
+    assert_status(hopf_curve_sc(s, 0, 6, 5.0, 300.0, NULL, 1e6, NAN, 1, 1, 0, &c), HUNTING_ENONFINITE);
+    assert_status(hopf_curve_sc(s, 0, 6, 5.0, 20.0, NULL, 1e6, 2e6, 1, 1, 0, &c), HUNTING_ENOTHOPF);
     assert_null(c);
     hunting_curve_free(NULL);
     assert_int_equal(hunting_curve_count(NULL), 0);
@@ -555,7 +563,7 @@ static void *shared_worker(void *arg)
     j->rc = 0;
     for (int k = 0; k < 20 && j->rc == 0; k++) {
         hunting_hopf_list *h = NULL;
-        j->rc = hunting_hopf_find(j->s, HUNTING_WHEELSET_V, 5.0 + k, 200.0, NULL, 0, &h);
+        j->rc = hunting_hopf_find(j->s, HUNTING_WHEELSET_V, 5.0 + k, 200.0, NULL, NULL, &h);
         if (j->rc == 0) {
             hunting_hopf_param(h, 0, &j->v[k]);
             hunting_hopf_lyapunov(h, 0, &j->l1[k], NULL);

@@ -21,7 +21,6 @@
 #define CLI_DEFAULT_VMIN 5.0
 #define CLI_DEFAULT_VMAX 200.0
 #define CLI_DEFAULT_VMAX_TWOPAR 300.0 /* generalised Hopf speeds can be high */
-#define CLI_HOPF_CURVE_SPEED_SCALE 10.0 /* arclength metric of the speed [m/s] */
 #define CLI_DEFAULT_GRID 24
 #define CLI_MAX_GRID 10000.0
 #define CLI_MAX_GRID_POINTS 4000000.0

@@ -243,12 +243,12 @@ static int compute_cycles(const struct cli_options *o, const hunting_system *sys
                           struct cycle_result *r)
 {
     hunting_hopf_list *list = NULL;
-    hunting_cycle_options *opts = NULL;
+    hunting_options *opts = NULL;
     hunting_cycle_branch *branch = NULL;
     int rc = CLI_EXIT_OK, st;
 
     r->stop = -1;
-    st = hunting_hopf_find(sys, HUNTING_WHEELSET_V, o->vmin, o->vmax, NULL, 0, &list);
+    st = hunting_hopf_find(sys, HUNTING_WHEELSET_V, o->vmin, o->vmax, NULL, NULL, &list);
     if (st != HUNTING_OK) {
         report_library_error("cycles: Hopf point search failed", st);
         return CLI_EXIT_NUMERIC;
@@ -262,46 +262,60 @@ static int compute_cycles(const struct cli_options *o, const hunting_system *sys
 
     /* Options: the speed range, the amplitude limit, and scales so that one
      * unit of arclength is about 1 mm of y amplitude or 1 m/s of speed. */
-    if ((st = hunting_cycle_options_create(&opts)) != HUNTING_OK ||
-        (st = hunting_cycle_options_wheelset(opts)) != HUNTING_OK ||
-        (st = hunting_cycle_options_set(opts, HUNTING_CYCLE_PMIN, o->vmin)) != HUNTING_OK ||
-        (st = hunting_cycle_options_set(opts, HUNTING_CYCLE_PMAX, o->vmax)) != HUNTING_OK ||
-        (st = hunting_cycle_options_set(opts, HUNTING_CYCLE_MAX_AMPLITUDE,
+    if ((st = hunting_options_create(&opts, HUNTING_ANALYSIS_CYCLES)) != HUNTING_OK ||
+        (st = hunting_options_wheelset(opts)) != HUNTING_OK ||
+        (st = hunting_options_set_double(opts, HUNTING_CYCLES_OPT_PMIN, o->vmin)) != HUNTING_OK ||
+        (st = hunting_options_set_double(opts, HUNTING_CYCLES_OPT_PMAX, o->vmax)) != HUNTING_OK ||
+        (st = hunting_options_set_double(opts, HUNTING_CYCLES_OPT_MAX_AMPLITUDE,
                                         o->max_amplitude_mm * 1e-3)) != HUNTING_OK) {
         report_library_error("cycles: continuation options", st);
         rc = CLI_EXIT_NUMERIC;
         goto done;
     }
     {
-        /* the engine options: out of range is a usage error */
+        /* the engine options, named and bounded by the library's table
+         * (--max-steps is option "max_steps"): out of range is a usage error */
         static const struct {
-            const char *name;
-            int id;
+            const char *flag;
             size_t value, given;
         } eng[] = {
-            {"--ntst", HUNTING_CYCLE_NTST, offsetof(struct cli_options, ntst), offsetof(struct cli_options, ntst_given)},
-            {"--ncol", HUNTING_CYCLE_NCOL, offsetof(struct cli_options, ncol), offsetof(struct cli_options, ncol_given)},
-            {"--max-steps", HUNTING_CYCLE_MAX_STEPS, offsetof(struct cli_options, max_steps),
+            {"--ntst", offsetof(struct cli_options, ntst), offsetof(struct cli_options, ntst_given)},
+            {"--ncol", offsetof(struct cli_options, ncol), offsetof(struct cli_options, ncol_given)},
+            {"--max-steps", offsetof(struct cli_options, max_steps),
              offsetof(struct cli_options, max_steps_given)},
-            {"--max-evals", HUNTING_CYCLE_MAX_EVALS, offsetof(struct cli_options, max_evals),
+            {"--max-evals", offsetof(struct cli_options, max_evals),
              offsetof(struct cli_options, max_evals_given)},
-            {"--pd-depth", HUNTING_CYCLE_PD_DEPTH, offsetof(struct cli_options, pd_depth),
+            {"--pd-depth", offsetof(struct cli_options, pd_depth),
              offsetof(struct cli_options, pd_depth_given)},
         };
         size_t k;
         for (k = 0; k < sizeof eng / sizeof eng[0]; k++) {
             const char *base = (const char *)o;
-            double v;
-            int given;
+            char name[32], upper[32];
+            double v, lo = 0.0, hi = 0.0;
+            int given, id = -1;
+            size_t c;
             memcpy(&given, base + eng[k].given, sizeof given);
             if (!given) {
                 continue;
             }
             memcpy(&v, base + eng[k].value, sizeof v);
-            if ((st = hunting_cycle_options_set(opts, eng[k].id, v)) != HUNTING_OK) {
-                const char *msg = hunting_last_error();
-                const char *colon = msg != NULL ? strstr(msg, ": ") : NULL;
-                fprintf(stderr, "hunting: %s: %s\n", eng[k].name, colon != NULL ? colon + 2 : "out of range");
+            snprintf(name, sizeof name, "%s", eng[k].flag + 2);
+            for (c = 0; name[c] != '\0'; c++) {
+                name[c] = name[c] == '-' ? '_' : name[c];
+                upper[c] = (char)toupper((unsigned char)name[c]);
+            }
+            upper[c] = '\0';
+            if ((st = hunting_options_id(opts, name, &id)) != HUNTING_OK ||
+                (st = hunting_options_bounds(opts, id, &lo, &hi)) != HUNTING_OK) {
+                report_library_error("cycles: continuation options", st);
+                rc = CLI_EXIT_NUMERIC;
+                goto done;
+            }
+            if (!(v >= lo && v <= hi && v == floor(v)) ||
+                (st = hunting_options_set_int(opts, id, (long long)v)) != HUNTING_OK) {
+                fprintf(stderr, "hunting: %s: %s = %g must be a whole number in %g..%g\n",
+                        eng[k].flag, upper, v, lo, hi);
                 rc = CLI_EXIT_USAGE;
                 goto done;
             }
@@ -328,7 +342,7 @@ static int compute_cycles(const struct cli_options *o, const hunting_system *sys
 
 done:
     hunting_cycle_branch_free(branch);
-    hunting_cycle_options_free(opts);
+    hunting_options_free(opts);
     hunting_hopf_list_free(list);
     return rc;
 }

@@ -178,7 +178,7 @@ int run_hopf(const struct cli_options *o)
         return rc;
     }
 
-    st = hunting_hopf_find(sys, HUNTING_WHEELSET_V, o->vmin, o->vmax, NULL, 0, &list);
+    st = hunting_hopf_find(sys, HUNTING_WHEELSET_V, o->vmin, o->vmax, NULL, NULL, &list);
     if (st != HUNTING_OK) {
         report_library_error("hopf: Hopf point search failed", st);
         rc = CLI_EXIT_NUMERIC;

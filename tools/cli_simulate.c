@@ -33,13 +33,13 @@ static int find_start_cycles(const struct cli_options *o, const hunting_system *
                              struct sim_start *st)
 {
     hunting_hopf_list *list = NULL;
-    hunting_cycle_options *opts = NULL;
+    hunting_options *opts = NULL;
     hunting_cycle_branch *br = NULL;
     size_t i, count;
     int rc = CLI_EXIT_OK, s;
 
     memset(st, 0, sizeof *st);
-    s = hunting_hopf_find(sys, HUNTING_WHEELSET_V, CLI_DEFAULT_VMIN, CLI_DEFAULT_VMAX, NULL, 0,
+    s = hunting_hopf_find(sys, HUNTING_WHEELSET_V, CLI_DEFAULT_VMIN, CLI_DEFAULT_VMAX, NULL, NULL,
                           &list);
     if (s != HUNTING_OK) {
         report_library_error("simulate: Hopf point search failed", s);
@@ -52,14 +52,13 @@ static int find_start_cycles(const struct cli_options *o, const hunting_system *
         goto done;
     }
     if ((s = hunting_hopf_param(list, 0, &st->v_hopf)) != HUNTING_OK ||
-        (s = hunting_cycle_options_create(&opts)) != HUNTING_OK ||
-        (s = hunting_cycle_options_set(opts, HUNTING_CYCLE_PMIN, CLI_DEFAULT_VMIN)) != HUNTING_OK ||
-        (s = hunting_cycle_options_set(opts, HUNTING_CYCLE_PMAX, CLI_DEFAULT_VMAX)) != HUNTING_OK ||
-        (s = hunting_cycle_options_set(opts, HUNTING_CYCLE_MAX_AMPLITUDE,
+        (s = hunting_options_create(&opts, HUNTING_ANALYSIS_CYCLES)) != HUNTING_OK ||
+        (s = hunting_options_set_double(opts, HUNTING_CYCLES_OPT_PMIN, CLI_DEFAULT_VMIN)) != HUNTING_OK ||
+        (s = hunting_options_set_double(opts, HUNTING_CYCLES_OPT_PMAX, CLI_DEFAULT_VMAX)) != HUNTING_OK ||
+        (s = hunting_options_set_double(opts, HUNTING_CYCLES_OPT_MAX_AMPLITUDE,
                                        CLI_DEFAULT_MAX_AMPLITUDE_MM * 1e-3)) != HUNTING_OK ||
-        (s = hunting_cycle_options_set(opts, HUNTING_CYCLE_AMPLITUDE_COMPONENT,
-                                       HUNTING_WHEELSET_Y)) != HUNTING_OK ||
-        (s = hunting_cycle_options_set(opts, HUNTING_CYCLE_AMPLITUDE_SCALE, 1e-3)) != HUNTING_OK) {
+        (s = hunting_options_set_int(opts, HUNTING_CYCLES_OPT_AMPLITUDE_COMPONENT, (long long)(HUNTING_WHEELSET_Y))) != HUNTING_OK ||
+        (s = hunting_options_set_double(opts, HUNTING_CYCLES_OPT_AMPLITUDE_SCALE, 1e-3)) != HUNTING_OK) {
         report_library_error("simulate: cycle options", s);
         rc = CLI_EXIT_NUMERIC;
         goto done;
@@ -143,7 +142,7 @@ static int find_start_cycles(const struct cli_options *o, const hunting_system *
 
 done:
     hunting_cycle_branch_free(br);
-    hunting_cycle_options_free(opts);
+    hunting_options_free(opts);
     hunting_hopf_list_free(list);
     return rc;
 }

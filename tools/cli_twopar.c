@@ -406,6 +406,7 @@ int run_hopf_curve(const struct cli_options *o)
 {
     hunting_system *sys = NULL;
     hunting_curve *curve = NULL;
+    hunting_options *copt = NULL;
     struct hcurve_result r;
     FILE *plot = NULL;
     size_t ip;
@@ -442,8 +443,16 @@ int run_hopf_curve(const struct cli_options *o)
     }
     scale = o->scale_given ? o->scale : fabs(o->to - o->from);
 
+    /* the wheelset's metric for the speed (the library's default), scale for P */
+    if ((st = hunting_options_create(&copt, HUNTING_ANALYSIS_HOPF_CURVE)) != HUNTING_OK ||
+        (st = hunting_options_wheelset(copt)) != HUNTING_OK ||
+        (st = hunting_options_set_double(copt, HUNTING_HOPF_CURVE_OPT_SCALE2, scale)) != HUNTING_OK) {
+        report_library_error("hopf-curve: options", st);
+        rc = CLI_EXIT_NUMERIC;
+        goto done;
+    }
     st = hunting_hopf_curve(sys, HUNTING_WHEELSET_V, ip, o->vmin, o->vmax, NULL, o->from, o->to,
-                            CLI_HOPF_CURVE_SPEED_SCALE, scale, 0, &curve);
+                            copt, &curve);
     if (st == HUNTING_ENOTHOPF) {
         snprintf(r.note, sizeof r.note, "no Hopf point in [%g, %g] m/s at %s = %g: the curve "
                  "cannot start", o->vmin, o->vmax, o->param, o->from);
@@ -509,6 +518,7 @@ done:
     discard_plot(o, plot);
     curve_data_free(&r.d);
     hunting_curve_free(curve);
+    hunting_options_free(copt);
     hunting_system_free(sys);
     return rc;
 }
@@ -539,7 +549,7 @@ static double l1_near(const hunting_system *sys, const size_t *ip, double p1, do
     if (hunting_system_copy(&w, sys) == HUNTING_OK &&
         hunting_system_set_param(w, ip[0], p1) == HUNTING_OK &&
         hunting_system_set_param(w, ip[1], p2) == HUNTING_OK &&
-        hunting_hopf_find(w, HUNTING_WHEELSET_V, vmin, vmax, NULL, 0, &h) == HUNTING_OK) {
+        hunting_hopf_find(w, HUNTING_WHEELSET_V, vmin, vmax, NULL, NULL, &h) == HUNTING_OK) {
         size_t k, best = (size_t)-1;
         double dbest = INFINITY;
         for (k = 0; k < hunting_hopf_count(h); k++) {
@@ -605,26 +615,46 @@ static void side_text(char *buf, size_t size, const struct cli_options *o, const
     }
 }
 
-/* The critical line on the plane's ranges from the slice P2 = from; the
- * part within the speed range around the start point is kept.  Returns an
- * exit code (0 also for an empty line). */
+/* The critical line on the plane's ranges, first tried from the slice
+ * P2 = from (the library's starting policy, twopar.h: then other slices);
+ * the part within the speed range around the start point is kept.  Returns
+ * an exit code (0 also for an empty line). */
 static int compute_critical_line(const struct cli_options *o, const hunting_system *sys,
                                  double from, struct cline_result *r)
 {
     hunting_curve *c = NULL;
+    hunting_system *sat = NULL;
+    hunting_options *lopt = NULL;
     struct curve_data d;
-    size_t k, start = 0, lo, hi;
-    double dbest = INFINITY;
+    size_t start = 0, lo, hi;
     int st, rc;
 
     r->from = from;
-    st = hunting_critical_line(sys, HUNTING_WHEELSET_V, r->ip[0], r->ip[1], o->vmin, o->vmax, NULL,
-                               r->range[0][0], r->range[0][1], r->range[1][0], r->range[1][1],
-                               from, 0, &c);
+    if ((st = hunting_system_copy(&sat, sys)) != HUNTING_OK ||
+        (st = hunting_system_set_param(sat, r->ip[1], from)) != HUNTING_OK ||
+        (st = hunting_options_create(&lopt, HUNTING_ANALYSIS_CRITICAL_LINE)) != HUNTING_OK ||
+        (st = hunting_options_set_double(lopt, HUNTING_CRITICAL_LINE_OPT_P2_MIN, r->range[0][0])) ||
+        (st = hunting_options_set_double(lopt, HUNTING_CRITICAL_LINE_OPT_P2_MAX, r->range[0][1])) ||
+        (st = hunting_options_set_double(lopt, HUNTING_CRITICAL_LINE_OPT_P3_MIN, r->range[1][0])) ||
+        (st = hunting_options_set_double(lopt, HUNTING_CRITICAL_LINE_OPT_P3_MAX, r->range[1][1]))) {
+        report_library_error("critical line: options", st);
+        hunting_system_free(sat);
+        hunting_options_free(lopt);
+        return CLI_EXIT_NUMERIC;
+    }
+    st = hunting_critical_line(sat, HUNTING_WHEELSET_V, r->ip[0], r->ip[1], o->vmin, o->vmax, NULL,
+                               lopt, &c);
+    hunting_system_free(sat);
+    hunting_options_free(lopt);
     if (st != HUNTING_OK) {
         report_library_error("critical line: continuation failed", st);
         hunting_curve_free(c);
         return CLI_EXIT_NUMERIC;
+    }
+    if (hunting_curve_count(c) > 0) {
+        /* the slice the line started from */
+        hunting_curve_start(c, &start);
+        hunting_curve_point(c, start, NULL, NULL, &r->from, NULL, NULL, NULL);
     }
     rc = read_curve(c, &d);
     hunting_curve_free(c);
@@ -634,22 +664,16 @@ static int compute_critical_line(const struct cli_options *o, const hunting_syst
     if (d.n == 0) {
         snprintf(r->note, sizeof r->note,
                  "No critical line found in the range: the Hopf curve in %s over [%g, %g] at "
-                 "%s = %g has no generalised Hopf point (l1 keeps its sign along it, or there is "
-                 "no Hopf point in [%g, %g] m/s). A line elsewhere in the plane is not excluded: "
-                 "try another --from, or look at the sign of l1 with 'hunting map'",
+                 "%s = %g (nor at the other slices tried) has no generalised Hopf point (l1 keeps "
+                 "its sign along it, or there is no Hopf point in [%g, %g] m/s). A line elsewhere "
+                 "in the plane is not excluded: try another --from, or look at the sign of l1 "
+                 "with 'hunting map'",
                  o->params[0], r->range[0][0], r->range[0][1], o->params[1], from, o->vmin,
                  o->vmax);
         curve_data_free(&d);
         return CLI_EXIT_OK;
     }
-    /* the start point has P2 = from exactly; keep the run around it inside
-     * the speed range */
-    for (k = 0; k < d.n; k++) {
-        if (fabs(d.pts[k].p3 - from) < dbest) {
-            dbest = fabs(d.pts[k].p3 - from);
-            start = k;
-        }
-    }
+    /* keep the run around the start point inside the speed range */
     lo = hi = start;
     while (lo > 0 && d.pts[lo - 1].p1 >= o->vmin && d.pts[lo - 1].p1 <= o->vmax) {
         lo--;
@@ -1091,31 +1115,6 @@ struct map_result {
     struct cline_result line;
 };
 
-/* A P2 row of the map in which l1 changes sign between neighbours, the one
- * nearest `near`; returns 0 when there is none. */
-static int map_sign_change_row(const struct map_result *m, double near, double *p2)
-{
-    size_t i, j;
-    double best = INFINITY;
-    int found = 0;
-
-    for (j = 0; j < m->n2; j++) {
-        for (i = 0; i + 1 < m->n1; i++) {
-            double a = m->l1[i + m->n1 * j], b = m->l1[i + 1 + m->n1 * j];
-            if (isfinite(a) && isfinite(b) && ((a < 0 && b > 0) || (a > 0 && b < 0))) {
-                double y = grid_value(m->range[1], j, m->n2);
-                if (fabs(y - near) < best) {
-                    best = fabs(y - near);
-                    *p2 = y;
-                    found = 1;
-                }
-                break;
-            }
-        }
-    }
-    return found;
-}
-
 static void map_print_text(const struct cli_options *o, const struct map_result *m)
 {
     static const char mark[5] = {'-', '+', '.', '0', '!'};
@@ -1374,9 +1373,43 @@ int run_map(const struct cli_options *o)
         rc = CLI_EXIT_NUMERIC;
         goto done;
     }
-    st = hunting_map_status(sys, HUNTING_WHEELSET_V, m.ip[0], m.ip[1], o->vmin, o->vmax, NULL,
-                            m.range[0][0], m.range[0][1], m.n1, m.range[1][0], m.range[1][1],
-                            m.n2, o->threads, m.v, m.l1, m.st);
+    {
+        hunting_options *mopt = NULL;
+        hunting_map_result *mr = NULL;
+        size_t i, j;
+        if ((st = hunting_options_create(&mopt, HUNTING_ANALYSIS_MAP)) != HUNTING_OK ||
+            (st = hunting_options_set_double(mopt, HUNTING_MAP_OPT_P2_MIN, m.range[0][0])) ||
+            (st = hunting_options_set_double(mopt, HUNTING_MAP_OPT_P2_MAX, m.range[0][1])) ||
+            (st = hunting_options_set_int(mopt, HUNTING_MAP_OPT_N2, (long long)m.n1)) ||
+            (st = hunting_options_set_double(mopt, HUNTING_MAP_OPT_P3_MIN, m.range[1][0])) ||
+            (st = hunting_options_set_double(mopt, HUNTING_MAP_OPT_P3_MAX, m.range[1][1])) ||
+            (st = hunting_options_set_int(mopt, HUNTING_MAP_OPT_N3, (long long)m.n2)) ||
+            (st = hunting_options_set_int(mopt, HUNTING_MAP_OPT_THREADS, (long long)o->threads))) {
+            report_library_error("map: options", st);
+            hunting_options_free(mopt);
+            rc = CLI_EXIT_NUMERIC;
+            goto done;
+        }
+        st = hunting_map(sys, HUNTING_WHEELSET_V, m.ip[0], m.ip[1], o->vmin, o->vmax, NULL, mopt,
+                         &mr);
+        hunting_options_free(mopt);
+        for (j = 0; j < m.n2; j++) {
+            for (i = 0; i < m.n1; i++) {
+                k = i + m.n1 * j;
+                m.v[k] = m.l1[k] = NAN;
+                m.st[k] = st;
+                if (mr != NULL) {
+                    hunting_map_cell(mr, i, j, NULL, NULL, &m.v[k], &m.l1[k], &m.st[k]);
+                }
+            }
+        }
+        if (mr == NULL) {
+            for (k = 0; k < m.n1 * m.n2; k++) {
+                m.st[k] = HUNTING_OK; /* the call itself failed: no cell to show */
+            }
+        }
+        hunting_map_result_free(mr);
+    }
     for (k = 0; k < m.n1 * m.n2; k++) {
         m.count[map_class_of(m.v[k], m.l1[k], m.st[k])]++;
     }
@@ -1411,18 +1444,13 @@ int run_map(const struct cli_options *o)
     }
     if (o->critical_line && rc == CLI_EXIT_OK) {
         /* from the model's value of P2 (the middle of the range when it is
-         * outside); when that slice has no GH point, from the row of the map
-         * nearest it where l1 changes sign */
-        double from, alt = 0.0;
+         * outside), then the library's other slices (twopar.h) */
+        double from;
         hunting_system_get_param(sys, m.ip[1], &from);
         if (!(from >= m.range[1][0] && from <= m.range[1][1])) {
             from = 0.5 * (m.range[1][0] + m.range[1][1]);
         }
         if ((rc = compute_critical_line(o, sys, from, &m.line)) != CLI_EXIT_OK) {
-            goto done;
-        }
-        if (m.line.n == 0 && map_sign_change_row(&m, from, &alt) && alt != from &&
-            (rc = compute_critical_line(o, sys, alt, &m.line)) != CLI_EXIT_OK) {
             goto done;
         }
         m.have_line = 1;

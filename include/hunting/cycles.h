@@ -58,57 +58,17 @@
 #include "export.h"
 #include "system.h"
 #include "hopf.h"
+#include "options.h"
 
 HUNTING_BEGIN_DECLS
 
-typedef struct hunting_cycle_options hunting_cycle_options;
 typedef struct hunting_cycle_branch hunting_cycle_branch;
 
-/* Options, set by identifier (values in the units of the system). */
-enum hunting_cycle_option {
-    HUNTING_CYCLE_PMIN = 0,          /* stop below this parameter value; default -inf */
-    HUNTING_CYCLE_PMAX = 1,          /* stop above; default +inf */
-    HUNTING_CYCLE_MAX_AMPLITUDE = 2, /* stop when max|x_k - x_eq,k| exceeds it; default +inf */
-    HUNTING_CYCLE_AMPLITUDE_COMPONENT = 3, /* k, the component measured; default 0 */
-    HUNTING_CYCLE_AMPLITUDE_SCALE = 4,     /* > 0; default 1 */
-    HUNTING_CYCLE_PARAM_SCALE = 5,         /* > 0; default 1 */
-    HUNTING_CYCLE_DS = 6,            /* first step, > 0; default 0.05 */
-    HUNTING_CYCLE_DS_MIN = 7,        /* > 0; default 1e-7 */
-    HUNTING_CYCLE_DS_MAX = 8,        /* >= DS; default 2 */
-    HUNTING_CYCLE_MAX_POINTS = 9,    /* >= 2; default 500 */
-    HUNTING_CYCLE_SEGMENTS = 10,     /* 1..64; default 8.  Ignored since 0.3.0 (it was the
-                                        number of shooting segments; see NTST) */
-    HUNTING_CYCLE_RTOL = 11,         /* tolerance: Newton converged when the weighted step is
-                                        <= RTOL (1 + |u|), 1e-13..1e-4; default 1e-10 (0.2.0:
-                                        the integration tolerance) */
-    HUNTING_CYCLE_NTST = 12,         /* mesh intervals, 4..2000; default 60 (since 0.3.0) */
-    HUNTING_CYCLE_NCOL = 13,         /* collocation points per interval, 2..7; default 5 */
-    HUNTING_CYCLE_MAX_STEPS = 14,    /* budget of continuation steps (tried, accepted or not),
-                                        1..1e9; default 20000: then HUNTING_EBUDGET */
-    HUNTING_CYCLE_MAX_EVALS = 15,    /* budget of model evaluations (right-hand side and
-                                        Jacobian calls), 1e3..1e15; default 2e7: then
-                                        HUNTING_EBUDGET */
-    HUNTING_CYCLE_PD_DEPTH = 16,     /* levels of period doubling followed, 0..8; default 1:
-                                        the period-2 branches of the primary's PDs (2: and
-                                        the period-4 branches of theirs, ...) (since 0.3.0) */
-    HUNTING_CYCLE_NOPTIONS = 17
-};
-
-HUNTING_API int hunting_cycle_options_create(hunting_cycle_options **out);
-/* Release; NULL is accepted and ignored. */
-HUNTING_API void hunting_cycle_options_free(hunting_cycle_options *o);
-/* HUNTING_EINVAL for a bad identifier, HUNTING_ENONFINITE / HUNTING_ERANGE
- * for a bad value (PMIN/PMAX/MAX_AMPLITUDE may be infinite). */
-HUNTING_API int hunting_cycle_options_set(hunting_cycle_options *o, int option, double value);
-HUNTING_API int hunting_cycle_options_get(const hunting_cycle_options *o, int option,
-                                          double *value);
-/* The wheelset's options (since 0.3.0), for the speed HUNTING_WHEELSET_V as
- * the parameter: PMIN 5 m/s, PMAX 200 m/s, MAX_AMPLITUDE 15 mm of y,
- * AMPLITUDE_COMPONENT HUNTING_WHEELSET_Y, AMPLITUDE_SCALE 1 mm and
- * PARAM_SCALE 1 m/s (one unit of arclength is about 1 mm of y amplitude or
- * 1 m/s of speed); every other option keeps its value (the mesh, the
- * tolerance RTOL, the budgets: the defaults after create). */
-HUNTING_API int hunting_cycle_options_wheelset(hunting_cycle_options *o);
+/* Options (since 1.0.0): an options handle of HUNTING_ANALYSIS_CYCLES
+ * (options.h: HUNTING_CYCLES_OPT_PMIN ... HUNTING_CYCLES_OPT_PD_DEPTH with
+ * their types, units, bounds and defaults; hunting_options_wheelset() gives
+ * the wheelset's).  The 0.x hunting_cycle_options API is gone: its
+ * SEGMENTS option (ignored since 0.3.0) with it. */
 
 /* Why the continuation stopped. */
 enum hunting_cycle_stop {
@@ -118,26 +78,32 @@ enum hunting_cycle_stop {
     HUNTING_CYCLE_STOP_PERIOD = 3,    /* period over 100 times the Hopf period (homoclinic?) */
     HUNTING_CYCLE_STOP_FAILED = 4,    /* a step failed at DS_MIN (see the returned status) */
     HUNTING_CYCLE_STOP_BUDGET = 5,    /* MAX_STEPS or MAX_EVALS spent (HUNTING_EBUDGET) */
-    HUNTING_CYCLE_STOP_JOINED = 6     /* secondary branches: back on the branch it started
+    HUNTING_CYCLE_STOP_JOINED = 6,    /* secondary branches: back on the branch it started
                                          from, at another PD (its last special point) */
+    HUNTING_CYCLE_STOP_CANCELLED = 7  /* the progress callback asked to stop
+                                         (HUNTING_ECANCELLED; since 1.0.0) */
 };
 
 /* Continue the cycles born at Hopf point ihopf of h (found for this system
- * and parameter by hunting_hopf_find).  opt may be NULL (defaults).  Once
- * the Hopf point is checked, *out holds the branch computed so far (at
- * least the Hopf point itself) whatever the status: on success, and on
- * HUNTING_ECONVERGE (no first cycle, or a step failed at DS_MIN),
- * HUNTING_ECALLBACK (a fatal callback failure), HUNTING_EBUDGET. */
+ * and parameter by hunting_hopf_find).  opt: options of
+ * HUNTING_ANALYSIS_CYCLES, NULL for the defaults (another analysis's:
+ * HUNTING_EINVAL).  Once the Hopf point is checked, *out holds the branch
+ * computed so far (at least the Hopf point itself) whatever the status: on
+ * success, and on HUNTING_ECONVERGE (no first cycle, or a step failed at
+ * ds_min), HUNTING_ECALLBACK (a fatal callback failure), HUNTING_EBUDGET,
+ * HUNTING_ECANCELLED (the progress callback, called after every new cycle
+ * of every branch with the number of cycles of all branches so far and
+ * fraction -1, asked to stop: the branches hold exactly those cycles). */
 HUNTING_API int hunting_cycles_from_hopf(const hunting_system *s, size_t ipar,
                                          const hunting_hopf_list *h, size_t ihopf,
-                                         const hunting_cycle_options *opt,
+                                         const hunting_options *opt,
                                          hunting_cycle_branch **out);
 /* The same from a Hopf point given by its parameter value and equilibrium
  * (n values); HUNTING_ENOTHOPF when the Jacobian there has no imaginary pair
  * (|Re| <= 1e-6 |lambda|) or the point is degenerate in a way that stops the
  * start (zero transversality). */
 HUNTING_API int hunting_cycles_from_point(const hunting_system *s, size_t ipar, double p_hopf,
-                                          const double *x_eq, const hunting_cycle_options *opt,
+                                          const double *x_eq, const hunting_options *opt,
                                           hunting_cycle_branch **out);
 HUNTING_API void hunting_cycle_branch_free(hunting_cycle_branch *b);
 
@@ -169,10 +135,13 @@ HUNTING_API int hunting_cycle_multipliers_log(const hunting_cycle_branch *b, siz
  * like the largest multiplier): the point's stability counts as unknown, it
  * bounds no stable window, and no PD/NS/BP point is detected there. */
 HUNTING_API int hunting_cycle_floquet_error(const hunting_cycle_branch *b, size_t i, double *err);
-/* Work spent: model right-hand side and Jacobian evaluations, continuation
- * steps tried (since 0.3.0); any output may be NULL. */
-HUNTING_API int hunting_cycle_evaluations(const hunting_cycle_branch *b, long *rhs, long *jac,
-                                          long *steps);
+/* Work spent (since 1.0.0 as long long): calls of the system's right-hand
+ * side (those of finite-difference derivatives included) and of its
+ * analytic Jacobian during the whole call that made the branch (for a
+ * secondary branch view: during its own continuation), and continuation
+ * steps tried (of every branch); any output may be NULL. */
+HUNTING_API int hunting_cycle_evaluations(const hunting_cycle_branch *b, long long *rhs,
+                                          long long *jac, long long *steps);
 
 /* Special points along the branch, in order of arclength. */
 enum hunting_cycle_special_type {

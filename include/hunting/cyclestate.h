@@ -26,9 +26,9 @@ HUNTING_BEGIN_DECLS
 /* The cycle of branch b at parameter ipar = p, for p between the parameters
  * of branch points i and i + 1 (inclusive).  s and ipar must be the system
  * and parameter b was computed for, with the same values of the other
- * parameters (the value of ipar in s is not used).  opt (may be NULL:
- * defaults) supplies NTST, NCOL and RTOL (the Newton tolerance on the
- * weighted step, as for the branch).
+ * parameters (the value of ipar in s is not used).  opt (options of
+ * HUNTING_ANALYSIS_CYCLES; NULL: defaults) supplies ntst, ncol and rtol (the
+ * Newton tolerance on the weighted step, as for the branch).
  * Outputs (each may be NULL): x0 (n values) the state at time 0 of the
  * cycle (the maximum of the amplitude component's first mesh value is not
  * implied: the phase follows the branch's), *period [time units of the
@@ -44,7 +44,7 @@ HUNTING_BEGIN_DECLS
  * evaluation. */
 HUNTING_API int hunting_cycle_at_param(const hunting_system *s, size_t ipar,
                                        const hunting_cycle_branch *b, size_t i, double p,
-                                       const hunting_cycle_options *opt, double *x0,
+                                       const hunting_options *opt, double *x0,
                                        double *period, int *stable, double *xmin, double *xmax,
                                        double *mu_max);
 

@@ -39,6 +39,7 @@
 #include <stddef.h>
 #include "export.h"
 #include "system.h"
+#include "options.h"
 
 HUNTING_BEGIN_DECLS
 
@@ -59,8 +60,9 @@ HUNTING_API const char *hunting_hopf_type_name(int type);
  *
  * Method (since 0.3.0): the equilibrium branch is followed from pmin to
  * pmax by step-controlled pseudo-arclength continuation (it may turn at
- * folds of equilibria; it ends where it leaves [pmin, pmax]); ngrid (0: 16)
- * sets the initial and largest step, (pmax - pmin) / ngrid.  At every point
+ * folds of equilibria; it ends where it leaves [pmin, pmax]); the option
+ * ngrid (default 16) sets the initial and largest step, (pmax - pmin) /
+ * ngrid.  At every point
  * the eigenvalues of the Jacobian are computed (O(n^3)); the test function
  * is the product of all eigenvalue sums lambda_i + lambda_j (det(2A (.) I),
  * in closed form from the characteristic polynomial for n <= 4).  A step is
@@ -78,11 +80,25 @@ HUNTING_API const char *hunting_hopf_type_name(int type);
  * 1e-10 relative).  Each point gets its frequency, eigenvectors, l1 in both
  * conventions, type and amplitude prediction; every value returned is finite
  * (HUNTING_ENONFINITE otherwise).  HUNTING_EBUDGET when the branch has not
- * left [pmin, pmax] after 50000 points or 100000 steps.
+ * left [pmin, pmax] after max_points points or max_steps steps (options;
+ * defaults 50000 and 100000).
+ *
+ * opt: options of HUNTING_ANALYSIS_HOPF (options.h), NULL for the defaults.
+ * The progress callback is called after every accepted point of the
+ * equilibrium branch (points: the branch's points so far, fraction: how far
+ * the parameter has come through [pmin, pmax]); when it asks to stop the
+ * call returns HUNTING_ECANCELLED with the Hopf points found so far in *out
+ * (free it).
  *
  * "None in range" is a success: *out then holds an empty list. */
 HUNTING_API int hunting_hopf_find(const hunting_system *s, size_t ipar, double pmin, double pmax,
-                                  const double *x0, size_t ngrid, hunting_hopf_list **out);
+                                  const double *x0, const hunting_options *opt,
+                                  hunting_hopf_list **out);
+/* Work spent by the search (since 1.0.0): calls of the system's right-hand
+ * side (finite-difference derivatives included) and of its analytic
+ * Jacobian, continuation steps tried; any output may be NULL. */
+HUNTING_API int hunting_hopf_evaluations(const hunting_hopf_list *h, long long *rhs,
+                                         long long *jac, long long *steps);
 /* Release; NULL is accepted and ignored. */
 HUNTING_API void hunting_hopf_list_free(hunting_hopf_list *h);
 

@@ -49,6 +49,7 @@
 #include "export.h"
 #include "system.h"
 #include "cycles.h"
+#include "options.h"
 
 HUNTING_BEGIN_DECLS
 
@@ -69,9 +70,13 @@ HUNTING_API const char *hunting_curve_special_name(int type);
  * the first (lowest p1) Hopf point in p1 in [p1min, p1max] at p2 = p2_from
  * (the system's other parameters as set), towards p2_to, until p2 reaches
  * p2_to (the last point then lies exactly there), p1 leaves [p1min, p1max],
- * or max_points (0: 1000) are computed.  scale1, scale2 > 0 set the
- * arclength metric and step (the first step is 0.02 in the scaled plane,
- * adapted between 1e-8 and 0.2).  No Hopf point at p2_from gives
+ * or max_points are computed.  Options (HUNTING_ANALYSIS_HOPF_CURVE, NULL:
+ * defaults): scale1, scale2 set the arclength metric, ds the first step in
+ * the scaled plane (0.02), adapted between ds_min (1e-8) and ds_max (0.2),
+ * max_points (1000); the progress callback is called after every point of
+ * the curve with the number of points so far (fraction -1), and a request to
+ * stop returns HUNTING_ECANCELLED with exactly those points in *out.  No
+ * Hopf point at p2_from gives
  * HUNTING_ENOTHOPF and *out = NULL.  A failure after the start point (the
  * step fell below 1e-8: HUNTING_ECONVERGE; a NaN or infinity from the model:
  * HUNTING_ENONFINITE; a callback's HUNTING_ECALLBACK; ...) returns that
@@ -80,46 +85,58 @@ HUNTING_API const char *hunting_curve_special_name(int type);
  * where it stopped: the caller frees *out whenever it is not NULL. */
 HUNTING_API int hunting_hopf_curve(const hunting_system *s, size_t ip1, size_t ip2, double p1min,
                                    double p1max, const double *x0, double p2_from, double p2_to,
-                                   double scale1, double scale2, size_t max_points,
-                                   hunting_curve **out);
+                                   const hunting_options *opt, hunting_curve **out);
 
 /* The critical line in (p2 = ip2, p3 = ip3), p1 = ip1 solved in
- * [p1min, p1max]: started from the generalised Hopf point found on the Hopf
- * curve in (p1, p2) at p3 = p3_from (p2 scanned over [p2min, p2max]), then
- * continued in both directions while p2 stays in [p2min, p2max], p3 in
- * [p3min, p3max] (p3_from inside it) and the solved p1 in [p1min, p1max]; a
- * line that leaves the rectangle ends with a point exactly on its edge.  When the Hopf curve has no
- * generalised Hopf point in [p2min, p2max] at p3 = p3_from, the result is an
- * empty curve (hunting_curve_count = 0) and HUNTING_OK: the plane has no
- * critical line there.  When that Hopf curve fails, or the line's
- * continuation fails (the step fell below 1e-8, a non-finite value), the
- * status is returned with the points computed so far in *out (NULL when
- * there are none); free *out whenever it is not NULL.  Since 0.3.0; 0.2.0
- * returned HUNTING_OK with the line so far, or an empty line when the Hopf
- * curve failed before a GH point. */
+ * [p1min, p1max], on the rectangle [p2_min, p2_max] x [p3_min, p3_max] of
+ * the options (HUNTING_ANALYSIS_CRITICAL_LINE; they must be set: min < max).
+ *
+ * Start (the library's one policy, since 1.0.0): the generalised Hopf (GH)
+ * point on the Hopf curve in (p1, p2) at a slice p3 = const, the curve
+ * started at p2_min and, when it has no Hopf point there, at p2_max.  The
+ * first slice is the system's current value of p3 (the middle of the range
+ * when that is outside it); when that Hopf curve has no GH point, the
+ * `slices` (option, default 15) equally spaced slices p3_min + (j + 1/2)
+ * (p3_max - p3_min) / slices are tried in order of their distance from the
+ * first, and the first with a GH point starts the line.  From there the
+ * line is continued in both directions while p2 and p3 stay in the
+ * rectangle and the solved p1 in [p1min, p1max] (max_points per direction);
+ * a line that leaves the rectangle ends with a point exactly on its edge.
+ * hunting_curve_start gives the index of the starting GH point.
+ *
+ * When no slice has a GH point, the result is an empty curve
+ * (hunting_curve_count = 0) and HUNTING_OK: the plane has no critical line
+ * there.  When a Hopf curve fails, or the line's continuation fails (the
+ * step fell below 1e-8, a non-finite value), the status is returned with
+ * the points computed so far in *out (NULL when there are none); the
+ * progress callback is called after every point of the line with the
+ * number of points so far (fraction -1), and a request to stop returns
+ * HUNTING_ECANCELLED with those points.  Free *out whenever it is not
+ * NULL. */
 HUNTING_API int hunting_critical_line(const hunting_system *s, size_t ip1, size_t ip2, size_t ip3,
                                       double p1min, double p1max, const double *x0,
-                                      double p2min, double p2max,
-                                      double p3min, double p3max, double p3_from,
-                                      size_t max_points, hunting_curve **out);
+                                      const hunting_options *opt, hunting_curve **out);
 
 /* The curve of folds of cycles (LPC) that starts at a generalised Hopf
  * point: branch switching from GH point igh (its index among the special
  * points of hopf_curve, which must be of type HUNTING_CURVE_GH) of a Hopf
- * curve in (p1, p2), towards p2_to, at npts >= 2 equally spaced values of p2
- * after the GH point.  At each value the cycle branch from the Hopf point
- * (cycles.h, options opt, which may be NULL; its PMIN/PMAX are replaced by
- * [p1min, p1max]) is continued to its first fold; the curve's points give
+ * curve in (p1, p2) made by hunting_hopf_curve (its parameters, p1 range
+ * and x0 are used; another curve is HUNTING_EINVAL), towards p2_to, at npts
+ * (option, default 10) equally spaced values of p2 after the GH point.
+ * Options: HUNTING_ANALYSIS_FOLD_CURVE (NULL: defaults), npts and the knobs
+ * of the cycle branches (as the cycles' options of the same names; their
+ * pmin/pmax are the Hopf curve's [p1min, p1max]); the progress callback is
+ * called after every fold point.  At each value the cycle branch from the
+ * Hopf point is continued to its first fold; the curve's points give
  * p1 = the fold's parameter (V_N where that fold is the nonlinear critical
  * speed), p2, the fold cycle's frequency 2 pi / T as omega and its
  * amplitude (hunting_curve_amplitude); the first point is the GH point
  * itself (amplitude 0).  A value of p2 without a fold (the supercritical
  * side) ends the curve there.  Between the curve and the Hopf curve the
  * equilibrium and a cycle coexist: the hysteresis region. */
-HUNTING_API int hunting_fold_curve(const hunting_system *s, size_t ip1, size_t ip2, double p1min,
-                                   double p1max, const double *x0, const hunting_curve *hopf_curve,
-                                   size_t igh, double p2_to, size_t npts,
-                                   const hunting_cycle_options *opt, hunting_curve **out);
+HUNTING_API int hunting_fold_curve(const hunting_system *s, const hunting_curve *hopf_curve,
+                                   size_t igh, double p2_to, const hunting_options *opt,
+                                   hunting_curve **out);
 /* Amplitude of point i of a fold curve (max|x_k - x_eq,k|, k the options'
  * AMPLITUDE_COMPONENT); NaN on other curves. */
 HUNTING_API int hunting_curve_amplitude(const hunting_curve *c, size_t i, double *amplitude);
@@ -127,6 +144,16 @@ HUNTING_API int hunting_curve_amplitude(const hunting_curve *c, size_t i, double
 HUNTING_API void hunting_curve_free(hunting_curve *c);
 /* Number of points, in order along the curve. */
 HUNTING_API size_t hunting_curve_count(const hunting_curve *c);
+/* Index of the starting point (since 1.0.0): 0 for a Hopf curve and a fold
+ * curve, the GH point the line started from for a critical line;
+ * HUNTING_EEMPTY for an empty curve. */
+HUNTING_API int hunting_curve_start(const hunting_curve *c, size_t *index);
+/* Work spent by the call that made the curve (since 1.0.0): calls of the
+ * system's right-hand side (finite-difference derivatives included) and of
+ * its analytic Jacobian, continuation steps tried (of the curve or line
+ * itself); any output may be NULL. */
+HUNTING_API int hunting_curve_evaluations(const hunting_curve *c, long long *rhs, long long *jac,
+                                          long long *steps);
 /* Parameters of point i: p1 (the Hopf value, e.g. the speed), p2 and, for a
  * critical line, p3 (0 on a Hopf curve); omega, l1, c1_real (hopf.h); any
  * output may be NULL. */
@@ -141,42 +168,45 @@ HUNTING_API int hunting_curve_special(const hunting_curve *c, size_t j, int *typ
                                       double *p2, double *l2, double *c2_real, size_t *after);
 
 /* Map: for every grid point (p2_i, p3_j), i < n2, j < n3, on the closed
- * ranges [p2a, p2b] x [p3a, p3b] (n2, n3 >= 1; a single point sits at the
- * lower end), the lowest Hopf point in p1 in [p1min, p1max] (hopf.h, default
- * grid): p1_out[i + n2 j] = its p1 and l1_out[...] = its l1 (Kuznetsov), both
- * NaN where there is none.  Runs on nthreads threads (0: all cores); s is
- * only read (each cell runs at its own parameter vector); the values do not
- * depend on the number of threads (bit for bit).  User callbacks of s must
- * be thread-safe.
+ * ranges [p2_min, p2_max] x [p3_min, p3_max] of the options
+ * (HUNTING_ANALYSIS_MAP; a single point sits at the lower end; the grid
+ * values are exact at both ends), the lowest Hopf point in p1 in
+ * [p1min, p1max] (hopf.h, with the option ngrid): its p1 and l1
+ * (Kuznetsov), both NaN where there is none, and the cell's status.  Runs on
+ * `threads` threads (0: all cores); s is only read (each cell runs at its
+ * own parameter vector); the values do not depend on the number of threads
+ * (bit for bit).  User callbacks of s must be thread-safe.
  *
+ * *out holds the map whenever the arguments are valid, whatever the status.
  * A cell whose computation fails (a parameter value outside its range, a
  * Hopf search that fails, a non-finite result) is never shown as "no Hopf
- * point": hunting_map then returns the status of the first failed cell in
- * grid order (k = i + n2 j), and hunting_last_error() names that cell, its
- * parameter values, its own message and the number of failed cells.  The
- * outputs are filled in either case (NaN at the failed cells).  Since
- * 0.3.0; 0.2.0 returned HUNTING_OK with NaN at failed cells. */
-HUNTING_API int hunting_map(const hunting_system *s, size_t ip1, size_t ip2, size_t ip3, double p1min,
-                            double p1max, const double *x0, double p2a, double p2b, size_t n2,
-                            double p3a,
-                            double p3b, size_t n3, size_t nthreads, double *p1_out,
-                            double *l1_out);
-
-/* hunting_map with the status of every cell: status_out[i + n2 j] =
- * HUNTING_OK where the cell was computed (p1_out and l1_out hold its lowest
- * Hopf point, or NaN when there is none in [p1min, p1max]), otherwise the
- * cell's own failure status (e.g. HUNTING_ERANGE, HUNTING_ENONFINITE,
- * HUNTING_ECALLBACK; both values NaN).  Returns as hunting_map: HUNTING_OK
- * when every cell succeeded, else the first failed cell's status with its
- * message; every output is filled either way, so the caller can show the
- * successful cells and report each failed one.  The statuses do not depend
- * on nthreads.  status_out may be NULL (then this is hunting_map).  Since
- * 0.3.0. */
-HUNTING_API int hunting_map_status(const hunting_system *s, size_t ip1, size_t ip2, size_t ip3,
-                                   double p1min, double p1max, const double *x0, double p2a,
-                                   double p2b, size_t n2, double p3a, double p3b, size_t n3,
-                                   size_t nthreads, double *p1_out, double *l1_out,
-                                   int *status_out);
+ * point": its status is its own failure (both values NaN), and hunting_map
+ * returns the status of the first failed cell in grid order (k = i + n2 j),
+ * with hunting_last_error() naming that cell, its parameter values, its own
+ * message and the number of failed cells.  The progress callback is called
+ * after every cell (points: cells done, fraction: cells done / cells; by
+ * one thread at a time); when it asks to stop, the cells not computed yet
+ * get status HUNTING_ECANCELLED (values NaN) and hunting_map returns
+ * HUNTING_ECANCELLED: exactly the cells it was told of are computed.  Since
+ * 1.0.0 (0.x: hunting_map and hunting_map_status with 16 and 17
+ * arguments). */
+typedef struct hunting_map_result hunting_map_result;
+HUNTING_API int hunting_map(const hunting_system *s, size_t ip1, size_t ip2, size_t ip3,
+                            double p1min, double p1max, const double *x0,
+                            const hunting_options *opt, hunting_map_result **out);
+/* Release; NULL is accepted and ignored. */
+HUNTING_API void hunting_map_result_free(hunting_map_result *m);
+/* Grid size; either output may be NULL. */
+HUNTING_API int hunting_map_size(const hunting_map_result *m, size_t *n2, size_t *n3);
+/* Cell (i, j): its grid values p2, p3, the lowest Hopf value p1 and its l1
+ * (NaN: none, or the cell failed) and the cell's status (HUNTING_OK when it
+ * was computed); any output may be NULL; HUNTING_EINVAL outside the grid. */
+HUNTING_API int hunting_map_cell(const hunting_map_result *m, size_t i, size_t j, double *p2,
+                                 double *p3, double *p1, double *l1, int *status);
+/* Work spent over all cells: right-hand side and analytic Jacobian calls,
+ * continuation steps of the Hopf searches; any output may be NULL. */
+HUNTING_API int hunting_map_evaluations(const hunting_map_result *m, long long *rhs,
+                                        long long *jac, long long *steps);
 
 HUNTING_END_DECLS
 

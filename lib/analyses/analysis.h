@@ -94,9 +94,20 @@ int hx_hopf_refine_p(const char *func, const hunting_system *s, size_t ipar, con
  * analyses that need Hopf points at other parameter values (no copy of the
  * system, no change to the handle).  func names the caller in messages. */
 struct hunting_hopf_list;
+struct hx_progress;
+struct hx_evals;
+/* Tuning of the search (hunting_hopf_find's options); a 0 entry, or cfg
+ * NULL: the default. */
+struct hx_hopf_cfg {
+    size_t ngrid, max_points, max_steps;
+    const struct hx_progress *prog; /* NULL: none */
+};
 int hx_hopf_find_p(const char *func, const hunting_system *s, size_t ipar, const double *par,
-                   double pmin, double pmax, const double *x0, size_t ngrid,
+                   double pmin, double pmax, const double *x0, const struct hx_hopf_cfg *cfg,
                    struct hunting_hopf_list **out);
+/* The evaluations and steps a Hopf list took. */
+void hx_hopf_list_evaluations(const struct hunting_hopf_list *h, struct hx_evals *ev,
+                              long long *steps);
 
 /* State dimension of the system a Hopf list was computed for. */
 struct hunting_hopf_list;

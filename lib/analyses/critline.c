@@ -3,6 +3,7 @@
  * unknowns are (p2, p3), the one equation is l1 = 0 at the Hopf point in p1
  * solved for each (p2, p3) on the extended system by the one Newton
  * (hopfext.c); d l1 / d(p2, p3) by central differences. */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -30,6 +31,8 @@ struct cline {
     struct hx_hc_facts ft;
     hunting_curve *line;
     int store_start;
+    const hunting_curve *other;     /* the other half (for the progress count) */
+    const struct hx_progress *prog; /* progress/cancel, may be NULL */
 };
 
 /* The Hopf point at (p2, p3) = u from the accepted one: Yt, ft. */
@@ -93,52 +96,103 @@ static int cl_point(void *ctx, const struct hx_cont_point *pt)
     memcpy(c->Y, c->Yt, c->N * sizeof *c->Y);
     if (pt->kind == HX_CONT_PT_START && !c->store_start) return HX_CONT_CONTINUE;
     struct hx_curve_pt cp = {p1, pt->u[0], pt->u[1], c->ft.omega, c->ft.l1, c->ft.c1, NAN};
-    return hx_curve_push(c->line, &cp);
+    if ((rc = hx_curve_push(c->line, &cp))) return rc;
+    return hx_progress_report(c->func, c->prog, -1.0, c->line->count + c->other->count);
+}
+
+/* The starting slices of p3, in the order tried: the system's value of p3
+ * (the middle of [p3min, p3max] when outside), then `slices` equally
+ * spaced values p3min + (j + 1/2) (p3max - p3min) / slices, nearest to the
+ * first one first.  Returns the count (<= slices + 1). */
+static size_t start_slices(double from, double p3min, double p3max, size_t slices, double *v)
+{
+    size_t m = 0;
+    v[m++] = from;
+    for (size_t j = 0; j < slices; j++) {
+        double y = p3min + (p3max - p3min) * ((double)j + 0.5) / (double)slices;
+        if (y != from) v[m++] = y;
+    }
+    /* insertion sort of v[1..] by the distance from `from` (stable) */
+    for (size_t i = 2; i < m; i++) {
+        double t = v[i];
+        size_t j = i;
+        while (j > 1 && fabs(v[j - 1] - from) > fabs(t - from)) {
+            v[j] = v[j - 1];
+            j--;
+        }
+        v[j] = t;
+    }
+    return m;
 }
 
 int hunting_critical_line(const hunting_system *s, size_t ip1, size_t ip2, size_t ip3, double p1min,
-                          double p1max, const double *x0, double p2min, double p2max, double p3min,
-                          double p3max, double p3_from, size_t max_points, hunting_curve **out)
+                          double p1max, const double *x0, const hunting_options *opt,
+                          hunting_curve **out)
 {
     HX_CHECK_NULL(out);
     *out = NULL;
     HX_CHECK_NULL(s);
     const char *func = __func__;
     int rc;
+    struct hx_evals ev_mark;
+    hx_evals_now(&ev_mark);
+    if ((rc = hx_options_check(func, opt, HUNTING_ANALYSIS_CRITICAL_LINE))) return rc;
+    const int an = HUNTING_ANALYSIS_CRITICAL_LINE;
+    double p2min = hx_opt_d(opt, an, HUNTING_CRITICAL_LINE_OPT_P2_MIN),
+           p2max = hx_opt_d(opt, an, HUNTING_CRITICAL_LINE_OPT_P2_MAX),
+           p3min = hx_opt_d(opt, an, HUNTING_CRITICAL_LINE_OPT_P3_MIN),
+           p3max = hx_opt_d(opt, an, HUNTING_CRITICAL_LINE_OPT_P3_MAX);
+    size_t max_points = (size_t)hx_opt_i(opt, an, HUNTING_CRITICAL_LINE_OPT_MAX_POINTS),
+           nslices = (size_t)hx_opt_i(opt, an, HUNTING_CRITICAL_LINE_OPT_SLICES);
+    struct hx_progress prog = hx_options_progress(opt, an);
     if (ip1 >= s->np || ip2 >= s->np || ip3 >= s->np || ip1 == ip2 || ip1 == ip3 || ip2 == ip3)
         return hx_fail(HUNTING_EINVAL, func, "parameter indices must differ and be < %zu", s->np);
-    const double vals[7] = {p1min, p1max, p2min, p2max, p3min, p3max, p3_from};
-    for (int k = 0; k < 7; k++)
-        if ((rc = hx_check_finite(func, "range", vals[k]))) return rc;
+    if ((rc = hx_check_finite(func, "p1min", p1min)) || (rc = hx_check_finite(func, "p1max", p1max)))
+        return rc;
     if (!(p1min < p1max && p2min < p2max && p3min < p3max))
-        return hx_fail(HUNTING_ERANGE, func, "every range needs min < max");
-    if (!(p3_from >= p3min && p3_from <= p3max))
-        return hx_fail(HUNTING_ERANGE, func, "p3_from = %g is outside [%g, %g]", p3_from, p3min, p3max);
-    if ((rc = hx_system_check_param(s, func, ip3, p3_from)) ||
+        return hx_fail(HUNTING_ERANGE, func, "every range needs min < max (p1 [%g, %g], options "
+                       "p2 [%g, %g], p3 [%g, %g])", p1min, p1max, p2min, p2max, p3min, p3max);
+    double p3_from = s->p[ip3];
+    if (!(p3_from >= p3min && p3_from <= p3max)) p3_from = 0.5 * (p3min + p3max);
+    if ((rc = hx_system_check_param(s, func, ip3, p3min)) ||
+        (rc = hx_system_check_param(s, func, ip3, p3max)) ||
         (rc = hx_system_check_param(s, func, ip1, p1min)) || (rc = hx_system_check_param(s, func, ip1, p1max)))
         return rc;
     if (x0 && (rc = hx_check_finite_vec(func, "x0", x0, s->n))) return rc;
-    if (max_points == 0) max_points = 1000;
 
     size_t n = s->n, NH = 3 * n + 3;
+    long long nsteps = 0;
     struct cline c;
     memset(&c, 0, sizeof c);
     hunting_curve *hc0 = NULL, *first = NULL, *line = NULL;
     double *par = malloc(s->np * sizeof *par), *ghY = malloc(NH * sizeof *ghY), *buf = NULL;
-    if (!par || !ghY) {
+    double *slice = malloc((nslices + 1) * sizeof *slice);
+    if (!par || !ghY || !slice) {
         rc = hx_fail(HUNTING_ENOMEM, func, "out of memory");
         goto done;
     }
     memcpy(par, s->p, s->np * sizeof *par);
-    par[ip3] = p3_from;
     /* the starting generalised Hopf point on the Hopf curve in (p1, p2) at
-     * p3 = p3_from, from either end of [p2min, p2max] */
+     * p3 = p3_from, from either end of [p2min, p2max]; none there: the next
+     * slice */
     int have_gh = 0;
-    rc = hx_hopf_curve_p(func, s, par, ip1, ip2, p1min, p1max, x0, p2min, p2max,
-                         0.1 * (p1max - p1min), p2max - p2min, 0, &hc0, ghY, &have_gh);
-    if (rc == HUNTING_ENOTHOPF)
-        rc = hx_hopf_curve_p(func, s, par, ip1, ip2, p1min, p1max, x0, p2max, p2min,
-                             0.1 * (p1max - p1min), p2max - p2min, 0, &hc0, ghY, &have_gh);
+    struct hx_hc_cfg hcfg = {0.1 * (p1max - p1min), p2max - p2min, 0, 0, 0, 0, NULL};
+    size_t nsl = start_slices(p3_from, p3min, p3max, nslices, slice);
+    rc = HUNTING_ENOTHOPF;
+    for (size_t j = 0; j < nsl && !have_gh && (rc == HUNTING_OK || rc == HUNTING_ENOTHOPF); j++) {
+        p3_from = slice[j];
+        par[ip3] = p3_from;
+        hunting_curve_free(hc0);
+        hc0 = NULL;
+        rc = hx_hopf_curve_p(func, s, par, ip1, ip2, p1min, p1max, x0, p2min, p2max, &hcfg, &hc0,
+                             ghY, &have_gh);
+        if (rc == HUNTING_ENOTHOPF) {
+            hunting_curve_free(hc0);
+            hc0 = NULL;
+            rc = hx_hopf_curve_p(func, s, par, ip1, ip2, p1min, p1max, x0, p2max, p2min, &hcfg,
+                                 &hc0, ghY, &have_gh);
+        }
+    }
     if (!(line = hx_curve_new(func)) || !(first = hx_curve_new(func))) {
         rc = HUNTING_ENOMEM;
         goto done;
@@ -162,6 +216,7 @@ int hunting_critical_line(const hunting_system *s, size_t ip1, size_t ip2, size_
     if ((rc = hx_hc_alloc(&c.h, s, 1, &ip1, par))) goto done;
     c.h.no_tests = 1; /* the line needs l1 only */
     c.func = func;
+    c.prog = &prog;
     c.ip2 = ip2;
     c.ip3 = ip3;
     c.n = n;
@@ -218,12 +273,17 @@ int hunting_critical_line(const hunting_system *s, size_t ip1, size_t ip2, size_
         memcpy(c.Y, Ystart, N * sizeof *c.Y);
         c.have_t = 0;
         c.line = dirn < 0 ? first : line;
-        c.store_start = dirn > 0;
+        c.other = dirn < 0 ? line : first;
+        c.store_start = dirn < 0;
         o.dir = dirn;
-        rc = hx_cont_run(func, &pr, &o, P0, NULL, NULL);
+        struct hx_cont_stats cst;
+        memset(&cst, 0, sizeof cst);
+        rc = hx_cont_run(func, &pr, &o, P0, NULL, &cst);
+        nsteps += (long long)cst.steps;
     }
-    /* put the reversed first half in front */
+    /* put the reversed first half in front: the start point is its last */
     hx_curve_reverse(first);
+    first->start = first->count ? first->count - 1 : 0;
     for (size_t k = 0; k < line->count; k++) {
         int prc = hx_curve_push(first, &line->pts[k]);
         if (prc) {
@@ -242,6 +302,7 @@ int hunting_critical_line(const hunting_system *s, size_t ip1, size_t ip2, size_
 done:
     free(par);
     free(ghY);
+    free(slice);
     free(buf);
     free(c.ipiv);
     hx_hc_free(&c.h);
@@ -250,6 +311,10 @@ done:
     if (rc && (!line || line->count == 0)) {
         hunting_curve_free(line);
         line = NULL;
+    }
+    if (line) {
+        line->nsteps = nsteps;
+        hx_evals_since(&ev_mark, &line->ev);
     }
     *out = line;
     return rc;

@@ -16,6 +16,7 @@ void hunting_curve_free(hunting_curve *c)
     if (!c) return;
     free(c->pts);
     free(c->sp);
+    free(c->x0);
     free(c);
 }
 
@@ -67,6 +68,22 @@ const char *hunting_curve_special_name(int type)
 }
 
 size_t hunting_curve_count(const hunting_curve *c) { return c ? c->count : 0; }
+
+int hunting_curve_start(const hunting_curve *c, size_t *index)
+{
+    HX_CHECK_NULL(c);
+    HX_CHECK_NULL(index);
+    if (c->count == 0) return hx_fail(HUNTING_EEMPTY, __func__, "the curve has no points");
+    *index = c->start;
+    return HUNTING_OK;
+}
+
+int hunting_curve_evaluations(const hunting_curve *c, long long *rhs, long long *jac,
+                              long long *steps)
+{
+    HX_CHECK_NULL(c);
+    return hx_evaluations_out(&c->ev, c->nsteps, rhs, jac, steps);
+}
 
 size_t hunting_curve_special_count(const hunting_curve *c) { return c ? c->nsp : 0; }
 

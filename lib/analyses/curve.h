@@ -6,6 +6,7 @@
 
 #include <stddef.h>
 #include "hunting/twopar.h"
+#include "core/options.h"
 #include "systems/system_impl.h"
 
 struct hx_curve_pt {
@@ -22,6 +23,15 @@ struct hunting_curve {
     size_t count, cap, nsp, capsp;
     struct hx_curve_pt *pts;
     struct hx_curve_sp *sp;
+    struct hx_evals ev;  /* model evaluations of the call that made it */
+    long long nsteps;    /* continuation steps tried */
+    size_t start;        /* the index of the starting point */
+    /* a Hopf curve: the problem it was computed for (the fold curve starts
+     * from it); x0 NULL when none was given */
+    int is_hopf;
+    size_t ip1, ip2;
+    double p1min, p1max;
+    double *x0;
 };
 
 /* An empty curve (NULL and HUNTING_ENOMEM recorded under func). */
@@ -89,9 +99,15 @@ int hx_hc_start(struct hx_hc *h, const hunting_hopf_list *list, size_t i, double
  * 3n + 3 values, may be NULL) receives the extended-system point (x, qr,
  * qi, omega, p1, p2) of the first generalised Hopf point and *have_gh says
  * whether there was one. */
+struct hx_hc_cfg {
+    double scale1, scale2;       /* > 0 */
+    size_t max_points;           /* 0: 1000 */
+    double ds0, dsmin, dsmax;    /* 0: 0.02, 1e-8, 0.2 */
+    const struct hx_progress *prog; /* NULL: none */
+};
 int hx_hopf_curve_p(const char *func, const hunting_system *s, const double *par, size_t ip1,
                     size_t ip2, double p1min, double p1max, const double *x0, double p2_from,
-                    double p2_to, double scale1, double scale2, size_t max_points,
-                    hunting_curve **out, double *gh_Y, int *have_gh);
+                    double p2_to, const struct hx_hc_cfg *cfg, hunting_curve **out,
+                    double *gh_Y, int *have_gh);
 
 #endif

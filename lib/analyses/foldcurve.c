@@ -1,6 +1,7 @@
 /* The curve of folds of cycles from a generalised Hopf point (twopar.h):
  * the cycle branch from the Hopf point at each value of p2 (cycles.h),
  * continued to its first fold. */
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -15,9 +16,30 @@
 
 /* ---- the fold-of-cycles curve from a GH point ------------------------------------------ */
 
-int hunting_fold_curve(const hunting_system *s, size_t ip1, size_t ip2, double p1min, double p1max,
-                       const double *x0, const hunting_curve *hopf_curve, size_t igh, double p2_to,
-                       size_t npts, const hunting_cycle_options *opt, hunting_curve **out)
+/* The cycles' options of the fold curve's branches: every fold-curve option
+ * but npts is a cycles option of the same name (options.c). */
+static int cycle_options_of(const char *func, const hunting_options *opt, double p1min,
+                            double p1max, hunting_options **o)
+{
+    int rc = hunting_options_create(o, HUNTING_ANALYSIS_CYCLES);
+    const int an = HUNTING_ANALYSIS_FOLD_CURVE;
+    /* NULL: the defaults, which are the cycles' defaults */
+    for (size_t k = HUNTING_FOLD_CURVE_OPT_NPTS + 1; opt && !rc && k < hx_opt_count(an); k++) {
+        int id, type;
+        if ((rc = hunting_options_id(*o, hunting_options_name(opt, (int)k), &id)) ||
+            (rc = hunting_options_type(opt, (int)k, &type)))
+            break;
+        rc = type == HUNTING_OPTION_INT ? hunting_options_set_int(*o, id, hx_opt_i(opt, an, (int)k))
+                                        : hunting_options_set_double(*o, id, hx_opt_d(opt, an, (int)k));
+    }
+    if (!rc) rc = hunting_options_set_double(*o, HUNTING_CYCLES_OPT_PMIN, p1min);
+    if (!rc) rc = hunting_options_set_double(*o, HUNTING_CYCLES_OPT_PMAX, p1max);
+    if (rc) return hx_fail(rc, func, "the cycles' options: %s", hunting_last_error());
+    return HUNTING_OK;
+}
+
+int hunting_fold_curve(const hunting_system *s, const hunting_curve *hopf_curve, size_t igh,
+                       double p2_to, const hunting_options *opt, hunting_curve **out)
 {
     HX_CHECK_NULL(out);
     *out = NULL;
@@ -25,6 +47,16 @@ int hunting_fold_curve(const hunting_system *s, size_t ip1, size_t ip2, double p
     HX_CHECK_NULL(hopf_curve);
     const char *func = __func__;
     int rc;
+    struct hx_evals ev_mark;
+    hx_evals_now(&ev_mark);
+    if ((rc = hx_options_check(func, opt, HUNTING_ANALYSIS_FOLD_CURVE))) return rc;
+    if (!hopf_curve->is_hopf)
+        return hx_fail(HUNTING_EINVAL, func, "hopf_curve is not a Hopf curve (hunting_hopf_curve)");
+    size_t ip1 = hopf_curve->ip1, ip2 = hopf_curve->ip2;
+    double p1min = hopf_curve->p1min, p1max = hopf_curve->p1max;
+    const double *x0 = hopf_curve->x0;
+    size_t npts = (size_t)hx_opt_i(opt, HUNTING_ANALYSIS_FOLD_CURVE, HUNTING_FOLD_CURVE_OPT_NPTS);
+    struct hx_progress prog = hx_options_progress(opt, HUNTING_ANALYSIS_FOLD_CURVE);
     if (ip1 >= s->np || ip2 >= s->np || ip1 == ip2)
         return hx_fail(HUNTING_EINVAL, func, "parameter indices %zu, %zu must differ and be < %zu",
                        ip1, ip2, s->np);
@@ -42,7 +74,7 @@ int hunting_fold_curve(const hunting_system *s, size_t ip1, size_t ip2, double p
     if (p2_to == gh->p2) return hx_fail(HUNTING_ERANGE, func, "p2_to equals the GH point's p2");
 
     hunting_curve *c = hx_curve_new(func);
-    hunting_cycle_options *o = NULL;
+    hunting_options *o = NULL;
     if (!c) return HUNTING_ENOMEM;
     /* Hopf points at the parameters par (hx_hopf_find_p); the cycle branch
      * (cycles.h, public only) on a view of s at par */
@@ -54,14 +86,7 @@ int hunting_fold_curve(const hunting_system *s, size_t ip1, size_t ip2, double p
     memcpy(par, s->p, s->np * sizeof *par);
     struct hunting_system view = hx_system_view(s, par);
     const hunting_system *w = &view;
-    if ((rc = hunting_cycle_options_create(&o))) goto fail;
-    for (int k = 0; opt && k < HUNTING_CYCLE_NOPTIONS; k++) {
-        double v;
-        hunting_cycle_options_get(opt, k, &v);
-        hunting_cycle_options_set(o, k, v);
-    }
-    hunting_cycle_options_set(o, HUNTING_CYCLE_PMIN, p1min);
-    hunting_cycle_options_set(o, HUNTING_CYCLE_PMAX, p1max);
+    if ((rc = cycle_options_of(func, opt, p1min, p1max, &o))) goto fail;
     {
         struct hx_curve_pt pt = {gh->p1, gh->p2, 0.0, NAN, 0.0, 0.0, 0.0};
         /* the frequency at the GH point: from the nearest Hopf-curve point */
@@ -75,7 +100,7 @@ int hunting_fold_curve(const hunting_system *s, size_t ip1, size_t ip2, double p
         hunting_cycle_branch *b = NULL;
         if ((rc = hx_system_check_param(s, func, ip2, p2))) goto fail;
         par[ip2] = p2;
-        rc = hx_hopf_find_p(func, s, ip1, par, p1min, p1max, x0, 0, &h);
+        rc = hx_hopf_find_p(func, s, ip1, par, p1min, p1max, x0, NULL, &h);
         if (rc || hunting_hopf_count(h) == 0) {
             hunting_hopf_list_free(h);
             if (rc) goto fail;
@@ -109,16 +134,19 @@ int hunting_fold_curve(const hunting_system *s, size_t ip1, size_t ip2, double p
         }
         hunting_cycle_branch_free(b);
         if (rc == HUNTING_ECALLBACK) goto partial;
+        if (found && (rc = hx_progress_report(func, &prog, (double)k / (double)npts, c->count)))
+            goto partial;
         rc = HUNTING_OK; /* no cycle or no fold here: the curve ends (below) */
         if (!found) break; /* no fold at this p2: the supercritical side */
     }
 partial:
-    hunting_cycle_options_free(o);
+    hunting_options_free(o);
     free(par);
+    hx_evals_since(&ev_mark, &c->ev);
     *out = c;
     return rc;
 fail:
-    hunting_cycle_options_free(o);
+    hunting_options_free(o);
     free(par);
     hunting_curve_free(c);
     return rc;

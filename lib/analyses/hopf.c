@@ -7,6 +7,7 @@
 
 #include "analyses/analysis.h"
 #include "core/linalg.h"
+#include "core/options.h"
 #include "core/status.h"
 #include "hunting/hopf.h"
 
@@ -21,6 +22,8 @@ struct hopf_point {
 struct hunting_hopf_list {
     size_t n, count, cap;
     struct hopf_point *pts;
+    struct hx_evals ev; /* model evaluations of the search */
+    long long nsteps;   /* continuation steps tried */
 };
 
 void hunting_hopf_list_free(hunting_hopf_list *h)
@@ -120,6 +123,7 @@ struct scan {
     struct hurwitz hw_last, hw_prev, hw_pend;
     int prev_eig_valid, pend_eig_valid; /* prev / pend hold eigenvalues */
     hunting_hopf_list *h;
+    const struct hx_progress *prog; /* progress/cancel (options.h), may be NULL */
 };
 
 static int eig_at(struct scan *sc, const double *u, struct eigs *e)
@@ -714,6 +718,11 @@ static int scan_point(void *ctx, const struct hx_cont_point *pt)
     if (n <= 4) sc->hw_prev = sc->hw_pend;
     if (n > 4 || sc->pend_eig_valid) commit_eigs(n, &sc->prev, &sc->pend);
     if (n <= 4) sc->prev_eig_valid = sc->pend_eig_valid;
+    if (sc->prog && sc->prog->fn) {
+        double frac = (pt->u[n] - sc->pmin) / (sc->pmax - sc->pmin);
+        int rc = hx_progress_report(sc->func, sc->prog, fmin(fmax(frac, 0.0), 1.0), pt->index + 1);
+        if (rc) return rc;
+    }
     return HX_CONT_CONTINUE;
 }
 
@@ -732,12 +741,14 @@ static void sort_points(hunting_hopf_list *h)
 }
 
 int hunting_hopf_find(const hunting_system *s, size_t ipar, double pmin, double pmax,
-                      const double *x0, size_t ngrid, hunting_hopf_list **out)
+                      const double *x0, const hunting_options *opt, hunting_hopf_list **out)
 {
     HX_CHECK_NULL(out);
     *out = NULL;
     HX_CHECK_NULL(s);
     const char *func = __func__;
+    int orc = hx_options_check(func, opt, HUNTING_ANALYSIS_HOPF);
+    if (orc) return orc;
     if (ipar >= s->np)
         return hx_fail(HUNTING_EINVAL, func, "parameter index %zu out of range (%zu parameters)",
                        ipar, s->np);
@@ -749,21 +760,29 @@ int hunting_hopf_find(const hunting_system *s, size_t ipar, double pmin, double 
         (rc = hx_system_check_param(s, func, ipar, pmax)))
         return rc;
     if (x0 && (rc = hx_check_finite_vec(func, "x0", x0, s->n))) return rc;
-    return hx_hopf_find_p(func, s, ipar, s->p, pmin, pmax, x0, ngrid, out);
+    struct hx_progress prog = hx_options_progress(opt, HUNTING_ANALYSIS_HOPF);
+    struct hx_hopf_cfg cfg = {
+        (size_t)hx_opt_i(opt, HUNTING_ANALYSIS_HOPF, HUNTING_HOPF_OPT_NGRID),
+        (size_t)hx_opt_i(opt, HUNTING_ANALYSIS_HOPF, HUNTING_HOPF_OPT_MAX_POINTS),
+        (size_t)hx_opt_i(opt, HUNTING_ANALYSIS_HOPF, HUNTING_HOPF_OPT_MAX_STEPS), &prog};
+    return hx_hopf_find_p(func, s, ipar, s->p, pmin, pmax, x0, &cfg, out);
 }
 
 int hx_hopf_find_p(const char *func, const hunting_system *s, size_t ipar, const double *par,
-                   double pmin, double pmax, const double *x0, size_t ngrid,
+                   double pmin, double pmax, const double *x0, const struct hx_hopf_cfg *cfg,
                    hunting_hopf_list **out)
 {
     int rc;
     *out = NULL;
-    if (ngrid == 0) ngrid = 16;
+    struct hx_evals ev_mark;
+    hx_evals_now(&ev_mark);
+    size_t ngrid = cfg && cfg->ngrid ? cfg->ngrid : 16;
     size_t n = s->n, N = n + 1;
     hunting_hopf_list *h = calloc(1, sizeof *h);
     if (!h) return hx_fail(HUNTING_ENOMEM, func, "out of memory");
     h->n = n;
     if (n < 2) {
+        hx_evals_since(&ev_mark, &h->ev);
         *out = h; /* a one-dimensional system has no Hopf point */
         return HUNTING_OK;
     }
@@ -780,6 +799,7 @@ int hx_hopf_find_p(const char *func, const hunting_system *s, size_t ipar, const
     sc.pmin = pmin;
     sc.pmax = pmax;
     sc.h = h;
+    sc.prog = cfg ? cfg->prog : NULL;
     size_t nbuf = 3 * n * n + hx_eig_work(n) + 2 * n + 3 * (3 * n + N) + n * n;
     double *buf = calloc(nbuf, sizeof *buf);
     sc.match = malloc(n * sizeof *sc.match);
@@ -817,8 +837,8 @@ int hx_hopf_find_p(const char *func, const hunting_system *s, size_t ipar, const
     double range = pmax - pmin;
     o.ds0 = o.dsmax = range / (double)ngrid;
     o.dsmin = 1e-10 * range;
-    o.max_points = 50000;
-    o.max_steps = 100000;
+    o.max_points = cfg && cfg->max_points ? cfg->max_points : 50000;
+    o.max_steps = cfg && cfg->max_steps ? cfg->max_steps : 100000;
     o.event_tol = 1e-10;
     o.dir = 1;
     o.nbounds = 1;
@@ -833,18 +853,26 @@ int hx_hopf_find_p(const char *func, const hunting_system *s, size_t ipar, const
         goto done;
     }
     memcpy(ustart, u0, N * sizeof *ustart);
-    rc = hx_cont_run(func, &pr, &o, ustart, NULL, NULL);
+    struct hx_cont_stats cst;
+    memset(&cst, 0, sizeof cst);
+    rc = hx_cont_run(func, &pr, &o, ustart, NULL, &cst);
+    h->nsteps = (long long)cst.steps;
     free(ustart);
     if (rc == HUNTING_OK && !sc.ended)
         rc = hx_fail(HUNTING_EBUDGET, func,
                      "the equilibrium branch did not reach %s = %g or %g within %zu points",
                      s->names[ipar], pmin, pmax, o.max_points);
-    if (rc == HUNTING_OK) sort_points(h);
+    if (rc == HUNTING_OK || rc == HUNTING_ECANCELLED) sort_points(h);
 done:
     free(buf);
     free(sc.match);
     free(sc.cand);
     hx_eq_free(&sc.eq);
+    hx_evals_since(&ev_mark, &h->ev);
+    if (rc == HUNTING_ECANCELLED) {
+        *out = h; /* the Hopf points found before the cancel */
+        return rc;
+    }
     if (rc) {
         hunting_hopf_list_free(h);
         return rc;
@@ -963,3 +991,16 @@ int hunting_hopf_amplitude(const hunting_hopf_list *h, size_t i, size_t k, doubl
 }
 
 size_t hx_hopf_list_dim(const hunting_hopf_list *h) { return h ? h->n : 0; }
+
+void hx_hopf_list_evaluations(const hunting_hopf_list *h, struct hx_evals *ev, long long *steps)
+{
+    *ev = h->ev;
+    *steps = h->nsteps;
+}
+
+int hunting_hopf_evaluations(const hunting_hopf_list *h, long long *rhs, long long *jac,
+                             long long *steps)
+{
+    HX_CHECK_NULL(h);
+    return hx_evaluations_out(&h->ev, h->nsteps, rhs, jac, steps);
+}

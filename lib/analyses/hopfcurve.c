@@ -47,6 +47,7 @@ struct hcurve {
     double l1_prev;     /* l1 at the last accepted point */
     double *gh_Y;       /* the first GH point's u (N), or NULL */
     int *have_gh;
+    const struct hx_progress *prog; /* progress/cancel, may be NULL */
 };
 
 /* The core asks for the Jacobian right after the residual at the same u
@@ -163,6 +164,7 @@ static int hc_point(void *ctx, const struct hx_cont_point *pt)
         if ((rc = hx_curve_push_special(k->c, &sp))) return rc;
     }
     if ((rc = hx_curve_push(k->c, &cp))) return rc;
+    if ((rc = hx_progress_report(k->func, k->prog, -1.0, k->c->count))) return rc;
     if (pt->kind == HX_CONT_PT_START) k->omega0 = k->f.omega;
     k->l1_prev = k->f.l1;
     k->zh_prev = k->f.zh;
@@ -183,12 +185,14 @@ static int hc_point(void *ctx, const struct hx_cont_point *pt)
 
 int hx_hopf_curve_p(const char *func, const hunting_system *s, const double *par, size_t ip1,
                     size_t ip2, double p1min, double p1max, const double *x0, double p2_from,
-                    double p2_to, double scale1, double scale2, size_t max_points,
-                    hunting_curve **out, double *gh_Y, int *have_gh)
+                    double p2_to, const struct hx_hc_cfg *cfg, hunting_curve **out,
+                    double *gh_Y, int *have_gh)
 {
     *out = NULL;
     if (have_gh) *have_gh = 0;
-    if (max_points == 0) max_points = 1000;
+    struct hx_evals ev_mark;
+    hx_evals_now(&ev_mark);
+    size_t max_points = cfg->max_points ? cfg->max_points : 1000;
     int rc;
     hunting_curve *c = hx_curve_new(func);
     if (!c) return HUNTING_ENOMEM;
@@ -199,6 +203,7 @@ int hx_hopf_curve_p(const char *func, const hunting_system *s, const double *par
     k.p2_to = p2_to;
     k.gh_Y = gh_Y;
     k.have_gh = have_gh;
+    k.prog = cfg->prog;
     hunting_hopf_list *list = NULL;
     size_t ip[2] = {ip1, ip2};
     double *buf = NULL;
@@ -219,7 +224,7 @@ int hx_hopf_curve_p(const char *func, const hunting_system *s, const double *par
 
     /* the starting Hopf point: the lowest in p1 at p2 = p2_from */
     k.h.e.par[ip2] = p2_from;
-    if ((rc = hx_hopf_find_p(func, s, ip1, k.h.e.par, p1min, p1max, x0, 0, &list))) goto fail;
+    if ((rc = hx_hopf_find_p(func, s, ip1, k.h.e.par, p1min, p1max, x0, NULL, &list))) goto fail;
     if (hunting_hopf_count(list) == 0) {
         rc = hx_fail(HUNTING_ENOTHOPF, func, "no Hopf point in %s in [%g, %g] at %s = %g",
                      s->names[ip1], p1min, p1max, s->names[ip2], p2_from);
@@ -230,8 +235,8 @@ int hx_hopf_curve_p(const char *func, const hunting_system *s, const double *par
         k.nw[i] = 1.0 + fabs(Y[i]);
         k.w[i] = HC_STATE_WEIGHT * k.nw[i];
     }
-    k.w[3 * n + 1] = k.nw[3 * n + 1] = scale1;
-    k.w[3 * n + 2] = k.nw[3 * n + 2] = scale2;
+    k.w[3 * n + 1] = k.nw[3 * n + 1] = cfg->scale1;
+    k.w[3 * n + 2] = k.nw[3 * n + 2] = cfg->scale2;
 
     struct hx_cont_provider pr;
     memset(&pr, 0, sizeof pr);
@@ -247,9 +252,9 @@ int hx_hopf_curve_p(const char *func, const hunting_system *s, const double *par
     pr.weights = k.w;
     struct hx_cont_opts o;
     hx_cont_opts_init(&o, N);
-    o.ds0 = 0.02;
-    o.dsmin = 1e-8;
-    o.dsmax = 0.2;
+    o.ds0 = cfg->ds0 > 0 ? cfg->ds0 : 0.02;
+    o.dsmin = cfg->dsmin > 0 ? cfg->dsmin : 1e-8;
+    o.dsmax = cfg->dsmax > 0 ? cfg->dsmax : 0.2;
     o.max_points = max_points;
     o.newton.maxit = 12;
     o.newton.tol_step = 1e-12;
@@ -261,7 +266,10 @@ int hx_hopf_curve_p(const char *func, const hunting_system *s, const double *par
     o.bounds[0] = (struct hx_cont_bound){3 * n + 1, p1min, p1max};
     o.bounds[1] = p2_to > p2_from ? (struct hx_cont_bound){3 * n + 2, -INFINITY, p2_to}
                                   : (struct hx_cont_bound){3 * n + 2, p2_to, INFINITY};
-    rc = hx_cont_run(func, &pr, &o, Y, NULL, NULL);
+    struct hx_cont_stats cst;
+    memset(&cst, 0, sizeof cst);
+    rc = hx_cont_run(func, &pr, &o, Y, NULL, &cst);
+    c->nsteps = (long long)cst.steps;
     if (rc && c->count == 0) goto fail;
     if (rc) {
         char msg[512];
@@ -271,7 +279,21 @@ int hx_hopf_curve_p(const char *func, const hunting_system *s, const double *par
                      c->count, s->names[ip1], last->p1, s->names[ip2], last->p2, msg);
     }
     /* on a failure after the start, the curve so far goes back with the
-     * status */
+     * status; the curve remembers its problem (the fold curve starts from
+     * it) */
+    c->is_hopf = 1;
+    c->ip1 = ip1;
+    c->ip2 = ip2;
+    c->p1min = p1min;
+    c->p1max = p1max;
+    if (x0) {
+        if (!(c->x0 = malloc(n * sizeof *c->x0))) {
+            rc = hx_fail(HUNTING_ENOMEM, func, "out of memory");
+            goto fail;
+        }
+        memcpy(c->x0, x0, n * sizeof *c->x0);
+    }
+    hx_evals_since(&ev_mark, &c->ev);
     free(buf);
     hunting_hopf_list_free(list);
     hx_hc_free(&k.h);
@@ -286,29 +308,38 @@ fail:
 }
 
 int hunting_hopf_curve(const hunting_system *s, size_t ip1, size_t ip2, double p1min,
-                       double p1max, const double *x0, double p2_from, double p2_to, double scale1,
-                       double scale2, size_t max_points, hunting_curve **out)
+                       double p1max, const double *x0, double p2_from, double p2_to,
+                       const hunting_options *opt, hunting_curve **out)
 {
     HX_CHECK_NULL(out);
     *out = NULL;
     HX_CHECK_NULL(s);
     const char *func = __func__;
     int rc;
+    if ((rc = hx_options_check(func, opt, HUNTING_ANALYSIS_HOPF_CURVE))) return rc;
+    const int a = HUNTING_ANALYSIS_HOPF_CURVE;
+    struct hx_progress prog = hx_options_progress(opt, a);
+    struct hx_hc_cfg cfg = {hx_opt_d(opt, a, HUNTING_HOPF_CURVE_OPT_SCALE1),
+                            hx_opt_d(opt, a, HUNTING_HOPF_CURVE_OPT_SCALE2),
+                            (size_t)hx_opt_i(opt, a, HUNTING_HOPF_CURVE_OPT_MAX_POINTS),
+                            hx_opt_d(opt, a, HUNTING_HOPF_CURVE_OPT_DS),
+                            hx_opt_d(opt, a, HUNTING_HOPF_CURVE_OPT_DS_MIN),
+                            hx_opt_d(opt, a, HUNTING_HOPF_CURVE_OPT_DS_MAX), &prog};
+    if (!(cfg.dsmin <= cfg.ds0 && cfg.ds0 <= cfg.dsmax))
+        return hx_fail(HUNTING_ERANGE, func, "need ds_min <= ds <= ds_max");
     if (ip1 >= s->np || ip2 >= s->np || ip1 == ip2)
         return hx_fail(HUNTING_EINVAL, func, "parameter indices %zu, %zu must differ and be < %zu",
                        ip1, ip2, s->np);
     if ((rc = hx_check_finite(func, "p1min", p1min)) || (rc = hx_check_finite(func, "p1max", p1max)) ||
-        (rc = hx_check_finite(func, "p2_from", p2_from)) || (rc = hx_check_finite(func, "p2_to", p2_to)) ||
-        (rc = hx_check_finite(func, "scale1", scale1)) || (rc = hx_check_finite(func, "scale2", scale2)))
+        (rc = hx_check_finite(func, "p2_from", p2_from)) || (rc = hx_check_finite(func, "p2_to", p2_to)))
         return rc;
     if (!(p1min < p1max)) return hx_fail(HUNTING_ERANGE, func, "p1min = %g is not < p1max = %g", p1min, p1max);
     if ((rc = hx_system_check_param(s, func, ip1, p1min)) || (rc = hx_system_check_param(s, func, ip1, p1max)))
         return rc;
-    if (!(scale1 > 0 && scale2 > 0)) return hx_fail(HUNTING_ERANGE, func, "scales must be > 0");
     if (p2_from == p2_to) return hx_fail(HUNTING_ERANGE, func, "p2_from = p2_to = %g", p2_from);
     if ((rc = hx_system_check_param(s, func, ip2, p2_from)) || (rc = hx_system_check_param(s, func, ip2, p2_to)))
         return rc;
     if (x0 && (rc = hx_check_finite_vec(func, "x0", x0, s->n))) return rc;
-    return hx_hopf_curve_p(func, s, NULL, ip1, ip2, p1min, p1max, x0, p2_from, p2_to, scale1,
-                           scale2, max_points, out, NULL, NULL);
+    return hx_hopf_curve_p(func, s, NULL, ip1, ip2, p1min, p1max, x0, p2_from, p2_to, &cfg, out,
+                           NULL, NULL);
 }

@@ -7,23 +7,45 @@
 #include <unistd.h>
 
 #include "analyses/curve.h"
+#include "analyses/analysis.h"
+#include "core/options.h"
 #include "core/status.h"
 #include "hunting/hopf.h"
 
 #define MAP_MSG 512
 
+struct hunting_map_result {
+    size_t n2, n3;
+    double p2a, p2b, p3a, p3b;
+    double *p1, *l1; /* n2 n3 each */
+    int *status;     /* n2 n3 */
+    struct hx_evals ev;
+    long long nsteps;
+};
+
+/* What the workers share: the progress count and the cancel flag. */
+struct map_shared {
+    pthread_mutex_t lock;
+    const struct hx_progress *prog;
+    size_t done, total;
+    int cancelled;
+};
+
 struct map_job {
     const hunting_system *s;
     const double *x0;
-    size_t ip1, ip2, ip3, n2, n3, start, stride;
+    size_t ip1, ip2, ip3, n2, n3, start, stride, ngrid;
     double p1min, p1max, p2a, p2b, p3a, p3b;
     double *p1_out, *l1_out;
-    int *status_out;    /* NULL: not wanted */
+    int *status_out;
+    struct map_shared *sh;
     int rc;             /* the worker itself failed (memory) */
     size_t nfail;       /* failed cells of this share */
     size_t first;       /* the first failed cell of this share (grid order) */
     int first_rc;
     char msg[MAP_MSG];  /* its message */
+    struct hx_evals ev; /* model evaluations of this share */
+    long long nsteps;
 };
 
 /* Grid value i of n on [a, b]: the ends exactly, no overflow in between. */
@@ -39,6 +61,7 @@ static double grid_value(double a, double b, size_t i, size_t n)
  * *l1 (NaN where there is no Hopf point or the cell failed). */
 static int map_cell(struct map_job *j, double *par, double p2, double p3, double *v1, double *l1)
 {
+    struct hx_hopf_cfg cfg = {j->ngrid, 0, 0, NULL};
     const char *func = "hunting_map";
     *v1 = *l1 = NAN;
     int rc;
@@ -48,7 +71,13 @@ static int map_cell(struct map_job *j, double *par, double p2, double p3, double
     par[j->ip2] = p2;
     par[j->ip3] = p3;
     hunting_hopf_list *h = NULL;
-    rc = hx_hopf_find_p(func, j->s, j->ip1, par, j->p1min, j->p1max, j->x0, 0, &h);
+    rc = hx_hopf_find_p(func, j->s, j->ip1, par, j->p1min, j->p1max, j->x0, &cfg, &h);
+    if (h) {
+        struct hx_evals ev;
+        long long steps;
+        hx_hopf_list_evaluations(h, &ev, &steps);
+        j->nsteps += steps;
+    }
     if (rc == HUNTING_OK && hunting_hopf_count(h) > 0) {
         double v, l;
         hunting_hopf_param(h, 0, &v);
@@ -65,10 +94,43 @@ static int map_cell(struct map_job *j, double *par, double p2, double p3, double
     return rc;
 }
 
+/* After cell k: count it and tell the progress callback, or, once
+ * cancelled, drop it (so the result holds exactly the cells counted). */
+static int map_cell_done(struct map_job *j, size_t k)
+{
+    struct map_shared *sh = j->sh;
+    int keep = 1;
+    pthread_mutex_lock(&sh->lock);
+    if (sh->cancelled) {
+        keep = 0;
+    } else {
+        sh->done++;
+        if (hx_progress_report("hunting_map", sh->prog, (double)sh->done / (double)sh->total,
+                               sh->done))
+            sh->cancelled = 1;
+    }
+    pthread_mutex_unlock(&sh->lock);
+    if (!keep) {
+        j->p1_out[k] = j->l1_out[k] = NAN;
+        j->status_out[k] = HUNTING_ECANCELLED;
+    }
+    return keep;
+}
+
+static int map_is_cancelled(struct map_shared *sh)
+{
+    pthread_mutex_lock(&sh->lock);
+    int c = sh->cancelled;
+    pthread_mutex_unlock(&sh->lock);
+    return c;
+}
+
 static void *map_worker(void *arg)
 {
     struct map_job *j = arg;
     const hunting_system *s = j->s;
+    struct hx_evals ev_mark;
+    hx_evals_now(&ev_mark);
     double *par = malloc(s->np * sizeof *par);
     if (!par) {
         j->rc = HUNTING_ENOMEM;
@@ -76,10 +138,16 @@ static void *map_worker(void *arg)
     }
     memcpy(par, s->p, s->np * sizeof *par);
     for (size_t k = j->start; k < j->n2 * j->n3; k += j->stride) {
+        if (j->sh->prog->fn && map_is_cancelled(j->sh)) {
+            j->p1_out[k] = j->l1_out[k] = NAN;
+            j->status_out[k] = HUNTING_ECANCELLED;
+            continue;
+        }
         size_t i = k % j->n2, m = k / j->n2;
         double p2 = grid_value(j->p2a, j->p2b, i, j->n2), p3 = grid_value(j->p3a, j->p3b, m, j->n3);
         int rc = map_cell(j, par, p2, p3, &j->p1_out[k], &j->l1_out[k]);
-        if (j->status_out) j->status_out[k] = rc;
+        j->status_out[k] = rc;
+        if (j->sh->prog->fn && !map_cell_done(j, k)) continue;
         if (rc != HUNTING_OK) {
             if (j->nfail++ == 0) {
                 j->first = k;
@@ -90,45 +158,71 @@ static void *map_worker(void *arg)
         }
     }
     free(par);
+    hx_evals_since(&ev_mark, &j->ev);
     return NULL;
 }
 
-int hunting_map_status(const hunting_system *s, size_t ip1, size_t ip2, size_t ip3, double p1min,
-                       double p1max, const double *x0, double p2a, double p2b, size_t n2,
-                       double p3a, double p3b, size_t n3, size_t nthreads, double *p1_out,
-                       double *l1_out, int *status_out)
+void hunting_map_result_free(hunting_map_result *m)
 {
+    if (!m) return;
+    free(m->p1);
+    free(m->l1);
+    free(m->status);
+    free(m);
+}
+
+int hunting_map(const hunting_system *s, size_t ip1, size_t ip2, size_t ip3, double p1min,
+                double p1max, const double *x0, const hunting_options *opt,
+                hunting_map_result **out)
+{
+    HX_CHECK_NULL(out);
+    *out = NULL;
     HX_CHECK_NULL(s);
-    HX_CHECK_NULL(p1_out);
-    HX_CHECK_NULL(l1_out);
-    const char *func = status_out ? __func__ : "hunting_map";
+    const char *func = __func__;
     int rc;
+    if ((rc = hx_options_check(func, opt, HUNTING_ANALYSIS_MAP))) return rc;
+    const int an = HUNTING_ANALYSIS_MAP;
+    double p2a = hx_opt_d(opt, an, HUNTING_MAP_OPT_P2_MIN), p2b = hx_opt_d(opt, an, HUNTING_MAP_OPT_P2_MAX),
+           p3a = hx_opt_d(opt, an, HUNTING_MAP_OPT_P3_MIN), p3b = hx_opt_d(opt, an, HUNTING_MAP_OPT_P3_MAX);
+    size_t n2 = (size_t)hx_opt_i(opt, an, HUNTING_MAP_OPT_N2), n3 = (size_t)hx_opt_i(opt, an, HUNTING_MAP_OPT_N3),
+           nthreads = (size_t)hx_opt_i(opt, an, HUNTING_MAP_OPT_THREADS);
+    struct hx_progress prog = hx_options_progress(opt, an);
     if (ip1 >= s->np || ip2 >= s->np || ip3 >= s->np || ip1 == ip2 || ip1 == ip3 || ip2 == ip3)
         return hx_fail(HUNTING_EINVAL, func, "parameter indices must differ and be < %zu", s->np);
-    const double vals[6] = {p1min, p1max, p2a, p2b, p3a, p3b};
-    for (int k = 0; k < 6; k++)
-        if ((rc = hx_check_finite(func, "range", vals[k]))) return rc;
+    if ((rc = hx_check_finite(func, "p1min", p1min)) || (rc = hx_check_finite(func, "p1max", p1max)))
+        return rc;
     if (!(p1min < p1max)) return hx_fail(HUNTING_ERANGE, func, "p1min = %g is not < p1max = %g", p1min, p1max);
+    if (!(p2a <= p2b && p3a <= p3b))
+        return hx_fail(HUNTING_ERANGE, func, "the grid needs p2_min <= p2_max (%g, %g) and p3_min <= "
+                       "p3_max (%g, %g)", p2a, p2b, p3a, p3b);
     if ((rc = hx_system_check_param(s, func, ip1, p1min)) ||
         (rc = hx_system_check_param(s, func, ip1, p1max)))
         return rc;
     if (x0 && (rc = hx_check_finite_vec(func, "x0", x0, s->n))) return rc;
-    if (n2 == 0 || n3 == 0) return hx_fail(HUNTING_EEMPTY, func, "grid %zu x %zu is empty", n2, n3);
     if (nthreads == 0) {
         long nc = sysconf(_SC_NPROCESSORS_ONLN);
         nthreads = nc > 0 ? (size_t)nc : 1;
     }
     if (nthreads > 256) nthreads = 256;
     if (nthreads > n2 * n3) nthreads = n2 * n3;
+    hunting_map_result *m = calloc(1, sizeof *m);
     struct map_job *jobs = calloc(nthreads, sizeof *jobs);
     pthread_t *th = calloc(nthreads, sizeof *th);
     char *running = calloc(nthreads, 1);
-    if (!jobs || !th || !running) {
+    if (m) {
+        m->p1 = malloc(n2 * n3 * sizeof *m->p1);
+        m->l1 = malloc(n2 * n3 * sizeof *m->l1);
+        m->status = malloc(n2 * n3 * sizeof *m->status);
+    }
+    if (!m || !m->p1 || !m->l1 || !m->status || !jobs || !th || !running) {
+        hunting_map_result_free(m);
         free(jobs);
         free(th);
         free(running);
         return hx_fail(HUNTING_ENOMEM, func, "out of memory");
     }
+    m->n2 = n2, m->n3 = n3, m->p2a = p2a, m->p2b = p2b, m->p3a = p3a, m->p3b = p3b;
+    struct map_shared sh = {PTHREAD_MUTEX_INITIALIZER, &prog, 0, n2 * n3, 0};
     /* point k goes to share k mod nthreads; every point is computed the
      * same way whoever computes it, so the result (values, statuses and the
      * message of the first failed cell) does not depend on nthreads */
@@ -138,8 +232,10 @@ int hunting_map_status(const hunting_system *s, size_t ip1, size_t ip2, size_t i
         j->x0 = x0;
         j->ip1 = ip1, j->ip2 = ip2, j->ip3 = ip3;
         j->n2 = n2, j->n3 = n3, j->start = t, j->stride = nthreads;
+        j->ngrid = (size_t)hx_opt_i(opt, an, HUNTING_MAP_OPT_NGRID);
         j->p1min = p1min, j->p1max = p1max, j->p2a = p2a, j->p2b = p2b, j->p3a = p3a, j->p3b = p3b;
-        j->p1_out = p1_out, j->l1_out = l1_out, j->status_out = status_out;
+        j->p1_out = m->p1, j->l1_out = m->l1, j->status_out = m->status;
+        j->sh = &sh;
         if (t > 0) running[t] = pthread_create(&th[t], NULL, map_worker, j) == 0;
     }
     map_worker(&jobs[0]); /* the calling thread does share 0 */
@@ -157,9 +253,16 @@ int hunting_map_status(const hunting_system *s, size_t ip1, size_t ip2, size_t i
             fj = &jobs[t];
             first = fj->first;
         }
+        m->ev.rhs += jobs[t].ev.rhs;
+        m->ev.jac += jobs[t].ev.jac;
+        m->nsteps += jobs[t].nsteps;
+        if (t > 0 && running[t]) hx_evals_add(&jobs[t].ev);
     }
     if (rc) {
         rc = hx_fail(rc, func, "a worker failed: %s", hunting_strerror(rc));
+    } else if (sh.cancelled) {
+        rc = hx_fail(HUNTING_ECANCELLED, func, "cancelled by the progress callback after %zu of %zu "
+                     "cells", sh.done, n2 * n3);
     } else if (fj) {
         rc = hx_fail(fj->first_rc, func, "%zu of %zu grid points failed; the first, point (%zu, %zu) at %s",
                      nfail, n2 * n3, first % n2, first / n2, fj->msg);
@@ -167,13 +270,41 @@ int hunting_map_status(const hunting_system *s, size_t ip1, size_t ip2, size_t i
     free(jobs);
     free(th);
     free(running);
+    if (rc == HUNTING_ENOMEM && !fj) {
+        hunting_map_result_free(m);
+        return rc;
+    }
+    *out = m;
     return rc;
 }
 
-int hunting_map(const hunting_system *s, size_t ip1, size_t ip2, size_t ip3, double p1min,
-                double p1max, const double *x0, double p2a, double p2b, size_t n2, double p3a,
-                double p3b, size_t n3, size_t nthreads, double *p1_out, double *l1_out)
+int hunting_map_size(const hunting_map_result *m, size_t *n2, size_t *n3)
 {
-    return hunting_map_status(s, ip1, ip2, ip3, p1min, p1max, x0, p2a, p2b, n2, p3a, p3b, n3,
-                              nthreads, p1_out, l1_out, NULL);
+    HX_CHECK_NULL(m);
+    if (n2) *n2 = m->n2;
+    if (n3) *n3 = m->n3;
+    return HUNTING_OK;
+}
+
+int hunting_map_cell(const hunting_map_result *m, size_t i, size_t j, double *p2, double *p3,
+                     double *p1, double *l1, int *status)
+{
+    HX_CHECK_NULL(m);
+    if (i >= m->n2 || j >= m->n3)
+        return hx_fail(HUNTING_EINVAL, __func__, "cell (%zu, %zu) outside the %zu x %zu grid", i, j,
+                       m->n2, m->n3);
+    size_t k = i + m->n2 * j;
+    if (p2) *p2 = grid_value(m->p2a, m->p2b, i, m->n2);
+    if (p3) *p3 = grid_value(m->p3a, m->p3b, j, m->n3);
+    if (p1) *p1 = m->p1[k];
+    if (l1) *l1 = m->l1[k];
+    if (status) *status = m->status[k];
+    return HUNTING_OK;
+}
+
+int hunting_map_evaluations(const hunting_map_result *m, long long *rhs, long long *jac,
+                            long long *steps)
+{
+    HX_CHECK_NULL(m);
+    return hx_evaluations_out(&m->ev, m->nsteps, rhs, jac, steps);
 }

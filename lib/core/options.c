@@ -432,6 +432,14 @@ long long hx_opt_i(const hunting_options *o, int analysis, int id)
     return o ? o->v[id].i : (long long)tables[analysis].defs[id].def;
 }
 
+double hx_opt_value(const hunting_options *o, int analysis, int id)
+{
+    return tables[analysis].defs[id].type == HUNTING_OPTION_INT ? (double)hx_opt_i(o, analysis, id)
+                                                               : hx_opt_d(o, analysis, id);
+}
+
+size_t hx_opt_count(int analysis) { return tables[analysis].count; }
+
 struct hx_progress hx_options_progress(const hunting_options *o, int analysis)
 {
     struct hx_progress p = {o ? o->progress : NULL, o ? o->progress_user : NULL, analysis};

@@ -14,6 +14,10 @@ int hx_options_check(const char *func, const hunting_options *o, int analysis);
  * caller has checked o with hx_options_check. */
 double hx_opt_d(const hunting_options *o, int analysis, int id);
 long long hx_opt_i(const hunting_options *o, int analysis, int id);
+/* Either type as a double (integers are at most 1e15: exact). */
+double hx_opt_value(const hunting_options *o, int analysis, int id);
+/* The number of options of analysis. */
+size_t hx_opt_count(int analysis);
 
 /* The progress callback of an options handle, bound to its analysis. */
 struct hx_progress {

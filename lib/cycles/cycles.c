@@ -9,6 +9,7 @@
 #include "analyses/analysis.h"
 #include "cont/cont.h"
 #include "core/linalg.h"
+#include "core/options.h"
 #include "core/status.h"
 #include "cycles/colloc.h"
 #include "hunting/cycles.h"
@@ -18,119 +19,14 @@
 #define M_PI 3.14159265358979323846
 #endif
 
-/* ---- options -------------------------------------------------------------------- */
+/* ---- options (core/options.c: the table) ------------------------------------- */
 
-struct hunting_cycle_options {
-    double v[HUNTING_CYCLE_NOPTIONS];
-};
+#define HX_CYC_NOPT 16 /* enum hunting_cycles_option */
 
-static const double opt_default[HUNTING_CYCLE_NOPTIONS] = {
-    -INFINITY, INFINITY, INFINITY, 0, 1, 1, 0.05, 1e-7, 2.0, 500, 8, 1e-10, 60, 5, 20000, 2e7, 1};
-
-int hunting_cycle_options_create(hunting_cycle_options **out)
+/* The options as doubles indexed by HUNTING_CYCLES_OPT_* (o checked). */
+static void cyc_values(const hunting_options *o, double *v)
 {
-    HX_CHECK_NULL(out);
-    *out = malloc(sizeof **out);
-    if (!*out) return hx_fail(HUNTING_ENOMEM, __func__, "out of memory");
-    memcpy((*out)->v, opt_default, sizeof opt_default);
-    return HUNTING_OK;
-}
-
-void hunting_cycle_options_free(hunting_cycle_options *o) { free(o); }
-
-static int whole_in(double v, double lo, double hi) { return v >= lo && v <= hi && v == floor(v); }
-
-static int opt_check(const char *func, int option, double v)
-{
-    static const char *names[HUNTING_CYCLE_NOPTIONS] = {
-        "PMIN", "PMAX", "MAX_AMPLITUDE", "AMPLITUDE_COMPONENT", "AMPLITUDE_SCALE", "PARAM_SCALE",
-        "DS", "DS_MIN", "DS_MAX", "MAX_POINTS", "SEGMENTS", "RTOL", "NTST", "NCOL", "MAX_STEPS",
-        "MAX_EVALS", "PD_DEPTH"};
-    if (option < 0 || option >= HUNTING_CYCLE_NOPTIONS)
-        return hx_fail(HUNTING_EINVAL, func, "unknown cycle option %d", option);
-    const char *nm = names[option];
-    if (isnan(v) || (option > HUNTING_CYCLE_MAX_AMPLITUDE && isinf(v)))
-        return hx_fail(HUNTING_ENONFINITE, func, "%s = %g is not finite", nm, v);
-    switch (option) {
-    case HUNTING_CYCLE_MAX_AMPLITUDE:
-    case HUNTING_CYCLE_AMPLITUDE_SCALE:
-    case HUNTING_CYCLE_PARAM_SCALE:
-    case HUNTING_CYCLE_DS:
-    case HUNTING_CYCLE_DS_MIN:
-    case HUNTING_CYCLE_DS_MAX:
-        if (!(v > 0)) return hx_fail(HUNTING_ERANGE, func, "%s = %g must be > 0", nm, v);
-        break;
-    case HUNTING_CYCLE_AMPLITUDE_COMPONENT:
-        if (!(v >= 0 && v == floor(v)))
-            return hx_fail(HUNTING_ERANGE, func, "%s = %g must be a state index", nm, v);
-        break;
-    case HUNTING_CYCLE_MAX_POINTS:
-        if (!whole_in(v, 2, 1e7))
-            return hx_fail(HUNTING_ERANGE, func, "%s = %g must be a whole number >= 2", nm, v);
-        break;
-    case HUNTING_CYCLE_SEGMENTS:
-        if (!whole_in(v, 1, 64))
-            return hx_fail(HUNTING_ERANGE, func, "%s = %g must be a whole number in 1..64", nm, v);
-        break;
-    case HUNTING_CYCLE_RTOL:
-        if (!(v >= 1e-13 && v <= 1e-4))
-            return hx_fail(HUNTING_ERANGE, func, "%s = %g must be in [1e-13, 1e-4]", nm, v);
-        break;
-    case HUNTING_CYCLE_NTST:
-        if (!whole_in(v, 4, 2000))
-            return hx_fail(HUNTING_ERANGE, func, "%s = %g must be a whole number in 4..2000", nm, v);
-        break;
-    case HUNTING_CYCLE_NCOL:
-        if (!whole_in(v, 2, HX_COLLOC_MAX_NCOL))
-            return hx_fail(HUNTING_ERANGE, func, "%s = %g must be a whole number in 2..%d", nm, v,
-                           HX_COLLOC_MAX_NCOL);
-        break;
-    case HUNTING_CYCLE_MAX_STEPS:
-        if (!whole_in(v, 1, 1e9))
-            return hx_fail(HUNTING_ERANGE, func, "%s = %g must be a whole number in 1..1e9", nm, v);
-        break;
-    case HUNTING_CYCLE_MAX_EVALS:
-        if (!whole_in(v, 1e3, 1e15))
-            return hx_fail(HUNTING_ERANGE, func, "%s = %g must be a whole number in 1e3..1e15", nm, v);
-        break;
-    case HUNTING_CYCLE_PD_DEPTH:
-        if (!whole_in(v, 0, 8))
-            return hx_fail(HUNTING_ERANGE, func, "%s = %g must be a whole number in 0..8", nm, v);
-        break;
-    default: break;
-    }
-    return HUNTING_OK;
-}
-
-int hunting_cycle_options_set(hunting_cycle_options *o, int option, double value)
-{
-    HX_CHECK_NULL(o);
-    int rc = opt_check(__func__, option, value);
-    if (rc) return rc;
-    o->v[option] = value;
-    return HUNTING_OK;
-}
-
-int hunting_cycle_options_wheelset(hunting_cycle_options *o)
-{
-    HX_CHECK_NULL(o);
-    o->v[HUNTING_CYCLE_PMIN] = 5.0;
-    o->v[HUNTING_CYCLE_PMAX] = 200.0;
-    o->v[HUNTING_CYCLE_MAX_AMPLITUDE] = 15e-3;
-    o->v[HUNTING_CYCLE_AMPLITUDE_COMPONENT] = HUNTING_WHEELSET_Y;
-    o->v[HUNTING_CYCLE_AMPLITUDE_SCALE] = 1e-3;
-    o->v[HUNTING_CYCLE_PARAM_SCALE] = 1.0;
-    return HUNTING_OK;
-}
-
-int hunting_cycle_options_get(const hunting_cycle_options *o, int option, double *value)
-{
-    HX_CHECK_NULL(o);
-    HX_CHECK_NULL(value);
-    if (option < 0 || option >= HUNTING_CYCLE_NOPTIONS)
-        return hx_fail(HUNTING_EINVAL, __func__, "unknown cycle option %d", option);
-    *value = o->v[option];
-    return HUNTING_OK;
+    for (int k = 0; k < HX_CYC_NOPT; k++) v[k] = hx_opt_value(o, HUNTING_ANALYSIS_CYCLES, k);
 }
 
 /* ---- the branch ---------------------------------------------------------------- */
@@ -169,7 +65,10 @@ struct hunting_cycle_branch {
     double p_hopf;  /* the Hopf point of the primary branch */
     double *xeq;
     double *sigma;  /* n: component scales (arclength and mesh monitor) */
-    long nrhs, njac, nsteps;
+    long nrhs, njac, nsteps;   /* the collocation's own counts (the MAX_EVALS budget) */
+    struct hx_evals ev;        /* model evaluations of this branch's run */
+    int has_total;             /* a primary branch: ev_total is the whole call's */
+    struct hx_evals ev_total;
     /* how the branch starts: the Hopf point (multiple 1) or a PD of branch
      * `parent` (0: the primary, k: secondary k - 1) */
     size_t multiple, parent, depth;
@@ -244,6 +143,8 @@ struct runner {
     hunting_cycle_branch *b;
     const double *opt;
     const char *func;
+    const struct hx_progress *prog; /* progress/cancel (options.h) */
+    size_t points_base;   /* points of the branches computed before this one */
     double T_hopf;
     double *Z;            /* n x n Floquet basis (warm start) */
     double *flu;          /* N: the point of the cached Floquet data */
@@ -261,6 +162,7 @@ struct runner {
     double tau_ok[3];     /* PD, NS, BP test values at the last resolved point */
     double bp_prev;       /* BP test value at the last accepted point (0: none) */
     int progress;         /* a new point since the last (re)start */
+    int since_adapt_new;  /* pr_point: the point being stored is a new one */
     /* secondary branches */
     hunting_cycle_branch *parent; /* the branch it starts from (NULL: primary) */
     size_t origin;        /* index of the PD of parent it starts from */
@@ -609,6 +511,7 @@ static int pr_point(void *ctx, const struct hx_cont_point *pt)
         cp = branch_new_point(b);
         r->since_adapt++;
         r->progress = 1;
+        r->since_adapt_new = 1;
     }
     if (!cp) return hx_fail(HUNTING_ENOMEM, r->func, "out of memory");
     if (pt->kind != HX_CONT_PT_START) r->ds_last = pt->ds;
@@ -628,11 +531,18 @@ static int pr_point(void *ctx, const struct hx_cont_point *pt)
     hx_colloc_extent(&r->c, pt->u, cp->xmin, cp->xmax);
     /* the next corrections are phased against this cycle */
     hx_colloc_set_reference(&r->c, pt->u);
+    if (r->since_adapt_new) {
+        r->since_adapt_new = 0;
+        if ((rc = hx_progress_report(r->func, r->prog, -1.0, r->points_base + b->count))) {
+            r->stop = HUNTING_CYCLE_STOP_CANCELLED;
+            return rc;
+        }
+    }
     if (pt->kind == HX_CONT_PT_BOUNDARY) {
         r->stop = HUNTING_CYCLE_STOP_PARAM;
         return HX_CONT_STOP;
     }
-    if (amplitude_of(b, cp->xmin, cp->xmax) >= opt[HUNTING_CYCLE_MAX_AMPLITUDE]) {
+    if (amplitude_of(b, cp->xmin, cp->xmax) >= opt[HUNTING_CYCLES_OPT_MAX_AMPLITUDE]) {
         r->stop = HUNTING_CYCLE_STOP_AMPLITUDE;
         return HX_CONT_STOP;
     }
@@ -640,7 +550,7 @@ static int pr_point(void *ctx, const struct hx_cont_point *pt)
         r->stop = HUNTING_CYCLE_STOP_PERIOD;
         return HX_CONT_STOP;
     }
-    if (b->count >= (size_t)opt[HUNTING_CYCLE_MAX_POINTS]) {
+    if (b->count >= (size_t)opt[HUNTING_CYCLES_OPT_MAX_POINTS]) {
         r->stop = HUNTING_CYCLE_STOP_POINTS;
         return HX_CONT_STOP;
     }
@@ -746,22 +656,25 @@ struct pd_start {
 };
 
 static int run(const hunting_system *s, size_t ipar, const struct hopf_data *hd,
-               const struct pd_start *pd, const double *opt, hunting_cycle_branch **out)
+               const struct pd_start *pd, const double *opt, const struct hx_progress *prog,
+               size_t points_base, hunting_cycle_branch **out)
 {
+    struct hx_evals ev_mark;
+    hx_evals_now(&ev_mark);
     const char *func = "hunting_cycles";
     size_t n = s->n;
     const struct special_pt *pds = pd ? &pd->parent->spec[pd->origin] : NULL;
     double p0 = hd ? hd->p : pds->p;
-    size_t comp = (size_t)opt[HUNTING_CYCLE_AMPLITUDE_COMPONENT];
+    size_t comp = (size_t)opt[HUNTING_CYCLES_OPT_AMPLITUDE_COMPONENT];
     if (comp >= n)
         return hx_fail(HUNTING_ERANGE, func, "AMPLITUDE_COMPONENT %zu >= dimension %zu", comp, n);
     if (n > HX_COLLOC_MAX_N) return hx_fail(HUNTING_EDIM, func, "cycles need n <= %d (n = %zu)", HX_COLLOC_MAX_N, n);
-    if (!(p0 >= opt[HUNTING_CYCLE_PMIN] && p0 <= opt[HUNTING_CYCLE_PMAX]))
+    if (!(p0 >= opt[HUNTING_CYCLES_OPT_PMIN] && p0 <= opt[HUNTING_CYCLES_OPT_PMAX]))
         return hx_fail(HUNTING_ERANGE, func, "the %s point %s = %g is outside [PMIN, PMAX] = [%g, %g]",
-                       hd ? "Hopf" : "PD", s->names[ipar], p0, opt[HUNTING_CYCLE_PMIN], opt[HUNTING_CYCLE_PMAX]);
-    if (opt[HUNTING_CYCLE_DS_MIN] > opt[HUNTING_CYCLE_DS] || opt[HUNTING_CYCLE_DS] > opt[HUNTING_CYCLE_DS_MAX])
+                       hd ? "Hopf" : "PD", s->names[ipar], p0, opt[HUNTING_CYCLES_OPT_PMIN], opt[HUNTING_CYCLES_OPT_PMAX]);
+    if (opt[HUNTING_CYCLES_OPT_DS_MIN] > opt[HUNTING_CYCLES_OPT_DS] || opt[HUNTING_CYCLES_OPT_DS] > opt[HUNTING_CYCLES_OPT_DS_MAX])
         return hx_fail(HUNTING_ERANGE, func, "need DS_MIN <= DS <= DS_MAX");
-    double qk = hd ? cabs(hd->q[comp]) : 1.0, ascale = opt[HUNTING_CYCLE_AMPLITUDE_SCALE];
+    double qk = hd ? cabs(hd->q[comp]) : 1.0, ascale = opt[HUNTING_CYCLES_OPT_AMPLITUDE_SCALE];
     if (!(qk > 0))
         return hx_fail(HUNTING_EINVAL, func, "AMPLITUDE_COMPONENT %zu does not move in the Hopf mode", comp);
 
@@ -769,15 +682,17 @@ static int run(const hunting_system *s, size_t ipar, const struct hopf_data *hd,
     memset(&r, 0, sizeof r);
     r.opt = opt;
     r.func = func;
+    r.prog = prog;
+    r.points_base = points_base;
     r.T_hopf = hd ? 2.0 * M_PI / hd->omega : 2.0 * pds->T;
-    r.max_evals = (long)opt[HUNTING_CYCLE_MAX_EVALS];
+    r.max_evals = (long)opt[HUNTING_CYCLES_OPT_MAX_EVALS];
     r.stop = HUNTING_CYCLE_STOP_FAILED;
     double *par = malloc((s->np ? s->np : 1) * sizeof *par);
     if (!par) return hx_fail(HUNTING_ENOMEM, func, "out of memory");
     memcpy(par, s->p, s->np * sizeof *par);
     par[ipar] = p0;
-    int rc = hx_colloc_init(&r.c, s, ipar, pd ? pd->ntst : (size_t)opt[HUNTING_CYCLE_NTST],
-                            (size_t)opt[HUNTING_CYCLE_NCOL], par);
+    int rc = hx_colloc_init(&r.c, s, ipar, pd ? pd->ntst : (size_t)opt[HUNTING_CYCLES_OPT_NTST],
+                            (size_t)opt[HUNTING_CYCLES_OPT_NCOL], par);
     free(par);
     if (rc) return rc;
     size_t N = r.c.N, m = r.c.m, ntst = r.c.ntst;
@@ -874,27 +789,27 @@ static int run(const hunting_system *s, size_t ipar, const struct hopf_data *hd,
     double sqK = sqrt((double)(ntst * m + 1));
     for (size_t k = 0; k < N - 2; k++) w[k] = sigma[k % n] * sqK;
     w[N - 2] = r.T_hopf;
-    w[N - 1] = opt[HUNTING_CYCLE_PARAM_SCALE];
+    w[N - 1] = opt[HUNTING_CYCLES_OPT_PARAM_SCALE];
 
     struct hx_cont_provider pr = {N, &r, pr_residual, NULL, pr_bfactor, pr_bsolve, 3, pr_test,
                                   NULL, pr_event, pr_point, w};
     struct hx_cont_opts co;
     hx_cont_opts_init(&co, N);
-    co.ds0 = opt[HUNTING_CYCLE_DS];
-    co.dsmin = opt[HUNTING_CYCLE_DS_MIN];
-    co.dsmax = opt[HUNTING_CYCLE_DS_MAX];
-    co.max_points = (size_t)opt[HUNTING_CYCLE_MAX_POINTS] + 1;
-    co.max_steps = (size_t)opt[HUNTING_CYCLE_MAX_STEPS];
-    co.newton.tol_step = opt[HUNTING_CYCLE_RTOL];
+    co.ds0 = opt[HUNTING_CYCLES_OPT_DS];
+    co.dsmin = opt[HUNTING_CYCLES_OPT_DS_MIN];
+    co.dsmax = opt[HUNTING_CYCLES_OPT_DS_MAX];
+    co.max_points = (size_t)opt[HUNTING_CYCLES_OPT_MAX_POINTS] + 1;
+    co.max_steps = (size_t)opt[HUNTING_CYCLES_OPT_MAX_STEPS];
+    co.newton.tol_step = opt[HUNTING_CYCLES_OPT_RTOL];
     /* chord iterations on the linearisation at the predicted point: a
      * linearisation costs NTST NCOL Jacobians and a condensation, an
      * iteration one residual */
     co.newton.chord = 1000;
     co.newton.maxit = 12;
     co.easy_iters = 5;
-    if (isfinite(opt[HUNTING_CYCLE_PMIN]) || isfinite(opt[HUNTING_CYCLE_PMAX])) {
+    if (isfinite(opt[HUNTING_CYCLES_OPT_PMIN]) || isfinite(opt[HUNTING_CYCLES_OPT_PMAX])) {
         co.nbounds = 1;
-        co.bounds[0] = (struct hx_cont_bound){N - 1, opt[HUNTING_CYCLE_PMIN], opt[HUNTING_CYCLE_PMAX]};
+        co.bounds[0] = (struct hx_cont_bound){N - 1, opt[HUNTING_CYCLES_OPT_PMIN], opt[HUNTING_CYCLES_OPT_PMAX]};
     }
     /* the first cycle: normal-form predictor; u_0[comp] (the maximum of
      * component comp) held, p and T free; retried smaller when it fails,
@@ -914,13 +829,13 @@ static int run(const hunting_system *s, size_t ipar, const struct hopf_data *hd,
     for (int attempt = 0; attempt < 6; attempt++) {
         if (pd) {
             /* the doubled PD cycle moved along the period-2 direction */
-            double eps = opt[HUNTING_CYCLE_DS] * pow(0.25, attempt);
+            double eps = opt[HUNTING_CYCLES_OPT_DS] * pow(0.25, attempt);
             for (size_t k = 0; k < N; k++) u0[k] = pd->u[k] + eps * pd->v[k];
         } else {
-            double eps = opt[HUNTING_CYCLE_DS] * ascale * pow(0.25, attempt);
+            double eps = opt[HUNTING_CYCLES_OPT_DS] * ascale * pow(0.25, attempt);
             double z = eps / (2.0 * qk);
             double dp = -hd->c1_real * z * z / hd->dmu;
-            if (!isfinite(dp) || fabs(dp) > opt[HUNTING_CYCLE_PARAM_SCALE] * opt[HUNTING_CYCLE_DS]) dp = 0.0;
+            if (!isfinite(dp) || fabs(dp) > opt[HUNTING_CYCLES_OPT_PARAM_SCALE] * opt[HUNTING_CYCLES_OPT_DS]) dp = 0.0;
             for (size_t j = 0; j < ntst; j++)
                 for (size_t k = 0; k < m; k++) {
                     double sv = r.c.mesh[j] + (r.c.mesh[j + 1] - r.c.mesh[j]) * (double)k / (double)m;
@@ -954,11 +869,11 @@ static int run(const hunting_system *s, size_t ipar, const struct hopf_data *hd,
         r.adapt = 0;
         r.since_adapt = 0;
         r.progress = 0;
-        if (b->nsteps >= (long)opt[HUNTING_CYCLE_MAX_STEPS]) {
-            rc = hx_fail(HUNTING_EBUDGET, func, "step budget MAX_STEPS = %.0f spent", opt[HUNTING_CYCLE_MAX_STEPS]);
+        if (b->nsteps >= (long)opt[HUNTING_CYCLES_OPT_MAX_STEPS]) {
+            rc = hx_fail(HUNTING_EBUDGET, func, "step budget MAX_STEPS = %.0f spent", opt[HUNTING_CYCLES_OPT_MAX_STEPS]);
             break;
         }
-        co.max_steps = (size_t)(opt[HUNTING_CYCLE_MAX_STEPS] - (double)b->nsteps);
+        co.max_steps = (size_t)(opt[HUNTING_CYCLES_OPT_MAX_STEPS] - (double)b->nsteps);
         if (retry) {
             cuts++;
             r.ds_last *= 0.25;
@@ -1010,6 +925,7 @@ static int run(const hunting_system *s, size_t ipar, const struct hopf_data *hd,
     }
     if (rc == HUNTING_OK) b->stop = r.stop;
     else if (rc == HUNTING_EBUDGET) b->stop = HUNTING_CYCLE_STOP_BUDGET;
+    else if (rc == HUNTING_ECANCELLED) b->stop = HUNTING_CYCLE_STOP_CANCELLED;
     if (rc == HUNTING_OK && b->stop == HUNTING_CYCLE_STOP_FAILED) b->stop = HUNTING_CYCLE_STOP_POINTS;
     {
         int wr = build_windows(b);
@@ -1018,6 +934,7 @@ static int run(const hunting_system *s, size_t ipar, const struct hopf_data *hd,
 out:
     b->nrhs = r.c.nrhs;
     b->njac = r.c.njac;
+    hx_evals_since(&ev_mark, &b->ev);
     free(buf);
     hx_colloc_free(&r.c);
     *out = b;
@@ -1146,11 +1063,12 @@ done:
  * to PD_DEPTH levels; PDs where an earlier period-2 branch came back are
  * skipped.  Secondary failures (no convergence) keep what was computed;
  * budgets are shared with the primary. */
-static int follow_pds(const hunting_system *s, size_t ipar, const double *opt0, hunting_cycle_branch *root)
+static int follow_pds(const hunting_system *s, size_t ipar, const double *opt0,
+                      const struct hx_progress *prog, hunting_cycle_branch *root)
 {
-    double opt[HUNTING_CYCLE_NOPTIONS];
+    double opt[HX_CYC_NOPT];
     memcpy(opt, opt0, sizeof opt);
-    size_t depth = (size_t)opt[HUNTING_CYCLE_PD_DEPTH], m = (size_t)opt[HUNTING_CYCLE_NCOL], n = s->n;
+    size_t depth = (size_t)opt[HUNTING_CYCLES_OPT_PD_DEPTH], m = (size_t)opt[HUNTING_CYCLES_OPT_NCOL], n = s->n;
     double *par = malloc((s->np ? s->np : 1) * sizeof *par);
     if (!par) return hx_fail(HUNTING_ENOMEM, "hunting_cycles", "out of memory");
     memcpy(par, s->p, s->np * sizeof *par);
@@ -1164,13 +1082,13 @@ static int follow_pds(const hunting_system *s, size_t ipar, const double *opt0, 
             long evals = root->nrhs + root->njac, steps = root->nsteps;
             for (size_t k = 0; k < root->nsub; k++)
                 evals += root->sub[k]->nrhs + root->sub[k]->njac, steps += root->sub[k]->nsteps;
-            if ((double)evals + 1e3 > opt0[HUNTING_CYCLE_MAX_EVALS] || (double)steps >= opt0[HUNTING_CYCLE_MAX_STEPS]) {
+            if ((double)evals + 1e3 > opt0[HUNTING_CYCLES_OPT_MAX_EVALS] || (double)steps >= opt0[HUNTING_CYCLES_OPT_MAX_STEPS]) {
                 rc = hx_fail(HUNTING_EBUDGET, "hunting_cycles", "budget spent before the period-2 branch at %s = %g",
                              s->names[ipar], sp->p);
                 break;
             }
-            opt[HUNTING_CYCLE_MAX_EVALS] = floor(opt0[HUNTING_CYCLE_MAX_EVALS] - (double)evals);
-            opt[HUNTING_CYCLE_MAX_STEPS] = opt0[HUNTING_CYCLE_MAX_STEPS] - (double)steps;
+            opt[HUNTING_CYCLES_OPT_MAX_EVALS] = floor(opt0[HUNTING_CYCLES_OPT_MAX_EVALS] - (double)evals);
+            opt[HUNTING_CYCLES_OPT_MAX_STEPS] = opt0[HUNTING_CYCLES_OPT_MAX_STEPS] - (double)steps;
             size_t nt2 = 2 * sp->ntst, N2 = n * (nt2 * m + 1) + 2;
             double *buf = malloc((2 * N2 + nt2 + 1) * sizeof *buf);
             if (!buf) {
@@ -1181,9 +1099,13 @@ static int follow_pds(const hunting_system *s, size_t ipar, const double *opt0, 
             struct pd_start pd = {b, bi, j, nt2, buf + 2 * N2, buf, buf + N2};
             hunting_cycle_branch *sub = NULL;
             int r2 = pd_direction(s, ipar, par, m, sp, b->sigma, buf, buf + N2, buf + 2 * N2);
-            if (!r2) r2 = run(s, ipar, NULL, &pd, opt, &sub);
+            size_t base = root->count;
+            for (size_t k = 0; k < root->nsub; k++) base += root->sub[k]->count;
+            if (!r2) r2 = run(s, ipar, NULL, &pd, opt, prog, base, &sub);
             free(buf);
-            if (r2 == HUNTING_EBUDGET || r2 == HUNTING_ENOMEM || r2 == HUNTING_ECALLBACK) rc = r2;
+            if (r2 == HUNTING_EBUDGET || r2 == HUNTING_ENOMEM || r2 == HUNTING_ECALLBACK ||
+                r2 == HUNTING_ECANCELLED)
+                rc = r2;
             if (!sub) continue; /* no direction: the PD stays without a branch */
             if (root->nsub == root->capsub) {
                 size_t cap = root->capsub ? 2 * root->capsub : 4;
@@ -1219,14 +1141,20 @@ static int eigen_at(const hunting_system *s, const double *x, const double *par,
 }
 
 int hunting_cycles_from_hopf(const hunting_system *s, size_t ipar, const hunting_hopf_list *h,
-                             size_t ihopf, const hunting_cycle_options *opt,
-                             hunting_cycle_branch **out)
+                             size_t ihopf, const hunting_options *opt, hunting_cycle_branch **out)
 {
     HX_CHECK_NULL(out);
     *out = NULL;
     HX_CHECK_NULL(s);
     HX_CHECK_NULL(h);
     const char *func = __func__;
+    struct hx_evals ev_mark;
+    hx_evals_now(&ev_mark);
+    int orc = hx_options_check(func, opt, HUNTING_ANALYSIS_CYCLES);
+    if (orc) return orc;
+    double ov[HX_CYC_NOPT];
+    cyc_values(opt, ov);
+    struct hx_progress prog = hx_options_progress(opt, HUNTING_ANALYSIS_CYCLES);
     if (ipar >= s->np)
         return hx_fail(HUNTING_EINVAL, func, "parameter index %zu out of range (%zu parameters)", ipar, s->np);
     if (ihopf >= hunting_hopf_count(h))
@@ -1275,10 +1203,14 @@ int hunting_cycles_from_hopf(const hunting_system *s, size_t ipar, const hunting
             goto done;
         }
     }
-    rc = run(s, ipar, &hd, NULL, opt ? opt->v : opt_default, out);
+    rc = run(s, ipar, &hd, NULL, ov, &prog, 0, out);
     if (*out && (rc == HUNTING_OK || rc == HUNTING_ECONVERGE)) {
-        int r2 = follow_pds(s, ipar, opt ? opt->v : opt_default, *out);
-        if (r2 && rc == HUNTING_OK) rc = r2;
+        int r2 = follow_pds(s, ipar, ov, &prog, *out);
+        if (r2 && (rc == HUNTING_OK || r2 == HUNTING_ECANCELLED)) rc = r2;
+    }
+    if (*out) {
+        (*out)->has_total = 1;
+        hx_evals_since(&ev_mark, &(*out)->ev_total);
     }
 done:
     free(x);
@@ -1288,7 +1220,7 @@ done:
 }
 
 int hunting_cycles_from_point(const hunting_system *s, size_t ipar, double p_hopf,
-                              const double *x_eq, const hunting_cycle_options *opt,
+                              const double *x_eq, const hunting_options *opt,
                               hunting_cycle_branch **out)
 {
     HX_CHECK_NULL(out);
@@ -1296,6 +1228,12 @@ int hunting_cycles_from_point(const hunting_system *s, size_t ipar, double p_hop
     HX_CHECK_NULL(s);
     HX_CHECK_NULL(x_eq);
     const char *func = __func__;
+    struct hx_evals ev_mark;
+    hx_evals_now(&ev_mark);
+    {
+        int orc = hx_options_check(func, opt, HUNTING_ANALYSIS_CYCLES);
+        if (orc) return orc;
+    }
     if (ipar >= s->np)
         return hx_fail(HUNTING_EINVAL, func, "parameter index %zu out of range (%zu parameters)", ipar, s->np);
     int rc;
@@ -1320,12 +1258,17 @@ int hunting_cycles_from_point(const hunting_system *s, size_t ipar, double p_hop
     /* refine and characterise the point with the Hopf search on a tiny bracket */
     double d = 1e-6 * (1.0 + fabs(p_hopf));
     hunting_hopf_list *h = NULL;
-    rc = hunting_hopf_find(s, ipar, p_hopf - d, p_hopf + d, x_eq, 2, &h);
+    hunting_options *ho = NULL;
+    rc = hunting_options_create(&ho, HUNTING_ANALYSIS_HOPF);
+    if (!rc) rc = hunting_options_set_int(ho, HUNTING_HOPF_OPT_NGRID, 2);
+    if (!rc) rc = hunting_hopf_find(s, ipar, p_hopf - d, p_hopf + d, x_eq, ho, &h);
+    hunting_options_free(ho);
     if (!rc && hunting_hopf_count(h) != 1)
         rc = hx_fail(HUNTING_ENOTHOPF, func, "no single Hopf crossing within %g of %s = %g", d,
                      s->names[ipar], p_hopf);
     if (!rc) rc = hunting_cycles_from_hopf(s, ipar, h, 0, opt, out);
     hunting_hopf_list_free(h);
+    if (*out) hx_evals_since(&ev_mark, &(*out)->ev_total);
     return rc;
 }
 
@@ -1514,15 +1457,13 @@ int hunting_cycle_floquet_error(const hunting_cycle_branch *b, size_t i, double 
     return HUNTING_OK;
 }
 
-int hunting_cycle_evaluations(const hunting_cycle_branch *b, long *rhs, long *jac, long *steps)
+int hunting_cycle_evaluations(const hunting_cycle_branch *b, long long *rhs, long long *jac,
+                              long long *steps)
 {
     HX_CHECK_NULL(b);
-    long r = b->nrhs, j = b->njac, st = b->nsteps;
-    for (size_t k = 0; k < b->nsub; k++) r += b->sub[k]->nrhs, j += b->sub[k]->njac, st += b->sub[k]->nsteps;
-    if (rhs) *rhs = r;
-    if (jac) *jac = j;
-    if (steps) *steps = st;
-    return HUNTING_OK;
+    long long st = b->nsteps;
+    for (size_t k = 0; k < b->nsub; k++) st += b->sub[k]->nsteps;
+    return hx_evaluations_out(b->has_total ? &b->ev_total : &b->ev, st, rhs, jac, steps);
 }
 
 /* ---- secondary branches ------------------------------------------------------------ */

@@ -10,6 +10,7 @@
 
 #include "analyses/ode.h"
 #include "cont/cont.h"
+#include "core/options.h"
 #include "core/status.h"
 #include "cycles/colloc.h"
 #include "hunting/cyclestate.h"
@@ -80,7 +81,7 @@ static int at_solve(void *ctx, double *r)
 }
 
 int hunting_cycle_at_param(const hunting_system *s, size_t ipar, const hunting_cycle_branch *b,
-                           size_t i, double p, const hunting_cycle_options *opt, double *x0,
+                           size_t i, double p, const hunting_options *opt, double *x0,
                            double *period, int *stable, double *xmin, double *xmax,
                            double *mu_max)
 {
@@ -95,16 +96,10 @@ int hunting_cycle_at_param(const hunting_system *s, size_t ipar, const hunting_c
     size_t n = s->n;
     if (n > HX_COLLOC_MAX_N) return hx_fail(HUNTING_EDIM, FUNC, "cycles need n <= %d (n = %zu)", HX_COLLOC_MAX_N, n);
     double pa, pb, Ta, Tb, ntst = 60, ncol = 5, rtol = 1e-10;
-    hunting_cycle_options *defaults = NULL;
-    if (!opt) {
-        if ((rc = hunting_cycle_options_create(&defaults))) return rc;
-        opt = defaults;
-    }
-    rc = hunting_cycle_options_get(opt, HUNTING_CYCLE_NTST, &ntst);
-    if (!rc) rc = hunting_cycle_options_get(opt, HUNTING_CYCLE_NCOL, &ncol);
-    if (!rc) rc = hunting_cycle_options_get(opt, HUNTING_CYCLE_RTOL, &rtol);
-    hunting_cycle_options_free(defaults);
-    if (rc) return rc;
+    if ((rc = hx_options_check(FUNC, opt, HUNTING_ANALYSIS_CYCLES))) return rc;
+    ntst = (double)hx_opt_i(opt, HUNTING_ANALYSIS_CYCLES, HUNTING_CYCLES_OPT_NTST);
+    ncol = (double)hx_opt_i(opt, HUNTING_ANALYSIS_CYCLES, HUNTING_CYCLES_OPT_NCOL);
+    rtol = hx_opt_d(opt, HUNTING_ANALYSIS_CYCLES, HUNTING_CYCLES_OPT_RTOL);
     if ((rc = hunting_cycle_point(b, i, &pa, &Ta, NULL)) || (rc = hunting_cycle_point(b, i + 1, &pb, &Tb, NULL)))
         return rc;
     if (!(p >= fmin(pa, pb) && p <= fmax(pa, pb)))
