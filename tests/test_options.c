@@ -84,6 +84,85 @@ static void test_metadata_complete(void **state)
     assert_string_equal(hunting_strerror(HUNTING_ECANCELLED), "cancelled by the progress callback");
 }
 
+/* Every identifier of options.h names the option of the same (lower-case)
+ * name in the library's table. */
+static void test_enums_match_names(void **state)
+{
+    (void)state;
+    static const struct {
+        int analysis, id;
+        const char *name;
+    } ids[] = {
+        {HUNTING_ANALYSIS_HOPF, HUNTING_HOPF_OPT_NGRID, "ngrid"},
+        {HUNTING_ANALYSIS_HOPF, HUNTING_HOPF_OPT_MAX_POINTS, "max_points"},
+        {HUNTING_ANALYSIS_HOPF, HUNTING_HOPF_OPT_MAX_STEPS, "max_steps"},
+        {HUNTING_ANALYSIS_CYCLES, HUNTING_CYCLES_OPT_PMIN, "pmin"},
+        {HUNTING_ANALYSIS_CYCLES, HUNTING_CYCLES_OPT_PMAX, "pmax"},
+        {HUNTING_ANALYSIS_CYCLES, HUNTING_CYCLES_OPT_MAX_AMPLITUDE, "max_amplitude"},
+        {HUNTING_ANALYSIS_CYCLES, HUNTING_CYCLES_OPT_AMPLITUDE_COMPONENT, "amplitude_component"},
+        {HUNTING_ANALYSIS_CYCLES, HUNTING_CYCLES_OPT_AMPLITUDE_SCALE, "amplitude_scale"},
+        {HUNTING_ANALYSIS_CYCLES, HUNTING_CYCLES_OPT_PARAM_SCALE, "param_scale"},
+        {HUNTING_ANALYSIS_CYCLES, HUNTING_CYCLES_OPT_DS, "ds"},
+        {HUNTING_ANALYSIS_CYCLES, HUNTING_CYCLES_OPT_DS_MIN, "ds_min"},
+        {HUNTING_ANALYSIS_CYCLES, HUNTING_CYCLES_OPT_DS_MAX, "ds_max"},
+        {HUNTING_ANALYSIS_CYCLES, HUNTING_CYCLES_OPT_MAX_POINTS, "max_points"},
+        {HUNTING_ANALYSIS_CYCLES, HUNTING_CYCLES_OPT_RTOL, "rtol"},
+        {HUNTING_ANALYSIS_CYCLES, HUNTING_CYCLES_OPT_NTST, "ntst"},
+        {HUNTING_ANALYSIS_CYCLES, HUNTING_CYCLES_OPT_NCOL, "ncol"},
+        {HUNTING_ANALYSIS_CYCLES, HUNTING_CYCLES_OPT_MAX_STEPS, "max_steps"},
+        {HUNTING_ANALYSIS_CYCLES, HUNTING_CYCLES_OPT_MAX_EVALS, "max_evals"},
+        {HUNTING_ANALYSIS_CYCLES, HUNTING_CYCLES_OPT_PD_DEPTH, "pd_depth"},
+        {HUNTING_ANALYSIS_HOPF_CURVE, HUNTING_HOPF_CURVE_OPT_SCALE1, "scale1"},
+        {HUNTING_ANALYSIS_HOPF_CURVE, HUNTING_HOPF_CURVE_OPT_SCALE2, "scale2"},
+        {HUNTING_ANALYSIS_HOPF_CURVE, HUNTING_HOPF_CURVE_OPT_MAX_POINTS, "max_points"},
+        {HUNTING_ANALYSIS_HOPF_CURVE, HUNTING_HOPF_CURVE_OPT_DS, "ds"},
+        {HUNTING_ANALYSIS_HOPF_CURVE, HUNTING_HOPF_CURVE_OPT_DS_MIN, "ds_min"},
+        {HUNTING_ANALYSIS_HOPF_CURVE, HUNTING_HOPF_CURVE_OPT_DS_MAX, "ds_max"},
+        {HUNTING_ANALYSIS_CRITICAL_LINE, HUNTING_CRITICAL_LINE_OPT_P2_MIN, "p2_min"},
+        {HUNTING_ANALYSIS_CRITICAL_LINE, HUNTING_CRITICAL_LINE_OPT_P2_MAX, "p2_max"},
+        {HUNTING_ANALYSIS_CRITICAL_LINE, HUNTING_CRITICAL_LINE_OPT_P3_MIN, "p3_min"},
+        {HUNTING_ANALYSIS_CRITICAL_LINE, HUNTING_CRITICAL_LINE_OPT_P3_MAX, "p3_max"},
+        {HUNTING_ANALYSIS_CRITICAL_LINE, HUNTING_CRITICAL_LINE_OPT_SLICES, "slices"},
+        {HUNTING_ANALYSIS_CRITICAL_LINE, HUNTING_CRITICAL_LINE_OPT_MAX_POINTS, "max_points"},
+        {HUNTING_ANALYSIS_FOLD_CURVE, HUNTING_FOLD_CURVE_OPT_NPTS, "npts"},
+        {HUNTING_ANALYSIS_FOLD_CURVE, HUNTING_FOLD_CURVE_OPT_AMPLITUDE_COMPONENT, "amplitude_component"},
+        {HUNTING_ANALYSIS_FOLD_CURVE, HUNTING_FOLD_CURVE_OPT_AMPLITUDE_SCALE, "amplitude_scale"},
+        {HUNTING_ANALYSIS_FOLD_CURVE, HUNTING_FOLD_CURVE_OPT_PARAM_SCALE, "param_scale"},
+        {HUNTING_ANALYSIS_FOLD_CURVE, HUNTING_FOLD_CURVE_OPT_DS, "ds"},
+        {HUNTING_ANALYSIS_FOLD_CURVE, HUNTING_FOLD_CURVE_OPT_DS_MIN, "ds_min"},
+        {HUNTING_ANALYSIS_FOLD_CURVE, HUNTING_FOLD_CURVE_OPT_DS_MAX, "ds_max"},
+        {HUNTING_ANALYSIS_FOLD_CURVE, HUNTING_FOLD_CURVE_OPT_MAX_POINTS, "max_points"},
+        {HUNTING_ANALYSIS_FOLD_CURVE, HUNTING_FOLD_CURVE_OPT_RTOL, "rtol"},
+        {HUNTING_ANALYSIS_FOLD_CURVE, HUNTING_FOLD_CURVE_OPT_NTST, "ntst"},
+        {HUNTING_ANALYSIS_FOLD_CURVE, HUNTING_FOLD_CURVE_OPT_NCOL, "ncol"},
+        {HUNTING_ANALYSIS_FOLD_CURVE, HUNTING_FOLD_CURVE_OPT_MAX_STEPS, "max_steps"},
+        {HUNTING_ANALYSIS_FOLD_CURVE, HUNTING_FOLD_CURVE_OPT_MAX_EVALS, "max_evals"},
+        {HUNTING_ANALYSIS_MAP, HUNTING_MAP_OPT_P2_MIN, "p2_min"},
+        {HUNTING_ANALYSIS_MAP, HUNTING_MAP_OPT_P2_MAX, "p2_max"},
+        {HUNTING_ANALYSIS_MAP, HUNTING_MAP_OPT_N2, "n2"},
+        {HUNTING_ANALYSIS_MAP, HUNTING_MAP_OPT_P3_MIN, "p3_min"},
+        {HUNTING_ANALYSIS_MAP, HUNTING_MAP_OPT_P3_MAX, "p3_max"},
+        {HUNTING_ANALYSIS_MAP, HUNTING_MAP_OPT_N3, "n3"},
+        {HUNTING_ANALYSIS_MAP, HUNTING_MAP_OPT_THREADS, "threads"},
+        {HUNTING_ANALYSIS_MAP, HUNTING_MAP_OPT_NGRID, "ngrid"},
+    };
+    size_t count[NANALYSES] = {0};
+    for (size_t k = 0; k < sizeof ids / sizeof ids[0]; k++) {
+        hunting_options *o;
+        assert_ok(hunting_options_create(&o, ids[k].analysis));
+        assert_string_equal(hunting_options_name(o, ids[k].id), ids[k].name);
+        count[ids[k].analysis]++;
+        hunting_options_free(o);
+    }
+    /* and the tables have no option without an identifier */
+    for (int a = 0; a < NANALYSES; a++) {
+        hunting_options *o;
+        assert_ok(hunting_options_create(&o, a));
+        assert_int_equal(hunting_options_count(o), count[a]);
+        hunting_options_free(o);
+    }
+}
+
 /* A value inside [lo, hi] other than the default where there is one. */
 static double inside(double lo, double hi, double def)
 {
@@ -575,6 +654,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_metadata_complete),
+        cmocka_unit_test(test_enums_match_names),
         cmocka_unit_test(test_set_get_round_trip_and_errors),
         cmocka_unit_test(test_null_and_copy_and_wheelset),
         cmocka_unit_test(test_evaluation_counters),

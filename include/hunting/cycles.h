@@ -2,14 +2,14 @@
  * the nonlinear critical speed.
  *
  * Method (since 0.3.0): orthogonal collocation.  A cycle of period T is the
- * piecewise polynomial of degree NCOL on NTST mesh intervals of the scaled
- * time s = t / T in [0, 1] that satisfies x' = T f(x, p) at the NCOL
+ * piecewise polynomial of degree ncol on ntst mesh intervals of the scaled
+ * time s = t / T in [0, 1] that satisfies x' = T f(x, p) at the ncol
  * Gauss-Legendre points of every interval, x(1) = x(0), and an integral
  * phase condition against the previous cycle of the branch.  The error is
- * O(h^(NCOL+1)) between mesh points and O(h^(2 NCOL)) at them (h = 1/NTST).
+ * O(h^(ncol+1)) between mesh points and O(h^(2 ncol)) at them (h = 1/ntst).
  * The linear systems are solved by condensation of parameters (the interior
  * unknowns of each interval eliminated first, then a pivoted block
- * elimination along the mesh): O(NTST (n NCOL)^3) per Newton step.  The
+ * elimination along the mesh): O(ntst (n ncol)^3) per Newton step.  The
  * method is implicit: stiff flange contact costs no more than smooth motion,
  * and unstable cycles are computed as easily as stable ones.
  *
@@ -29,8 +29,8 @@
  * Hopf eigenvector, K the number of mesh values, T_H the Hopf period), so
  * one unit of arclength is about amplitude_scale of amplitude change in
  * component k or param_scale of parameter change.  The step adapts between
- * DS_MIN and DS_MAX; a failed step is retried smaller, recoverable callback
- * failures (> 0) included; at DS_MIN the branch stops with HUNTING_ECONVERGE
+ * ds_min and ds_max; a failed step is retried smaller, recoverable callback
+ * failures (> 0) included; at ds_min the branch stops with HUNTING_ECONVERGE
  * and keeps what was computed.
  *
  * Special points: a fold of cycles (LPC) where dp/ds changes sign, a
@@ -48,8 +48,8 @@
  * parameter value of a stable cycle below the Hopf point) come from these
  * intervals, never from sampled points alone.
  *
- * Budgets: the computation is bounded by MAX_STEPS continuation steps and
- * MAX_EVALS model evaluations (right-hand sides + Jacobians); when one runs
+ * Budgets: the computation is bounded by max_steps continuation steps and
+ * max_evals model evaluations (right-hand sides + Jacobians); when one runs
  * out the call returns HUNTING_EBUDGET with the branch computed so far. */
 #ifndef HUNTING_CYCLES_H
 #define HUNTING_CYCLES_H
@@ -72,12 +72,12 @@ typedef struct hunting_cycle_branch hunting_cycle_branch;
 
 /* Why the continuation stopped. */
 enum hunting_cycle_stop {
-    HUNTING_CYCLE_STOP_AMPLITUDE = 0, /* MAX_AMPLITUDE reached */
-    HUNTING_CYCLE_STOP_PARAM = 1,     /* left [PMIN, PMAX] */
-    HUNTING_CYCLE_STOP_POINTS = 2,    /* MAX_POINTS computed */
+    HUNTING_CYCLE_STOP_AMPLITUDE = 0, /* max_amplitude reached */
+    HUNTING_CYCLE_STOP_PARAM = 1,     /* left [pmin, pmax] */
+    HUNTING_CYCLE_STOP_POINTS = 2,    /* max_points computed */
     HUNTING_CYCLE_STOP_PERIOD = 3,    /* period over 100 times the Hopf period (homoclinic?) */
-    HUNTING_CYCLE_STOP_FAILED = 4,    /* a step failed at DS_MIN (see the returned status) */
-    HUNTING_CYCLE_STOP_BUDGET = 5,    /* MAX_STEPS or MAX_EVALS spent (HUNTING_EBUDGET) */
+    HUNTING_CYCLE_STOP_FAILED = 4,    /* a step failed at ds_min (see the returned status) */
+    HUNTING_CYCLE_STOP_BUDGET = 5,    /* max_steps or max_evals spent (HUNTING_EBUDGET) */
     HUNTING_CYCLE_STOP_JOINED = 6,    /* secondary branches: back on the branch it started
                                          from, at another PD (its last special point) */
     HUNTING_CYCLE_STOP_CANCELLED = 7  /* the progress callback asked to stop
@@ -156,7 +156,7 @@ enum hunting_cycle_special_type {
 };
 HUNTING_API size_t hunting_cycle_special_count(const hunting_cycle_branch *b);
 /* Type, parameter, period and the max|x_k - x_eq,k| amplitude (k =
- * AMPLITUDE_COMPONENT) of special point j; any output may be NULL.
+ * amplitude_component) of special point j; any output may be NULL.
  * *after = index of the branch point that follows it. */
 HUNTING_API int hunting_cycle_special(const hunting_cycle_branch *b, size_t j, int *type,
                                       double *p, double *period, double *amplitude, size_t *after);
@@ -189,9 +189,9 @@ HUNTING_API int hunting_cycle_lowest(const hunting_cycle_branch *b, int *found, 
                                      double *amplitude, int *stable);
 
 /* Secondary branches (since 0.3.0).  At every located PD of the primary
- * branch the period-doubled branch is followed (and, with PD_DEPTH > 1, at
+ * branch the period-doubled branch is followed (and, with pd_depth > 1, at
  * the PDs of those): the cycles of period about 2T that are born there.
- * Start: the primary cycle traversed twice (on a mesh of 2 NTST intervals),
+ * Start: the primary cycle traversed twice (on a mesh of 2 ntst intervals),
  * displaced along the null vector of the doubled collocation system that is
  * antiperiodic over T (the eigenvector of the multiplier -1 carried along
  * the orbit), computed by inverse iteration on the condensed system

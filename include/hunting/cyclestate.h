@@ -7,7 +7,7 @@
  * onto the branch at exactly that value: the orbits of points i and i + 1
  * (each integrated over one period from its state at time 0) are blended
  * linearly in the parameter, and the blend is corrected by Newton's method
- * on the same collocation equations the branch uses (NTST intervals of NCOL
+ * on the same collocation equations the branch uses (ntst intervals of ncol
  * Gauss-Legendre points, from the options; one mesh adaptation), with the
  * parameter held at p and an integral phase condition against the blend.
  * Its Floquet multipliers give the stability, as on the branch.  Use: start

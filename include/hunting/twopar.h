@@ -138,7 +138,7 @@ HUNTING_API int hunting_fold_curve(const hunting_system *s, const hunting_curve 
                                    size_t igh, double p2_to, const hunting_options *opt,
                                    hunting_curve **out);
 /* Amplitude of point i of a fold curve (max|x_k - x_eq,k|, k the options'
- * AMPLITUDE_COMPONENT); NaN on other curves. */
+ * amplitude_component); NaN on other curves. */
 HUNTING_API int hunting_curve_amplitude(const hunting_curve *c, size_t i, double *amplitude);
 
 HUNTING_API void hunting_curve_free(hunting_curve *c);

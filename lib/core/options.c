@@ -56,6 +56,12 @@ struct hx_option_def {
     {"max_evals", I, "1", 1e3, 1e15, 2e7, 0, 0, \
      "budget of model evaluations, right-hand sides and Jacobians (HUNTING_EBUDGET)"}
 
+/* the same knobs, in this order, in the cycles' and the fold curve's tables */
+#define CYCLE_KNOBS                                                                       \
+    OPT_AMPLITUDE_COMPONENT, OPT_AMPLITUDE_SCALE, OPT_PARAM_SCALE, OPT_DS, OPT_DS_MIN,    \
+        OPT_DS_MAX, OPT_MAX_POINTS_CYC, OPT_RTOL, OPT_NTST, OPT_NCOL, OPT_MAX_STEPS_CYC,  \
+        OPT_MAX_EVALS
+
 static const struct hx_option_def hopf_defs[] = {
     {"ngrid", I, "1", 1, 1e6, 16, 0, 0,
      "the initial and largest step of the equilibrium branch is (pmax - pmin) / ngrid"},
@@ -70,18 +76,7 @@ static const struct hx_option_def cycles_defs[] = {
     {"pmax", D, "p", -INFINITY, INFINITY, INFINITY, 1, 200.0, "the branch stops above this"},
     {"max_amplitude", D, "x", POS, INFINITY, INFINITY, 1, 15e-3,
      "the branch stops when the amplitude exceeds this"},
-    OPT_AMPLITUDE_COMPONENT,
-    OPT_AMPLITUDE_SCALE,
-    OPT_PARAM_SCALE,
-    OPT_DS,
-    OPT_DS_MIN,
-    OPT_DS_MAX,
-    OPT_MAX_POINTS_CYC,
-    OPT_RTOL,
-    OPT_NTST,
-    OPT_NCOL,
-    OPT_MAX_STEPS_CYC,
-    OPT_MAX_EVALS,
+    CYCLE_KNOBS,
     {"pd_depth", I, "1", 0, 8, 1, 0, 0,
      "levels of period doubling followed (1: the period-2 branches of the primary)"},
 };
@@ -110,18 +105,7 @@ static const struct hx_option_def critical_line_defs[] = {
 
 static const struct hx_option_def fold_curve_defs[] = {
     {"npts", I, "1", 2, 1e5, 10, 0, 0, "values of p2 after the generalised Hopf point"},
-    OPT_AMPLITUDE_COMPONENT,
-    OPT_AMPLITUDE_SCALE,
-    OPT_PARAM_SCALE,
-    OPT_DS,
-    OPT_DS_MIN,
-    OPT_DS_MAX,
-    OPT_MAX_POINTS_CYC,
-    OPT_RTOL,
-    OPT_NTST,
-    OPT_NCOL,
-    OPT_MAX_STEPS_CYC,
-    OPT_MAX_EVALS,
+    CYCLE_KNOBS,
 };
 
 static const struct hx_option_def map_defs[] = {
