@@ -508,6 +508,85 @@ static void test_critical_line_bautin(void **state)
     hunting_system_free(s);
 }
 
+struct line_prog {
+    size_t stop_at, last;
+};
+
+static int line_progress(int analysis, double fraction, size_t points, void *user)
+{
+    struct line_prog *p = user;
+    assert_int_equal(analysis, HUNTING_ANALYSIS_CRITICAL_LINE);
+    assert_true(fraction == -1.0);
+    p->last = points;
+    return p->stop_at && points >= p->stop_at ? 1 : 0;
+}
+
+/* The starting policy of hunting_critical_line (twopar.h), on the line
+ * beta1 = 0, beta2 = d of the shifted Bautin form: with beta2 in
+ * [-0.5, 0.1] the slices d > 0.1 have no GH point.  From the system's
+ * d = 0.3, the slices p3_j = -0.4 + (j + 1/2) 0.8 / 15 are tried nearest
+ * first: 0.32, 0.2667, 0.3733, 0.2133, 0.16, 0.1067 (GH at beta2 = 0.1067,
+ * outside the range), then 0.0533 (j = 8), where the line starts.  With no
+ * other slices the line is empty.  A progress callback that stops after 5
+ * points leaves exactly 5. */
+static void test_critical_line_slices_and_cancel(void **state)
+{
+    (void)state;
+    hunting_system *s = bautin_d_system(NULL);
+    assert_ok(hunting_system_set_param(s, 3, 0.3));
+    hunting_options *o;
+    assert_ok(hunting_options_create(&o, HUNTING_ANALYSIS_CRITICAL_LINE));
+    hunting_curve *c = NULL;
+    /* the rectangle must be set */
+    assert_status(hunting_critical_line(s, 0, 1, 3, -1.0, 1.0, NULL, o, &c), HUNTING_ERANGE);
+    assert_null(c);
+    assert_ok(hunting_options_set_double(o, HUNTING_CRITICAL_LINE_OPT_P2_MIN, -0.5));
+    assert_ok(hunting_options_set_double(o, HUNTING_CRITICAL_LINE_OPT_P2_MAX, 0.1));
+    assert_ok(hunting_options_set_double(o, HUNTING_CRITICAL_LINE_OPT_P3_MIN, -0.4));
+    assert_ok(hunting_options_set_double(o, HUNTING_CRITICAL_LINE_OPT_P3_MAX, 0.4));
+    assert_ok(hunting_critical_line(s, 0, 1, 3, -1.0, 1.0, NULL, o, &c));
+    size_t n = hunting_curve_count(c), start;
+    assert_true(n > 10);
+    assert_ok(hunting_curve_start(c, &start));
+    double b1, b2, d;
+    assert_ok(hunting_curve_point(c, start, &b1, &b2, &d, NULL, NULL, NULL));
+    assert_true(d == -0.4 + 0.8 * 8.5 / 15.0);
+    assert_near(b2, d, 1e-9);
+    double dmin = 1, dmax = -1;
+    for (size_t i = 0; i < n; i++) {
+        assert_ok(hunting_curve_point(c, i, NULL, &b2, &d, NULL, NULL, NULL));
+        dmin = fmin(dmin, d);
+        dmax = fmax(dmax, d);
+    }
+    assert_true(dmin == -0.4);
+    assert_near(dmax, 0.1, 1e-9); /* the line leaves the rectangle at beta2 = 0.1 */
+    long long rhs, jac, steps;
+    assert_ok(hunting_curve_evaluations(c, &rhs, &jac, &steps));
+    assert_true(rhs > 0 && jac > 0 && steps >= (long long)n - 2);
+    hunting_curve_free(c);
+    /* no other slices: no line */
+    assert_ok(hunting_options_set_int(o, HUNTING_CRITICAL_LINE_OPT_SLICES, 0));
+    assert_ok(hunting_critical_line(s, 0, 1, 3, -1.0, 1.0, NULL, o, &c));
+    assert_int_equal(hunting_curve_count(c), 0);
+    assert_status(hunting_curve_start(c, &start), HUNTING_EEMPTY);
+    hunting_curve_free(c);
+    /* a slice inside: the system's d = 0 starts it at once; cancel after 5 */
+    assert_ok(hunting_system_set_param(s, 3, 0.0));
+    struct line_prog p = {5, 0};
+    assert_ok(hunting_options_set_progress(o, line_progress, &p));
+    c = NULL;
+    assert_status(hunting_critical_line(s, 0, 1, 3, -1.0, 1.0, NULL, o, &c), HUNTING_ECANCELLED);
+    assert_non_null(c);
+    assert_int_equal(hunting_curve_count(c), 5);
+    assert_int_equal(p.last, 5);
+    assert_ok(hunting_curve_start(c, &start));
+    assert_ok(hunting_curve_point(c, start, NULL, NULL, &d, NULL, NULL, NULL));
+    assert_true(d == 0.0);
+    hunting_curve_free(c);
+    hunting_options_free(o);
+    hunting_system_free(s);
+}
+
 static void test_map_threads(void **state)
 {
     (void)state;
@@ -602,6 +681,7 @@ int main(void)
         cmocka_unit_test(test_wheelset_hopf_curve),
         cmocka_unit_test(test_critical_line),
         cmocka_unit_test(test_critical_line_bautin),
+        cmocka_unit_test(test_critical_line_slices_and_cancel),
         cmocka_unit_test(test_map_threads),
         cmocka_unit_test(test_D2_map_failed_cells),
         cmocka_unit_test(test_D7_hopf_curve_partial),
