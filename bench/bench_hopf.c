@@ -13,19 +13,6 @@
 
 #include "hunting/hunting.h"
 
-/* hunting_hopf_find with the option ngrid (0: the default). */
-static inline int hopf_find_ngrid(const hunting_system *s, size_t ipar, double pmin, double pmax,
-                                  const double *x0, long long ngrid, hunting_hopf_list **out)
-{
-    hunting_options *o = NULL;
-    int rc = hunting_options_create(&o, HUNTING_ANALYSIS_HOPF);
-    if (!rc && ngrid) rc = hunting_options_set_int(o, HUNTING_HOPF_OPT_NGRID, ngrid);
-    if (!rc) rc = hunting_hopf_find(s, ipar, pmin, pmax, x0, o, out);
-    hunting_options_free(o);
-    return rc;
-}
-
-
 static double now(void)
 {
     struct timespec t;
@@ -98,16 +85,20 @@ int main(int argc, char **argv)
     hunting_hopf_list_free(h);
     printf("  (V_H = %.10f m/s, omega = %.6f rad/s, l1 = %.6e)\n", vh, om, l1);
 
+    hunting_options *ho;
+    check(hunting_options_create(&ho, HUNTING_ANALYSIS_HOPF), "options");
     for (size_t ngrid = 16; ngrid <= 64; ngrid *= 2) {
         char label[80];
+        check(hunting_options_set_int(ho, HUNTING_HOPF_OPT_NGRID, (long long)ngrid), "ngrid");
         snprintf(label, sizeof label, "Hopf search [5, 200] m/s, ngrid %zu%s, with l1", ngrid,
                  ngrid == 16 ? " (default)" : "");
         TIME_IT(label, 500, {
-            check(hopf_find_ngrid(sys, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, ngrid, &h), "hopf");
+            check(hunting_hopf_find(sys, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, ho, &h), "hopf");
             sink += (double)hunting_hopf_count(h);
             hunting_hopf_list_free(h);
         });
     }
+    hunting_options_free(ho);
 
     check(hunting_system_set_param(sys, HUNTING_WHEELSET_V, vh), "set v");
     TIME_IT("l1 at the Hopf point (hunting_lyapunov_first)", 5000, {

@@ -362,6 +362,19 @@ static void reset(struct counts *c)
         if (with_jac) assert_true((jac) > 0);                       \
     } while (0)
 
+/* Map options over A in [0.8, 1.2] (n2 points) x C in [0, 1] (n3). */
+static hunting_options *map_options(long long n2, long long n3)
+{
+    hunting_options *o;
+    assert_ok(hunting_options_create(&o, HUNTING_ANALYSIS_MAP));
+    assert_ok(hunting_options_set_double(o, HUNTING_MAP_OPT_P2_MIN, 0.8));
+    assert_ok(hunting_options_set_double(o, HUNTING_MAP_OPT_P2_MAX, 1.2));
+    assert_ok(hunting_options_set_int(o, HUNTING_MAP_OPT_N2, n2));
+    assert_ok(hunting_options_set_double(o, HUNTING_MAP_OPT_P3_MAX, 1.0));
+    assert_ok(hunting_options_set_int(o, HUNTING_MAP_OPT_N3, n3));
+    return o;
+}
+
 static void test_evaluation_counters(void **state)
 {
     (void)state;
@@ -409,14 +422,8 @@ static void test_evaluation_counters(void **state)
         hunting_curve_free(cv);
 
         /* the map over (A, C), on two threads: the sum over the workers */
-        hunting_options *mo;
+        hunting_options *mo = map_options(3, 2);
         hunting_map_result *m;
-        assert_ok(hunting_options_create(&mo, HUNTING_ANALYSIS_MAP));
-        assert_ok(hunting_options_set_double(mo, HUNTING_MAP_OPT_P2_MIN, 0.8));
-        assert_ok(hunting_options_set_double(mo, HUNTING_MAP_OPT_P2_MAX, 1.2));
-        assert_ok(hunting_options_set_int(mo, HUNTING_MAP_OPT_N2, 3));
-        assert_ok(hunting_options_set_double(mo, HUNTING_MAP_OPT_P3_MAX, 1.0));
-        assert_ok(hunting_options_set_int(mo, HUNTING_MAP_OPT_N3, 2));
         assert_ok(hunting_options_set_int(mo, HUNTING_MAP_OPT_THREADS, 2));
         reset(&c);
         assert_ok(hunting_map(s, 1, 0, 2, 0.5, 20.0, x0, mo, &m));
@@ -590,13 +597,7 @@ static void test_cancel_map(void **state)
     const double x0[2] = {1.0, 0.5};
     struct counts c;
     hunting_system *s = counting_brusselator(&c, 1);
-    hunting_options *o;
-    assert_ok(hunting_options_create(&o, HUNTING_ANALYSIS_MAP));
-    assert_ok(hunting_options_set_double(o, HUNTING_MAP_OPT_P2_MIN, 0.8));
-    assert_ok(hunting_options_set_double(o, HUNTING_MAP_OPT_P2_MAX, 1.2));
-    assert_ok(hunting_options_set_int(o, HUNTING_MAP_OPT_N2, 4));
-    assert_ok(hunting_options_set_double(o, HUNTING_MAP_OPT_P3_MAX, 1.0));
-    assert_ok(hunting_options_set_int(o, HUNTING_MAP_OPT_N3, 3));
+    hunting_options *o = map_options(4, 3);
     for (long long threads = 1; threads <= 2; threads++) {
         struct prog p;
         assert_ok(hunting_options_set_int(o, HUNTING_MAP_OPT_THREADS, threads));
