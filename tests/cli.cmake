@@ -551,3 +551,9 @@ hunting_cli_add_test(long_set 2 STDERR "--set: \"${_n80}\" is not a number"
   ARGS hopf --set m=${_long_number}x)
 unset(_long_number)
 unset(_n80)
+# Progress goes to a terminal only: with stderr a pipe (as here) or --quiet
+# nothing is printed.
+hunting_cli_add_test(progress_not_a_terminal 0 STDERR "^$"
+  ARGS map --params K1x,K1y --grid 30x30 --format csv)
+hunting_cli_add_test(progress_quiet 0 STDERR "^$"
+  ARGS hopf-curve --param K1x --from 1e6 --to 6e6 --quiet --format csv)

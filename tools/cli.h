@@ -120,6 +120,7 @@ struct cli_options {
     const char *model_file;              /* --model FILE.json */
     int dump;                            /* model --dump */
     int units_mm;                        /* --units mm: a conicity table is as meant */
+    int quiet;                           /* --quiet: no progress line */
     /* conicity --lambda (cli_lambda.c) */
     int lambda;                          /* the lambda(y) mode */
     const char **overlays;               /* --overlay SOURCE, in order */
@@ -216,6 +217,17 @@ int run_critical_line(const struct cli_options *o);
 int run_map(const struct cli_options *o);
 int run_conicity(const struct cli_options *o);   /* cli_conicity.c */
 int run_model(const struct cli_options *o);      /* model_file.c */
+/* progress.c: a progress line on stderr for a long analysis (a terminal,
+ * no --quiet, after a second).  attach installs it on opt (p must live as
+ * long as the analysis runs; returns a status); done clears the line. */
+struct cli_progress {
+    const char *command;
+    double start, last;
+    int width;
+};
+int cli_progress_attach(const struct cli_options *o, hunting_options *opt,
+                        struct cli_progress *p);
+void cli_progress_done(struct cli_progress *p);
 /* cli_lambda.c: conicity --lambda (lambda(y), d lambda / dy, --overlay). */
 int run_conicity_lambda(const struct cli_options *o);
 void print_lambda_help(FILE *out);

@@ -246,6 +246,7 @@ static int compute_cycles(const struct cli_options *o, const hunting_system *sys
     hunting_hopf_list *list = NULL;
     hunting_options *opts = NULL;
     hunting_cycle_branch *branch = NULL;
+    struct cli_progress progress = {NULL, 0.0, 0.0, 0};
     int rc = CLI_EXIT_OK, st;
 
     r->stop = -1;
@@ -268,7 +269,8 @@ static int compute_cycles(const struct cli_options *o, const hunting_system *sys
         (st = hunting_options_set_double(opts, HUNTING_CYCLES_OPT_PMIN, o->vmin)) != HUNTING_OK ||
         (st = hunting_options_set_double(opts, HUNTING_CYCLES_OPT_PMAX, o->vmax)) != HUNTING_OK ||
         (st = hunting_options_set_double(opts, HUNTING_CYCLES_OPT_MAX_AMPLITUDE,
-                                        o->max_amplitude_mm * 1e-3)) != HUNTING_OK) {
+                                        o->max_amplitude_mm * 1e-3)) != HUNTING_OK ||
+        (st = cli_progress_attach(o, opts, &progress)) != HUNTING_OK) {
         report_library_error("cycles: continuation options", st);
         rc = CLI_EXIT_NUMERIC;
         goto done;
@@ -324,6 +326,7 @@ static int compute_cycles(const struct cli_options *o, const hunting_system *sys
     }
 
     st = hunting_cycles_from_hopf(sys, HUNTING_WHEELSET_V, list, 0, opts, &branch);
+    cli_progress_done(&progress);
     if (st != HUNTING_OK) {
         /* Keep the message now: the detail lasts only until the next call. */
         const char *detail = hunting_last_error();

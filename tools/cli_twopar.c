@@ -446,6 +446,7 @@ int run_hopf_curve(const struct cli_options *o)
     hunting_system *sys = NULL;
     hunting_curve *curve = NULL;
     hunting_options *copt = NULL;
+    struct cli_progress progress;
     struct hcurve_result r;
     FILE *plot = NULL;
     size_t ip;
@@ -485,13 +486,15 @@ int run_hopf_curve(const struct cli_options *o)
     /* the wheelset's metric for the speed (the library's default), scale for P */
     if ((st = hunting_options_create(&copt, HUNTING_ANALYSIS_HOPF_CURVE)) != HUNTING_OK ||
         (st = hunting_options_wheelset(copt)) != HUNTING_OK ||
-        (st = hunting_options_set_double(copt, HUNTING_HOPF_CURVE_OPT_SCALE2, scale)) != HUNTING_OK) {
+        (st = hunting_options_set_double(copt, HUNTING_HOPF_CURVE_OPT_SCALE2, scale)) != HUNTING_OK ||
+        (st = cli_progress_attach(o, copt, &progress)) != HUNTING_OK) {
         report_library_error("hopf-curve: options", st);
         rc = CLI_EXIT_NUMERIC;
         goto done;
     }
     st = hunting_hopf_curve(sys, HUNTING_WHEELSET_V, ip, o->vmin, o->vmax, NULL, o->from, o->to,
                             copt, &curve);
+    cli_progress_done(&progress);
     if (st == HUNTING_ENOTHOPF) {
         snprintf(r.note, sizeof r.note, "no Hopf point in [%g, %g] m/s at %s = %g: the curve "
                  "cannot start", o->vmin, o->vmax, o->param, o->from);
@@ -664,6 +667,7 @@ static int compute_critical_line(const struct cli_options *o, const hunting_syst
     hunting_curve *c = NULL;
     hunting_system *sat = NULL;
     hunting_options *lopt = NULL;
+    struct cli_progress progress;
     struct curve_data d;
     size_t start = 0, lo, hi;
     int st, rc;
@@ -675,7 +679,8 @@ static int compute_critical_line(const struct cli_options *o, const hunting_syst
         (st = hunting_options_set_double(lopt, HUNTING_CRITICAL_LINE_OPT_P2_MIN, r->range[0][0])) ||
         (st = hunting_options_set_double(lopt, HUNTING_CRITICAL_LINE_OPT_P2_MAX, r->range[0][1])) ||
         (st = hunting_options_set_double(lopt, HUNTING_CRITICAL_LINE_OPT_P3_MIN, r->range[1][0])) ||
-        (st = hunting_options_set_double(lopt, HUNTING_CRITICAL_LINE_OPT_P3_MAX, r->range[1][1]))) {
+        (st = hunting_options_set_double(lopt, HUNTING_CRITICAL_LINE_OPT_P3_MAX, r->range[1][1])) ||
+        (st = cli_progress_attach(o, lopt, &progress))) {
         report_library_error("critical line: options", st);
         hunting_system_free(sat);
         hunting_options_free(lopt);
@@ -683,6 +688,7 @@ static int compute_critical_line(const struct cli_options *o, const hunting_syst
     }
     st = hunting_critical_line(sat, HUNTING_WHEELSET_V, r->ip[0], r->ip[1], o->vmin, o->vmax, NULL,
                                lopt, &c);
+    cli_progress_done(&progress);
     hunting_system_free(sat);
     hunting_options_free(lopt);
     if (st != HUNTING_OK) {
@@ -1488,6 +1494,7 @@ int run_map(const struct cli_options *o)
     {
         hunting_options *mopt = NULL;
         hunting_map_result *mr = NULL;
+        struct cli_progress progress;
         size_t i, j;
         if ((st = hunting_options_create(&mopt, HUNTING_ANALYSIS_MAP)) != HUNTING_OK ||
             (st = hunting_options_set_double(mopt, HUNTING_MAP_OPT_P2_MIN, m.range[0][0])) ||
@@ -1496,7 +1503,8 @@ int run_map(const struct cli_options *o)
             (st = hunting_options_set_double(mopt, HUNTING_MAP_OPT_P3_MIN, m.range[1][0])) ||
             (st = hunting_options_set_double(mopt, HUNTING_MAP_OPT_P3_MAX, m.range[1][1])) ||
             (st = hunting_options_set_int(mopt, HUNTING_MAP_OPT_N3, (long long)m.n2)) ||
-            (st = hunting_options_set_int(mopt, HUNTING_MAP_OPT_THREADS, (long long)o->threads))) {
+            (st = hunting_options_set_int(mopt, HUNTING_MAP_OPT_THREADS, (long long)o->threads)) ||
+            (st = cli_progress_attach(o, mopt, &progress))) {
             report_library_error("map: options", st);
             hunting_options_free(mopt);
             rc = CLI_EXIT_NUMERIC;
@@ -1504,6 +1512,7 @@ int run_map(const struct cli_options *o)
         }
         st = hunting_map(sys, HUNTING_WHEELSET_V, m.ip[0], m.ip[1], o->vmin, o->vmax, NULL, mopt,
                          &mr);
+        cli_progress_done(&progress);
         hunting_options_free(mopt);
         for (j = 0; j < m.n2; j++) {
             for (i = 0; i < m.n1; i++) {

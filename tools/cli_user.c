@@ -195,7 +195,7 @@ int run_user_hopf(const struct cli_options *o)
     /* the equilibrium is followed from pmin */
     st = hunting_system_set_param(sys, ip, o->vmin);
     if (st == HUNTING_OK) {
-        st = hunting_hopf_find(sys, ip, o->vmin, o->vmax, x0, 0, &list);
+        st = hunting_hopf_find(sys, ip, o->vmin, o->vmax, x0, NULL, &list);
     }
     if (st != HUNTING_OK) {
         report_library_error("hopf: Hopf point search failed", st);

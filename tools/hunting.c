@@ -192,6 +192,8 @@ static void print_cycles_help(FILE *out)
           "  --vmin V                  lower end of the speed range [m/s] (default 5)\n"
           "  --vmax V                  upper end of the speed range [m/s] (default 200)\n"
           "  --max-amplitude MM        stop when the y amplitude exceeds MM mm (default 15)\n"
+          "  --quiet                   no progress line on stderr (shown on a terminal when\n"
+          "                            the continuation takes more than a second)\n"
           "  --ntst N                  mesh intervals of the collocation, 4..2000 (default\n"
           "                            60): the discretisation, not a tolerance; the error\n"
           "                            falls like (1/N)^(2 M) at the mesh points\n"
@@ -258,6 +260,8 @@ static void print_twopar_common_help(FILE *out)
 {
     fputs("  --vmin V                  lower end of the speed range [m/s] (default 5)\n"
           "  --vmax V                  upper end of the speed range [m/s] (default 300)\n"
+          "  --quiet                   no progress line on stderr (shown on a terminal when\n"
+          "                            the computation takes more than a second)\n"
           "  --plot FILE               also write a picture to FILE\n",
           out);
     print_picture_help(out);
@@ -403,7 +407,8 @@ enum cli_option_id {
     OPT_ID_RANGE1, OPT_ID_RANGE2, OPT_ID_GRID, OPT_ID_THREADS, OPT_ID_CRITICAL_LINE,
     OPT_ID_CON, OPT_ID_CON_OPTION, OPT_ID_SIZE, OPT_ID_JOURNAL, OPT_ID_PLOT_LAYOUT,
     OPT_ID_FROM_CYCLE, OPT_ID_CYCLE, OPT_ID_SYSTEM, OPT_ID_PRIMARY, OPT_ID_X0,
-    OPT_ID_COMPONENT, OPT_ID_MODEL, OPT_ID_DUMP, OPT_ID_UNITS, OPT_ID_LAMBDA, OPT_ID_OVERLAY
+    OPT_ID_COMPONENT, OPT_ID_MODEL, OPT_ID_DUMP, OPT_ID_UNITS, OPT_ID_LAMBDA, OPT_ID_OVERLAY,
+    OPT_ID_QUIET
 };
 #define NO_FIELD ((size_t)-1)
 struct cli_option_def {
@@ -435,6 +440,7 @@ static const struct cli_option_def cli_option_table[] = {
     OPT("--model", OPT_ID_MODEL, 1, OPT_ALL | OPT_MODEL),
     OPT("--dump", OPT_ID_DUMP, 0, OPT_MODEL),
     OPT("--units", OPT_ID_UNITS, 1, OPT_ALL | OPT_MODEL | OPT_CON),
+    OPT("--quiet", OPT_ID_QUIET, 0, OPT_CYCLES | OPT_TWOPAR),
     OPT("--system", OPT_ID_SYSTEM, 1, OPT_ALL),
     OPT("--primary", OPT_ID_PRIMARY, 1, OPT_HOPF | OPT_CYCLES | OPT_TWOPAR),
     OPT("--x0", OPT_ID_X0, 1, OPT_ALL),
@@ -659,6 +665,9 @@ static int apply_option(const struct cli_option_def *def, const char *value,
         return 0;
     case OPT_ID_DUMP:
         o->dump = 1;
+        return 0;
+    case OPT_ID_QUIET:
+        o->quiet = 1;
         return 0;
     case OPT_ID_LAMBDA:
         o->lambda = 1;
