@@ -84,14 +84,14 @@ int main(int argc, char **argv)
             check(hunting_cycles_from_hopf(sys, HUNTING_WHEELSET_V, h, 0, o, &b), "cycles");
             double t = cpu() - t0;
             total[r] += t;
-            int found, at_fold;
+            int found, why;
             double vn;
             long nrhs, njac;
-            check(hunting_cycle_nonlinear_critical(b, &found, &vn, NULL, &at_fold), "V_N");
+            check(hunting_cycle_nonlinear_critical(b, &found, &vn, NULL, &why, NULL), "V_N");
             check(hunting_cycle_evaluations(b, &nrhs, &njac, NULL), "evaluations");
             char settings[40], vns[32];
             snprintf(settings, sizeof settings, "NTST %d, NCOL 5", (int)ntst[r]);
-            if (found) snprintf(vns, sizeof vns, "%.10f%s", vn, at_fold ? "" : "*");
+            if (found) snprintf(vns, sizeof vns, "%.10f%s", vn, why == HUNTING_VN_FOLD ? "" : "*");
             else snprintf(vns, sizeof vns, "none");
             /* the points and special points of the period-2 branches included */
             size_t np = hunting_cycle_count(b), nsp = hunting_cycle_special_count(b);

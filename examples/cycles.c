@@ -12,7 +12,9 @@
  * The library follows the branch by orthogonal collocation and
  * pseudo-arclength continuation from the Hopf point (include/hunting/cycles.h);
  * every point comes with its Floquet multipliers, hence its stability, and the
- * stable windows between the located special points give V_N.
+ * stable windows between the located special points give V_N.  The report
+ * layer (include/hunting/report.h) runs it all in one call: the Hopf search,
+ * the critical Hopf point, the branch, V_N and the reason for it.
  *
  * Usage: ./build/examples/cycles [PRESET]   (default lma-100k) */
 #include <hunting/hunting.h>
@@ -37,46 +39,46 @@ int main(int argc, char **argv)
     hunting_conicity *con = NULL;
     hunting_flange *fl = NULL;
     hunting_system *sys = NULL;
-    hunting_hopf_list *hopf = NULL;
-    hunting_cycle_options *opt = NULL;
-    hunting_cycle_branch *br = NULL;
-    double v_h, v_n, a_n;
+    hunting_report *rep = NULL;
+    const hunting_cycle_branch *br = NULL;
+    double v_h, v_n, a_n, hyst_from, hyst_to;
     size_t i, j, n;
-    int st, found, at_fold, reason, rc = 1;
+    int st, found, hyst, why, reason, rc = 1;
 
-    /* 1. The model and its Hopf points, as in tutorial table2. */
+    /* 1. The model, as in tutorial table2. */
     TRY(hunting_vehicle_create(&veh));
     TRY(hunting_conicity_create_preset(&con, preset));
     TRY(hunting_flange_create_by_name(&fl, "exponential"));
     TRY(hunting_wheelset_create(&sys, veh, con, fl, 5.0));
-    TRY(hunting_hopf_find(sys, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, 0, &hopf));
-    if (hunting_hopf_count(hopf) == 0) {
-        printf("%s: no Hopf point in [5, 200] m/s, so no hunting cycles\n", preset);
-        rc = 0;
-        goto done;
-    }
-    TRY(hunting_hopf_param(hopf, 0, &v_h));
 
-    /* 2. Continuation options: the wheelset's (the library's
+    /* 2. Continuation options: NULL, the wheelset's defaults (the library's
      *    hunting_cycle_options_wheelset): stop beyond 15 mm of lateral
      *    amplitude, measure the amplitude in y, and scale the arclength so
-     *    that one unit is about 1 mm of amplitude (1e-3 m) or 1 m/s of
-     *    speed: the step control then treats both alike.  Here the speed
-     *    range is cut to 5..80 m/s. */
-    TRY(hunting_cycle_options_create(&opt));
-    TRY(hunting_cycle_options_wheelset(opt));
-    TRY(hunting_cycle_options_set(opt, HUNTING_CYCLE_PMAX, 80.0));
+     *    that one unit is about 1 mm of amplitude (1e-3 m) or 1 m/s of speed:
+     *    the step control then treats both alike; the period-2 branches born
+     *    at period doublings are followed too (V_N counts them). */
 
-    /* 3. The branch from the first (lowest-speed) Hopf point.  On
-     *    HUNTING_ECONVERGE the branch computed so far is still returned. */
-    st = hunting_cycles_from_hopf(sys, HUNTING_WHEELSET_V, hopf, 0, opt, &br);
+    /* 3. The report over 5..200 m/s: the Hopf points, the critical one (the
+     *    first where straight running loses stability), the branch born
+     *    there.  When the continuation stops early the report still holds
+     *    the branch computed so far (and the status says why). */
+    st = hunting_report_run(sys, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, 0, NULL, &rep);
     if (st != HUNTING_OK) {
-        fprintf(stderr, "cycles: continuation stopped early: %s (%s)\n", hunting_strerror(st),
+        fprintf(stderr, "cycles: the report stopped early: %s (%s)\n", hunting_strerror(st),
                 hunting_last_error());
-        if (br == NULL) {
+        if (rep == NULL) {
             goto done;
         }
     }
+    TRY(hunting_report_critical(rep, &found, NULL));
+    if (!found) {
+        printf("%s: no Hopf point in [5, 200] m/s where straight running loses stability, so "
+               "no hunting cycles\n", preset);
+        rc = 0;
+        goto done;
+    }
+    TRY(hunting_report_critical_point(rep, &v_h, NULL, NULL, NULL));
+    TRY(hunting_report_branch(rep, &br));
 
     /* 4. The table.  Point 0 is the Hopf point itself (amplitude 0).  The
      *    amplitude is the largest |y| over the cycle; straight running is
@@ -112,25 +114,36 @@ int main(int argc, char **argv)
     TRY(hunting_cycle_stop_reason(br, &reason));
     printf("\nStopped because: %s\n",
            reason == HUNTING_CYCLE_STOP_AMPLITUDE ? "the amplitude limit was reached"
-           : reason == HUNTING_CYCLE_STOP_PARAM   ? "the speed left [5, 80] m/s"
+           : reason == HUNTING_CYCLE_STOP_PARAM   ? "the speed left [5, 200] m/s"
            : reason == HUNTING_CYCLE_STOP_POINTS  ? "the point limit was reached"
            : reason == HUNTING_CYCLE_STOP_PERIOD  ? "the period grew without bound"
                                                   : "a step failed");
-    TRY(hunting_cycle_nonlinear_critical(br, &found, &v_n, &a_n, &at_fold));
+    if (st != HUNTING_OK) {
+        printf("V_N: not known, the branch is incomplete.\n");
+        goto done;
+    }
+    TRY(hunting_report_nonlinear_critical(rep, &found, &v_n, &a_n, &why, NULL));
+    TRY(hunting_report_hysteresis(rep, &hyst, &hyst_from, &hyst_to));
     if (!found) {
-        printf("V_N: none, no stable cycle of the branch lies below V_H: no hysteresis.\n");
+        printf("V_N: none (%s): no stable cycle of the branch lies below V_H: no hysteresis.\n",
+               hunting_vn_reason_name(why));
+    } else if (!hyst) {
+        printf("V_N = V_H = %.4f m/s (%s): the cycles are born stable, no hysteresis.\n", v_n,
+               hunting_vn_reason_name(why));
     } else {
         printf("V_N = %.4f m/s (%s), max|y| = %.3f mm there.\n", v_n,
-               at_fold ? "a fold of cycles" : "not a fold: a period doubling or the branch end", 1e3 * a_n);
-        printf("Between V_N and V_H (%.2f m/s wide) straight running is stable but a large\n"
-               "disturbance leads to hunting: see ./hysteresis for a simulation.\n", v_h - v_n);
+               why == HUNTING_VN_FOLD    ? "a fold of cycles"
+               : why == HUNTING_VN_RANGE ? "the end of the computed branch: an upper bound"
+                                         : hunting_vn_reason_name(why),
+               1e3 * a_n);
+        printf("Between V_N and V_H, [%.4f, %.4f] m/s (%.2f m/s wide), straight running is\n"
+               "stable but a large disturbance leads to hunting: see ./hysteresis for a\n"
+               "simulation.\n", hyst_from, hyst_to, hyst_to - hyst_from);
     }
-    rc = st == HUNTING_OK ? 0 : 1;
+    rc = 0;
 
 done:
-    hunting_cycle_branch_free(br);
-    hunting_cycle_options_free(opt);
-    hunting_hopf_list_free(hopf);
+    hunting_report_free(rep);
     hunting_system_free(sys);
     hunting_flange_free(fl);
     hunting_conicity_free(con);

@@ -150,10 +150,9 @@ int main(int argc, char **argv)
     hunting_conicity *con = NULL;
     hunting_flange *fl = NULL;
     hunting_system *sys = NULL;
-    hunting_hopf_list *hopf = NULL;
-    hunting_cycle_options *opt = NULL;
-    hunting_cycle_branch *br = NULL;
-    double v_h, v_n = 0.0, lo[MAX_WINDOWS], hi[MAX_WINDOWS];
+    hunting_report *rep = NULL;
+    const hunting_cycle_branch *br = NULL;
+    double v_h = 0.0, v_n = 0.0, lo[MAX_WINDOWS], hi[MAX_WINDOWS];
     double x_big[HUNTING_WHEELSET_DIM], T_big = 0.0, a_big = 0.0;
     size_t j, nw = 0;
     int found = 0, have_big = 0, rc = 1;
@@ -165,22 +164,24 @@ int main(int argc, char **argv)
                                                                                            : 2;
     }
 
-    /* 1. Model, Hopf point and cycle branch, as in tutorial 6. */
+    /* 1. Model, and the report: the critical Hopf point V_H, the cycle
+     *    branch born there (the wheelset's options), V_N, as in tutorial 6. */
     TRY(hunting_vehicle_create(&veh));
     TRY(hunting_conicity_create_preset(&con, preset));
     TRY(hunting_flange_create_by_name(&fl, "exponential"));
     TRY(hunting_wheelset_create(&sys, veh, con, fl, 5.0));
-    TRY(hunting_hopf_find(sys, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, 0, &hopf));
-    if (hunting_hopf_count(hopf) == 0) {
-        printf("%s: no Hopf point in [5, 200] m/s\n", preset);
+    TRY(hunting_report_run(sys, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, 0, NULL, &rep));
+    TRY(hunting_report_critical(rep, &found, NULL));
+    if (!found) {
+        printf("%s: no Hopf point in [5, 200] m/s where straight running loses stability\n",
+               preset);
         rc = 0;
         goto done;
     }
-    TRY(hunting_hopf_param(hopf, 0, &v_h));
-    TRY(hunting_cycle_options_create(&opt));
-    TRY(hunting_cycle_options_wheelset(opt));
-    TRY(hunting_cycles_from_hopf(sys, HUNTING_WHEELSET_V, hopf, 0, opt, &br));
-    TRY(hunting_cycle_nonlinear_critical(br, &found, &v_n, NULL, NULL));
+    TRY(hunting_report_critical_point(rep, &v_h, NULL, NULL, NULL));
+    TRY(hunting_report_branch(rep, &br));
+    /* the hysteresis window [V_N, V_H]: V_N below V_H */
+    TRY(hunting_report_hysteresis(rep, &found, &v_n, NULL));
 
     printf("Preset %s: V_H = %.4f m/s, V_N = ", preset, v_h);
     if (found) {
@@ -278,9 +279,7 @@ int main(int argc, char **argv)
     rc = 0;
 
 done:
-    hunting_cycle_branch_free(br);
-    hunting_cycle_options_free(opt);
-    hunting_hopf_list_free(hopf);
+    hunting_report_free(rep);
     hunting_system_free(sys);
     hunting_flange_free(fl);
     hunting_conicity_free(con);

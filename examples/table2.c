@@ -7,8 +7,10 @@
  * (supercritical: a small stable hunting cycle grows) or a jump (subcritical).
  * Then follow the branch of hunting cycles born at V_H up to 15 mm of
  * lateral amplitude: where it reaches below V_H, its lowest speed is the
- * nonlinear critical speed V_N (hysteresis between V_N and V_H).  Finally set
- * the results beside the paper's printed values.
+ * nonlinear critical speed V_N (hysteresis between V_N and V_H).  One call
+ * does all this: hunting_report_run (include/hunting/report.h), which also
+ * says WHY V_N is what it is (a fold of cycles, a period doubling, ...).
+ * Finally set the results beside the paper's printed values.
  *
  * Run: ./build/examples/table2 (exit status 0, or 1 when a call fails). */
 #include <hunting/hunting.h>
@@ -32,7 +34,8 @@ static const struct paper_row paper[] = {
 
 /* What the library finds about V_N, for the notes. */
 struct vn_result {
-    int ok, found, at_fold;
+    int ok, found, reason; /* reason: enum hunting_vn_reason */
+    int hysteresis;        /* V_N < V_H: the window [V_N, V_H] */
     double v_n, amp;       /* amp: max |y| at V_N [m] */
     char special[256];     /* the special points along the branch, as text */
 };
@@ -55,12 +58,12 @@ static int analyse(const struct paper_row *row, struct vn_result *vn)
     hunting_conicity *con = NULL;
     hunting_flange *fl = NULL;
     hunting_system *sys = NULL;
-    hunting_hopf_list *hopf = NULL;
-    hunting_cycle_options *opt = NULL;
-    hunting_cycle_branch *br = NULL;
+    hunting_report *rep = NULL;
+    const hunting_hopf_list *hopf = NULL;
+    const hunting_cycle_branch *br = NULL;
     double v_h = 0, omega = 0, l1 = 0, c1 = 0, a_y = 0, side = 0;
-    size_t i, j, n, unstable = 1;
-    int type = 0, rc = 1;
+    size_t i = 0, j;
+    int type = 0, found = 0, rc = 1;
     const char *type_name;
     char vn_text[16] = "?", paper_vn[16] = "-";
 
@@ -71,44 +74,38 @@ static int analyse(const struct paper_row *row, struct vn_result *vn)
     TRY(hunting_flange_create_by_name(&fl, "exponential"), "flange law");
     TRY(hunting_wheelset_create(&sys, veh, con, fl, 5.0), "wheelset");
 
-    /* 2. Every Hopf point of the straight-running branch for 5 <= v <= 200
-     *    m/s.  NULL: follow the equilibrium from the origin; 0: default grid.
-     *    "None found" would be a success with an empty list. */
-    TRY(hunting_hopf_find(sys, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, 0, &hopf), "Hopf search");
-
-    /* 3. The points come in increasing speed.  Straight running loses its
-     *    stability at the first one with no other unstable eigenvalue
-     *    (unstable_count == 0: stable just below V_H). */
-    n = hunting_hopf_count(hopf);
-    for (i = 0; i < n; i++) {
-        TRY(hunting_hopf_unstable_count(hopf, i, &unstable), "unstable count");
-        if (unstable == 0) {
-            break;
-        }
-    }
-    if (i == n) {
+    /* 2. The report for 5 <= v <= 200 m/s.  NULL: follow straight running
+     *    from the origin; 0: the default step of the Hopf search; NULL cycle
+     *    options: the wheelset's (continue the cycles up to 15 mm of lateral
+     *    amplitude with 1 mm and 1 m/s as the units of arclength, and the
+     *    period-2 branches born at period doublings).  The report finds every
+     *    Hopf point, takes the critical one -- the first where straight
+     *    running loses stability (stable just below it) -- and continues the
+     *    cycles born there. */
+    TRY(hunting_report_run(sys, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, 0, NULL, &rep), "report");
+    TRY(hunting_report_critical(rep, &found, &i), "critical point");
+    if (!found) {
         fprintf(stderr, "table2: %s: no stability-losing Hopf point in [5, 200] m/s\n",
                 row->preset);
         goto done;
     }
 
-    /* 4. What the library knows about that point: V_H, the frequency, the
-     *    first Lyapunov coefficient in both conventions, and the type. */
-    TRY(hunting_hopf_param(hopf, i, &v_h), "V_H");
-    TRY(hunting_hopf_omega(hopf, i, &omega), "omega");
-    TRY(hunting_hopf_lyapunov(hopf, i, &l1, &c1), "Lyapunov coefficient");
-    TRY(hunting_hopf_type(hopf, i, &type), "type");
+    /* 3. What the library knows about that point: V_H, the frequency, the
+     *    first Lyapunov coefficient in both conventions, and the type (the
+     *    other values from the report's Hopf list, point i). */
+    TRY(hunting_report_critical_point(rep, &v_h, &omega, &l1, &type), "V_H");
+    TRY(hunting_report_hopf_list(rep, &hopf), "Hopf list");
+    TRY(hunting_hopf_lyapunov(hopf, i, NULL, &c1), "Lyapunov coefficient");
     /* Predicted lateral cycle amplitude a_y sqrt(|v - V_H|); a_y in m. */
     TRY(hunting_hopf_amplitude(hopf, i, HUNTING_WHEELSET_Y, &a_y, &side), "amplitude");
     type_name = hunting_hopf_type_name(type);
 
-    /* 5. The cycles born there: continue the branch over 5..200 m/s up to
-     *    15 mm of lateral amplitude, measuring the amplitude in y with 1 mm
-     *    and 1 m/s as the units of arclength (tutorial ./cycles). */
-    TRY(hunting_cycle_options_create(&opt), "cycle options");
-    TRY(hunting_cycle_options_wheelset(opt), "wheelset options");
-    TRY(hunting_cycles_from_hopf(sys, HUNTING_WHEELSET_V, hopf, i, opt, &br), "cycle branch");
-    TRY(hunting_cycle_nonlinear_critical(br, &vn->found, &vn->v_n, &vn->amp, &vn->at_fold), "V_N");
+    /* 4. V_N and why: the lowest speed of a stable cycle below V_H on any
+     *    followed branch, with the kind of point it is. */
+    TRY(hunting_report_nonlinear_critical(rep, &vn->found, &vn->v_n, &vn->amp, &vn->reason, NULL),
+        "V_N");
+    TRY(hunting_report_hysteresis(rep, &vn->hysteresis, NULL, NULL), "hysteresis");
+    TRY(hunting_report_branch(rep, &br), "cycle branch");
     /* For the notes: every special point along the branch (folds LPC,
      * period doublings PD, tori NS), as "LPC 46.83 (11.0 mm)". */
     for (j = 0; j < hunting_cycle_special_count(br); j++) {
@@ -123,8 +120,9 @@ static int analyse(const struct paper_row *row, struct vn_result *vn)
                  1000.0 * amp);
     }
     vn->ok = 1;
-    if (vn->found) {
-        snprintf(vn_text, sizeof vn_text, "%.2f%s", vn->v_n, vn->at_fold ? "" : "*");
+    if (vn->hysteresis) {
+        snprintf(vn_text, sizeof vn_text, "%.2f%s", vn->v_n,
+                 vn->reason == HUNTING_VN_FOLD ? "" : "*");
     } else {
         snprintf(vn_text, sizeof vn_text, "-");
     }
@@ -136,14 +134,12 @@ static int analyse(const struct paper_row *row, struct vn_result *vn)
     printf("%-10s %7.2f %6.2f %+7.3f%% %7.3f %11.4g %10.4g %-13s %7.4g %6s %-4s |%6.2f "
            "%-13s %5s\n",
            row->mileage, v_h, row->v_h, 100.0 * (v_h - row->v_h) / row->v_h, omega, l1, c1,
-           type_name != NULL ? type_name : "?", 1000.0 * a_y, vn_text, vn->found ? "yes" : "no",
+           type_name != NULL ? type_name : "?", 1000.0 * a_y, vn_text, vn->hysteresis ? "yes" : "no",
            row->l1, row->type, paper_vn);
     rc = 0;
 
 done:
-    hunting_cycle_branch_free(br);
-    hunting_cycle_options_free(opt);
-    hunting_hopf_list_free(hopf);
+    hunting_report_free(rep);
     hunting_system_free(sys);
     hunting_flange_free(fl);
     hunting_conicity_free(con);
@@ -159,12 +155,17 @@ static void vn_note(const struct paper_row *row, const struct vn_result *vn)
         printf("the cycle branch could not be computed (see the error above).\n");
         return;
     }
-    if (!vn->found) {
-        printf("no stable cycle of the branch below V_H: no hysteresis, %s.\n",
+    if (!vn->hysteresis) {
+        printf("%s: no hysteresis, %s.\n",
+               vn->found ? "V_N = V_H, the cycles are born stable at V_H"
+                         : "no stable cycle of the branch below V_H",
                row->v_n > 0 ? "but the paper has a V_N: the two DISAGREE" : "as in the paper");
     } else {
         printf("V_N = %.3f m/s (%s, max|y| = %.2f mm)", vn->v_n,
-               vn->at_fold ? "a fold" : "not a fold: a period doubling or the branch end",
+               vn->reason == HUNTING_VN_FOLD ? "a fold"
+               : vn->reason == HUNTING_VN_RANGE
+                   ? "the end of the computed branch: an upper bound"
+                   : hunting_vn_reason_name(vn->reason),
                1000.0 * vn->amp);
         if (row->v_n > 0) {
             double d = 100.0 * (vn->v_n - row->v_n) / row->v_n;

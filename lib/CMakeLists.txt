@@ -27,6 +27,7 @@ set(HUNTING_SOURCES
   cycles/colloc.c
   cycles/cycles.c
   cycles/cyclestate.c
+  report/report.c
   analyses/lyapunov2.c
   analyses/curve.c
   analyses/hcpoint.c

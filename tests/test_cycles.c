@@ -47,9 +47,18 @@ static void test_stuart_landau_branch(void **state)
         assert_close(mn, -sqrt(-mu / pv[2]), 1e-6);
     }
     assert_int_equal(hunting_cycle_special_count(b), 0);
-    int found;
-    assert_ok(hunting_cycle_nonlinear_critical(b, &found, NULL, NULL, NULL));
-    assert_int_equal(found, 0); /* the branch never goes below mu = 0 */
+    /* the branch never goes below mu = 0, but its cycles are born stable
+     * there: V_N = V_H = 0 (closed form), reason "hopf" */
+    int found, why;
+    double vn, amp;
+    size_t vb;
+    assert_ok(hunting_cycle_nonlinear_critical(b, &found, &vn, &amp, &why, &vb));
+    assert_int_equal(found, 1);
+    assert_int_equal(why, HUNTING_VN_HOPF);
+    assert_string_equal(hunting_vn_reason_name(why), "hopf");
+    assert_near(vn, 0.0, 1e-10);
+    assert_true(amp == 0.0);
+    assert_int_equal(vb, 0);
     hunting_cycle_branch_free(b);
     hunting_cycle_options_free(o);
     hunting_system_free(s);
@@ -71,7 +80,7 @@ static void test_bautin_fold(void **state)
         assert_ok(hunting_cycle_options_set(o, HUNTING_CYCLE_RTOL, 1e-12));
         hunting_cycle_branch *b = branch_of(s, 0, -0.5, 0.5, NULL, o);
         assert_int_equal(hunting_cycle_special_count(b), 1);
-        int type, found, at_fold;
+        int type, found, why;
         double p, T, amp, vn;
         assert_ok(hunting_cycle_special(b, 0, &type, &p, &T, &amp, NULL));
         assert_int_equal(type, HUNTING_CYCLE_LPC);
@@ -79,9 +88,9 @@ static void test_bautin_fold(void **state)
         assert_close(p, fold, 1e-8);
         assert_close(T, 2 * M_PI, 1e-8);
         assert_close(amp, sqrt(r2), 1e-6);
-        assert_ok(hunting_cycle_nonlinear_critical(b, &found, &vn, NULL, &at_fold));
+        assert_ok(hunting_cycle_nonlinear_critical(b, &found, &vn, NULL, &why, NULL));
         assert_int_equal(found, 1);
-        assert_int_equal(at_fold, 1);
+        assert_int_equal(why, HUNTING_VN_FOLD);
         assert_close(vn, fold, 1e-8);
         /* the small cycles are unstable, the large ones after the fold stable */
         int st1, stl;

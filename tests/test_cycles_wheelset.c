@@ -92,13 +92,13 @@ static void test_vn_refinement(void **state)
     hunting_cycle_branch *b2 = wheelset_branch(s, 48.0, 80, 5);
     int f1, f2, a1, a2;
     double v1, v2;
-    assert_ok(hunting_cycle_nonlinear_critical(b1, &f1, &v1, NULL, &a1));
-    assert_ok(hunting_cycle_nonlinear_critical(b2, &f2, &v2, NULL, &a2));
+    assert_ok(hunting_cycle_nonlinear_critical(b1, &f1, &v1, NULL, &a1, NULL));
+    assert_ok(hunting_cycle_nonlinear_critical(b2, &f2, &v2, NULL, &a2, NULL));
     print_message("V_N = %.10f (NTST 40), %.10f (NTST 80)\n", v1, v2);
     assert_int_equal(f1, 1);
     assert_int_equal(f2, 1);
-    assert_int_equal(a1, 1);
-    assert_int_equal(a2, 1);
+    assert_int_equal(a1, HUNTING_VN_FOLD);
+    assert_int_equal(a2, HUNTING_VN_FOLD);
     assert_close(v1, v2, 1e-8);
     hunting_cycle_branch_free(b1);
     hunting_cycle_branch_free(b2);
@@ -120,7 +120,7 @@ static void test_50k_stable_window(void **state)
     double vn[2];
     for (int lev = 0; lev < 2; lev++) {
         hunting_cycle_branch *b = wheelset_branch(s, 200.0, lev ? 80 : 40, 5);
-        int found, at_fold, f_type, t_type;
+        int found, why, f_type, t_type;
         double from, to;
         size_t win = SIZE_MAX, npd = 0;
         for (size_t j = 0; j < hunting_cycle_window_count(b); j++) {
@@ -145,9 +145,9 @@ static void test_50k_stable_window(void **state)
         }
         print_message("the window's fold and PD are followed by point %zu and %zu\n", after_lpc, after_pd);
         assert_int_equal(npd, 2);
-        assert_ok(hunting_cycle_nonlinear_critical(b, &found, &vn[lev], NULL, &at_fold));
+        assert_ok(hunting_cycle_nonlinear_critical(b, &found, &vn[lev], NULL, &why, NULL));
         assert_int_equal(found, 1);
-        assert_int_equal(at_fold, 1);
+        assert_int_equal(why, HUNTING_VN_FOLD);
         assert_near(vn[lev], 33.8816, 1e-4);
         print_message("NTST %d: V_N = %.10f, window [%.10f, %.10f]\n", lev ? 80 : 40, vn[lev], from, to);
         hunting_cycle_branch_free(b);
@@ -306,11 +306,12 @@ static void test_50k_period_two(void **state)
     assert_close(smin, mn, 1e-4);
     hunting_trajectory_free(tr);
     /* V_N over every branch: the primary's fold 33.8816 stays the lowest */
-    int found, at_fold;
+    int found, why;
     size_t br;
     double vn;
-    assert_ok(hunting_cycle_nonlinear_critical_all(b, &found, &vn, NULL, &at_fold, &br));
+    assert_ok(hunting_cycle_nonlinear_critical(b, &found, &vn, NULL, &why, &br));
     assert_int_equal(found, 1);
+    assert_int_equal(why, HUNTING_VN_FOLD);
     assert_int_equal(br, 0);
     assert_near(vn, 33.8816, 1e-4);
     hunting_cycle_branch_free(b);

@@ -258,9 +258,9 @@ static void chk_branch(const hunting_cycle_branch *b)
         assert_ok(hunting_cycle_special(b, j, &type, &p, &T, &amp, &after));
         chk1(p), chk1(T), chk1(amp);
     }
-    int found = 0, at_fold = 0, stable = 0;
+    int found = 0, why = 0, stable = 0;
     double p = 0, amp = 0;
-    assert_ok(hunting_cycle_nonlinear_critical(b, &found, &p, &amp, &at_fold));
+    assert_ok(hunting_cycle_nonlinear_critical(b, &found, &p, &amp, &why, NULL));
     if (found) chk1(p), chk1(amp);
     assert_ok(hunting_cycle_lowest(b, &found, &p, &amp, &stable));
     if (found) chk1(p), chk1(amp);

@@ -1,5 +1,6 @@
 /* hunting CLI: the command cycles (the branch of limit cycles born at the
- * first Hopf point); simulate is in cli_simulate.c. */
+ * critical Hopf point, V_N and its reason: the report layer, report.h);
+ * simulate is in cli_simulate.c. */
 #include "cli.h"
 
 #include <ctype.h>
@@ -35,12 +36,14 @@ struct cycle_window_row {
 struct cycle_result {
     struct hopf_row *hopf;
     size_t nhopf;
+    int critical;      /* the report found a critical Hopf point */
+    size_t ihopf;      /* its index in hopf */
     struct cycle_row *rows;
     size_t n;
     struct cycle_special_row *special;
     size_t nspecial, nfolds;
     int stop;          /* enum hunting_cycle_stop, or -1 when there is no branch */
-    int vn_found, vn_at_fold;
+    int vn_found, vn_reason; /* vn_reason: enum hunting_vn_reason, -1 when not known */
     double vn, vn_amp_mm;
     char note[320];    /* why V_N is what it is */
     int failed;        /* the continuation returned an error with a partial branch */
@@ -173,8 +176,7 @@ static int read_branch_data(const hunting_cycle_branch *b, struct cycle_result *
 }
 
 /* Read branch b and its secondary branches into r.  Returns an exit code. */
-static int read_branch(const hunting_cycle_branch *b, double vmin, double vmax,
-                       struct cycle_result *r)
+static int read_branch(const hunting_cycle_branch *b, struct cycle_result *r)
 {
     size_t k;
     int st, rc = read_branch_data(b, r);
@@ -198,70 +200,99 @@ static int read_branch(const hunting_cycle_branch *b, double vmin, double vmax,
             return rc;
         }
     }
-    {
-        double amp = 0.0;
-        st = hunting_cycle_nonlinear_critical_all(b, &r->vn_found, &r->vn, &amp, &r->vn_at_fold,
-                                                  &r->vn_branch);
-        if (st != HUNTING_OK) {
-            report_library_error("cycles: reading the nonlinear critical speed", st);
-            return CLI_EXIT_NUMERIC;
-        }
-        r->vn_amp_mm = 1000.0 * amp;
+    return CLI_EXIT_OK;
+}
+
+/* V_N of report rep into r, with the note that explains it.  Returns an
+ * exit code. */
+static int read_vn(const struct cli_options *o, const hunting_report *rep, struct cycle_result *r)
+{
+    double amp = 0.0;
+    int st;
+
+    r->vn_reason = -1;
+    if (r->failed) {
+        snprintf(r->note, sizeof r->note,
+                 "not known: the continuation stopped early (see continuation_error), and the "
+                 "branch computed up to there may miss a lower stable cycle");
+        return CLI_EXIT_OK;
     }
-    if (!r->vn_found) {
+    st = hunting_report_nonlinear_critical(rep, &r->vn_found, &r->vn, &amp, &r->vn_reason,
+                                           &r->vn_branch);
+    if (st != HUNTING_OK) {
+        report_library_error("cycles: reading the nonlinear critical speed", st);
+        return CLI_EXIT_NUMERIC;
+    }
+    r->vn_amp_mm = 1000.0 * amp;
+    switch (r->vn_reason) {
+    case HUNTING_VN_NO_HOPF:
+        snprintf(r->note, sizeof r->note,
+                 r->nhopf == 0 ? "no Hopf point in [%g, %g] m/s: no cycles are born there"
+                               : "no Hopf point in [%g, %g] m/s where straight running loses "
+                                 "stability: no cycles followed",
+                 o->vmin, o->vmax);
+        break;
+    case HUNTING_VN_NO_STABLE_CYCLE:
         /* Only a branch that left the speed range is complete. */
         if (r->stop == HUNTING_CYCLE_STOP_PARAM) {
             snprintf(r->note, sizeof r->note,
                      "no stable cycle of the branch lies below V_H (followed until it left "
-                     "[%g, %g] m/s): no hysteresis", vmin, vmax);
+                     "[%g, %g] m/s): no hysteresis", o->vmin, o->vmax);
         } else {
             snprintf(r->note, sizeof r->note,
                      "no stable cycle of the computed branch lies below V_H: no hysteresis found "
                      "before the continuation stopped (%s)", stop_explanation(r->stop));
         }
-    } else if (r->vn_at_fold) {
+        break;
+    case HUNTING_VN_HOPF:
+        snprintf(r->note, sizeof r->note,
+                 "V_N = V_H: the cycles are born stable at V_H (a supercritical onset) and none "
+                 "lies below it: no hysteresis");
+        break;
+    case HUNTING_VN_FOLD:
         snprintf(r->note, sizeof r->note,
                  "the fold of the %s branch at y amplitude %.4g mm: between V_N and V_H "
                  "straight running is stable, but a large enough disturbance leads to hunting "
                  "(hysteresis)",
                  r->vn_branch == 0 ? "cycle" : "period-doubled cycle", r->vn_amp_mm);
-    } else {
+        break;
+    case HUNTING_VN_RANGE: {
         const struct cycle_result *vb = r->vn_branch == 0 ? r : &r->subs[r->vn_branch - 1];
         snprintf(r->note, sizeof r->note,
-                 "the lowest stable cycle (on the %s branch) is not at a fold but at a period "
-                 "doubling or torus point, or at the end of the computed branch (stop: %s)",
+                 "an upper bound: the lowest stable cycle (on the %s branch) is at the end of "
+                 "the computed branch (stop: %s), a lower one may exist",
                  r->vn_branch == 0 ? "primary" : "period-doubled",
                  stop_name(vb->stop) != NULL ? stop_name(vb->stop) : "?");
+        break;
+    }
+    default:
+        snprintf(r->note, sizeof r->note,
+                 "the lowest stable cycle (on the %s branch) is not at a fold but at a %s point: "
+                 "between V_N and V_H straight running is stable, but a large enough "
+                 "disturbance leads to hunting (hysteresis)",
+                 r->vn_branch == 0 ? "primary" : "period-doubled",
+                 hunting_vn_reason_name(r->vn_reason) != NULL ? hunting_vn_reason_name(r->vn_reason)
+                                                              : "?");
+        break;
     }
     return CLI_EXIT_OK;
 }
 
-/* Find the Hopf points, continue the cycles of the first one.  Returns an
- * exit code; r->failed is set (and the code is CLI_EXIT_OK) when the
- * continuation failed but left a branch. */
+/* The report: the Hopf points, the critical one, its cycles and V_N.
+ * Returns an exit code; r->failed is set (and the code is CLI_EXIT_OK) when
+ * the continuation failed but left a branch. */
 static int compute_cycles(const struct cli_options *o, const hunting_system *sys,
                           struct cycle_result *r)
 {
-    hunting_hopf_list *list = NULL;
+    hunting_report *rep = NULL;
+    const hunting_hopf_list *list = NULL;
+    const hunting_cycle_branch *branch = NULL;
     hunting_cycle_options *opts = NULL;
-    hunting_cycle_branch *branch = NULL;
     int rc = CLI_EXIT_OK, st;
 
     r->stop = -1;
-    st = hunting_hopf_find(sys, HUNTING_WHEELSET_V, o->vmin, o->vmax, NULL, 0, &list);
-    if (st != HUNTING_OK) {
-        report_library_error("cycles: Hopf point search failed", st);
-        return CLI_EXIT_NUMERIC;
-    }
-    rc = read_hopf_rows(list, "cycles", &r->hopf, &r->nhopf);
-    if (rc != CLI_EXIT_OK || r->nhopf == 0) {
-        snprintf(r->note, sizeof r->note, "no Hopf point in [%g, %g] m/s: no cycles are born there",
-                 o->vmin, o->vmax);
-        goto done;
-    }
-
-    /* Options: the speed range, the amplitude limit, and scales so that one
-     * unit of arclength is about 1 mm of y amplitude or 1 m/s of speed. */
+    /* Options: the wheelset's, with the speed range and the amplitude limit
+     * of the command line. */
     if ((st = hunting_cycle_options_create(&opts)) != HUNTING_OK ||
         (st = hunting_cycle_options_wheelset(opts)) != HUNTING_OK ||
         (st = hunting_cycle_options_set(opts, HUNTING_CYCLE_PMIN, o->vmin)) != HUNTING_OK ||
@@ -308,12 +339,13 @@ static int compute_cycles(const struct cli_options *o, const hunting_system *sys
         }
     }
 
-    st = hunting_cycles_from_hopf(sys, HUNTING_WHEELSET_V, list, 0, opts, &branch);
+    st = hunting_report_run(sys, HUNTING_WHEELSET_V, o->vmin, o->vmax, NULL, 0, opts, &rep);
     if (st != HUNTING_OK) {
         /* Keep the message now: the detail lasts only until the next call. */
         const char *detail = hunting_last_error();
-        if (branch == NULL) {
-            report_library_error("cycles: limit-cycle continuation failed", st);
+        if (rep == NULL || hunting_report_branch(rep, &branch) != HUNTING_OK) {
+            report_library_error(rep == NULL ? "cycles: Hopf point search failed"
+                                             : "cycles: limit-cycle continuation failed", st);
             rc = CLI_EXIT_NUMERIC;
             goto done;
         }
@@ -324,12 +356,28 @@ static int compute_cycles(const struct cli_options *o, const hunting_system *sys
             strncat(r->failure, ")", sizeof r->failure - strlen(r->failure) - 1);
         }
     }
-    rc = read_branch(branch, o->vmin, o->vmax, r);
+    if ((st = hunting_report_hopf_list(rep, &list)) != HUNTING_OK ||
+        (st = hunting_report_critical(rep, &r->critical, &r->ihopf)) != HUNTING_OK) {
+        report_library_error("cycles: reading the report", st);
+        rc = CLI_EXIT_NUMERIC;
+        goto done;
+    }
+    rc = read_hopf_rows(list, "cycles", &r->hopf, &r->nhopf);
+    if (rc == CLI_EXIT_OK && r->critical) {
+        if ((st = hunting_report_branch(rep, &branch)) != HUNTING_OK) {
+            report_library_error("cycles: reading the cycle branch", st);
+            rc = CLI_EXIT_NUMERIC;
+            goto done;
+        }
+        rc = read_branch(branch, r);
+    }
+    if (rc == CLI_EXIT_OK) {
+        rc = read_vn(o, rep, r);
+    }
 
 done:
-    hunting_cycle_branch_free(branch);
     hunting_cycle_options_free(opts);
-    hunting_hopf_list_free(list);
+    hunting_report_free(rep);
     return rc;
 }
 
@@ -342,7 +390,7 @@ static void cycles_print_text(const struct cli_options *o, const struct cycle_re
     printf("Hunting limit cycles, v in [%g, %g] m/s, up to %g mm of lateral amplitude\n",
            o->vmin, o->vmax, o->max_amplitude_mm);
     printf("model: conicity %s, flange %s\n\n", desc, o->flange);
-    if (r->nhopf == 0) {
+    if (!r->critical) {
         printf("No Hopf point: %s.\n", r->note);
         return;
     }
@@ -369,15 +417,15 @@ static void cycles_print_text(const struct cli_options *o, const struct cycle_re
     }
 
     {
-        const struct hopf_row *h = &r->hopf[0];
+        const struct hopf_row *h = &r->hopf[r->ihopf];
         const char *tn = hunting_hopf_type_name(h->type);
-        printf("\nV_H = %.4f m/s (the lowest of %zu Hopf point%s in range), omega = %.4f rad/s\n",
-               h->speed, r->nhopf, r->nhopf == 1 ? "" : "s", h->omega);
+        printf("\nV_H = %.4f m/s (Hopf point %zu of %zu in range: the first loss of stability), "
+               "omega = %.4f rad/s\n", h->speed, r->ihopf + 1, r->nhopf, h->omega);
         printf("l1 = %.6g (Kuznetsov), c1_real = %.6g (MatCont): %s\n", h->l1, h->c1_real,
                tn != NULL ? tn : "?");
     }
     if (r->vn_found) {
-        printf("V_N = %.4f m/s: %s\n", r->vn, r->note);
+        printf("V_N = %.4f m/s (%s): %s\n", r->vn, hunting_vn_reason_name(r->vn_reason), r->note);
     } else {
         printf("V_N: none: %s\n", r->note);
     }
@@ -523,7 +571,11 @@ static void cycles_print_json(const struct cli_options *o, const hunting_system 
 
     fputs("{\n", stdout);
     json_hopf_array(r->hopf, r->nhopf);
-    printf(",\n  \"hopf_index\": %s,\n  \"branch\": ", r->nhopf > 0 ? "0" : "null");
+    if (r->critical) {
+        printf(",\n  \"hopf_index\": %zu,\n  \"branch\": ", r->ihopf);
+    } else {
+        fputs(",\n  \"hopf_index\": null,\n  \"branch\": ", stdout);
+    }
     json_branch_points(r, "  ");
     fputs(",\n  \"folds\": [", stdout);
     for (j = 0, first = 1; j < r->nspecial; j++) {
@@ -574,13 +626,20 @@ static void cycles_print_json(const struct cli_options *o, const hunting_system 
     } else {
         fputs("null", stdout);
     }
-    printf(",\n  \"nonlinear_critical_at_fold\": %s", r->vn_found && r->vn_at_fold ? "true" : "false");
+    printf(",\n  \"nonlinear_critical_at_fold\": %s",
+           r->vn_found && r->vn_reason == HUNTING_VN_FOLD ? "true" : "false");
 
     fputs(",\n  \"nonlinear_critical_note\": ", stdout);
     cli_json_string(stdout, r->note);
     fputs(",\n  \"stop_reason\": ", stdout);
     if (stop_name(r->stop) != NULL) {
         cli_json_string(stdout, stop_name(r->stop));
+    } else {
+        fputs("null", stdout);
+    }
+    fputs(",\n  \"nonlinear_critical_reason\": ", stdout);
+    if (hunting_vn_reason_name(r->vn_reason) != NULL) {
+        cli_json_string(stdout, hunting_vn_reason_name(r->vn_reason));
     } else {
         fputs("null", stdout);
     }
@@ -642,7 +701,7 @@ static int cycles_plot(FILE *out, const struct cli_options *o, const struct cycl
     double *x, *y;
     int *stable;
     char title[512], subtitle[256], desc[256];
-    const struct hopf_row *h = &r->hopf[0];
+    const struct hopf_row *h = &r->hopf[r->ihopf];
     const char *tn = hunting_hopf_type_name(h->type);
     size_t i, nm = 0;
     int rc;
@@ -675,7 +734,8 @@ static int cycles_plot(FILE *out, const struct cli_options *o, const struct cycl
         m->y = sp->amp_mm;
         m->after = sp->after;
         m->kind = sp->type == HUNTING_CYCLE_LPC ? CLI_MARK_FOLD : CLI_MARK_OTHER;
-        if (r->vn_found && r->vn_at_fold && sp->type == HUNTING_CYCLE_LPC && sp->speed == r->vn) {
+        if (r->vn_found && r->vn_reason == HUNTING_VN_FOLD && sp->type == HUNTING_CYCLE_LPC &&
+            sp->speed == r->vn) {
             snprintf(m->label, sizeof m->label, "V_N = %.3f", sp->speed);
         } else {
             snprintf(m->label, sizeof m->label, "%s %.3f", special_name(sp->type), sp->speed);
@@ -687,7 +747,8 @@ static int cycles_plot(FILE *out, const struct cli_options *o, const struct cycl
     if (r->vn_found) {
         snprintf(subtitle, sizeof subtitle,
                  "V_H = %.4f m/s (l1 = %.4g, %s), V_N = %.4f m/s%s, stop: %s", h->speed, h->l1,
-                 tn != NULL ? tn : "?", r->vn, r->vn_at_fold ? "" : " (not a fold)",
+                 tn != NULL ? tn : "?", r->vn,
+                 r->vn_reason == HUNTING_VN_FOLD ? "" : " (not a fold)",
                  stop_name(r->stop) != NULL ? stop_name(r->stop) : "?");
     } else {
         snprintf(subtitle, sizeof subtitle, "V_H = %.4f m/s (l1 = %.4g, %s), no V_N, stop: %s",
@@ -750,7 +811,7 @@ int run_cycles(const struct cli_options *o)
         }
     }
     if (plot != NULL) {
-        int ok = rc == CLI_EXIT_OK && r.nhopf > 0;
+        int ok = rc == CLI_EXIT_OK && r.critical;
         int written = ok && cycles_plot(plot, o, &r) == 0;
         rc = close_plot(o, plot, ok, written, rc, "no Hopf point in range, no diagram written");
     }

@@ -202,17 +202,57 @@ HUNTING_API size_t hunting_cycle_window_count(const hunting_cycle_branch *b);
 HUNTING_API int hunting_cycle_window(const hunting_cycle_branch *b, size_t j, double *from,
                                      double *to, int *from_type, int *to_type);
 
-/* The nonlinear critical parameter (V_N): *found = 1 and *p = the lowest
- * edge of a stable window of the computed branch (since 0.3.0, of a primary
- * branch: of any followed branch, the period-2 ones included), when that
- * lies below the Hopf point (a window edge is a located special point: fold, PD, NS).  Below V_N no stable cycle of the
- * branch exists; between V_N and the Hopf point the equilibrium and a hunting
- * cycle coexist (hysteresis).  *at_fold = 1 when V_N is a located fold of
- * cycles (0: a computed point at the end of the branch, or a PD / NS point);
- * *found = 0 when no stable cycle lies below the Hopf point.  Any output but
- * found may be NULL; *amplitude as in hunting_cycle_special. */
+/* Why V_N is what it is (since 1.0; it replaces 0.x's at_fold flag).  The
+ * edge types are those of the stable window whose lower edge V_N is. */
+enum hunting_vn_reason {
+    HUNTING_VN_FOLD = 0,            /* V_N is a located fold of cycles (LPC) */
+    HUNTING_VN_PD = 1,              /* V_N is a located period doubling, the lower edge
+                                       of a stable window */
+    HUNTING_VN_NS = 2,              /* a located Neimark-Sacker point (torus) */
+    HUNTING_VN_HOPF = 3,            /* no stable cycle below the Hopf point, but stable
+                                       cycles start at it (supercritical onset):
+                                       V_N = V_H, amplitude 0 */
+    HUNTING_VN_RANGE = 4,           /* the stable window is cut by the end of the computed
+                                       branch (PMIN, MAX_POINTS, a budget, a failure...):
+                                       V_N is an upper bound only */
+    HUNTING_VN_NO_STABLE_CYCLE = 5, /* found = 0: no stable cycle below the Hopf point, none
+                                       starting at it */
+    HUNTING_VN_NO_HOPF = 6,         /* found = 0: no loss of stability in the range (the
+                                       report layer only, report.h) */
+    HUNTING_VN_BP = 7               /* a located branch point of cycles (a real multiplier
+                                       through +1 off a fold) */
+};
+/* "fold", "period-doubling", "neimark-sacker", "hopf", "range",
+ * "no-stable-cycle", "no-hopf", "branch-point"; NULL for another value.
+ * The strings are static. */
+HUNTING_API const char *hunting_vn_reason_name(int reason);
+
+/* The nonlinear critical parameter V_N of the computed branches (V_N for the
+ * wheelset's speed: the lowest speed at which hunting can persist).
+ *
+ * Rule: among the stable windows of every followed branch (b and, for a
+ * primary branch, its period-doubled secondary branches), the lowest lower
+ * edge that lies below the primary's Hopf point p_H gives *found = 1,
+ * *p = that edge, *amplitude = the amplitude there (as in
+ * hunting_cycle_special), *branch = 0 for b itself, k + 1 for secondary k,
+ * and *reason = the edge's type (FOLD, PD, NS, BP, or RANGE: the window
+ * reaches the end of the computed branch there, so the true V_N may lie
+ * lower).  Below V_N no stable cycle of these branches exists; between V_N
+ * and p_H the equilibrium and a hunting cycle coexist (hysteresis).
+ * Otherwise, when a stable window of b starts at the Hopf point itself
+ * (cycles born stable: a supercritical onset towards larger p), *found = 1,
+ * *p = p_H, *amplitude = 0, *branch = 0, *reason = HUNTING_VN_HOPF.
+ * Otherwise *found = 0, *reason = HUNTING_VN_NO_STABLE_CYCLE, *p and
+ * *amplitude NaN, *branch 0.
+ *
+ * A secondary branch b speaks of itself alone (below the primary's Hopf
+ * point; HOPF cannot occur).  The result reads the branch as computed: a
+ * branch that stopped early (see hunting_cycles_from_hopf's status) may have
+ * missed lower windows.  Any output but found may be NULL; HUNTING_ENULL
+ * when b or found is NULL. */
 HUNTING_API int hunting_cycle_nonlinear_critical(const hunting_cycle_branch *b, int *found,
-                                                 double *p, double *amplitude, int *at_fold);
+                                                 double *p, double *amplitude, int *reason,
+                                                 size_t *branch);
 /* The lowest parameter value of ANY cycle of the branch (stable or not),
  * when below the Hopf point; *stable tells whether that cycle (or a cycle
  * next to that special point) is stable. */
@@ -238,7 +278,7 @@ HUNTING_API int hunting_cycle_lowest(const hunting_cycle_branch *b, int *found, 
  * equilibrium.  hunting_cycle_nonlinear_critical and hunting_cycle_lowest of
  * a secondary branch speak of that branch alone, below the primary's Hopf
  * point; hunting_cycle_nonlinear_critical of the primary takes every
- * followed branch into account (see hunting_cycle_nonlinear_critical_all). */
+ * followed branch into account. */
 HUNTING_API size_t hunting_cycle_branch_count(const hunting_cycle_branch *b);
 /* Secondary branch k (0 <= k < hunting_cycle_branch_count(b)) of primary
  * branch b, as a view; HUNTING_EINVAL when k is out of range or b is itself
@@ -253,15 +293,6 @@ HUNTING_API int hunting_cycle_secondary(const hunting_cycle_branch *b, size_t k,
  * output may be NULL. */
 HUNTING_API int hunting_cycle_origin(const hunting_cycle_branch *b, size_t *multiple,
                                      size_t *parent, int *type, double *p);
-/* V_N over every followed branch: the lowest edge below the primary's Hopf
- * point of a stable window of the primary or of a secondary branch;
- * *branch = 0 for the primary, k + 1 for secondary k.  Outputs as in
- * hunting_cycle_nonlinear_critical (which gives the same value, since
- * 0.3.0 over every branch). */
-HUNTING_API int hunting_cycle_nonlinear_critical_all(const hunting_cycle_branch *b, int *found,
-                                                     double *p, double *amplitude, int *at_fold,
-                                                     size_t *branch);
-
 HUNTING_END_DECLS
 
 #endif

@@ -16,6 +16,7 @@
 #include "integrate.h"
 #include "cycles.h"
 #include "cyclestate.h"
+#include "report.h"
 #include "twopar.h"
 #include "profile.h"
 #include "contact.h"

@@ -1453,12 +1453,6 @@ static const struct window *lowest_window(const hunting_cycle_branch *b)
     return best;
 }
 
-int hunting_cycle_nonlinear_critical(const hunting_cycle_branch *b, int *found, double *p,
-                                     double *amplitude, int *at_fold)
-{
-    return hunting_cycle_nonlinear_critical_all(b, found, p, amplitude, at_fold, NULL);
-}
-
 int hunting_cycle_lowest(const hunting_cycle_branch *b, int *found, double *p, double *amplitude,
                          int *stable)
 {
@@ -1553,8 +1547,36 @@ int hunting_cycle_origin(const hunting_cycle_branch *b, size_t *multiple, size_t
     return HUNTING_OK;
 }
 
-int hunting_cycle_nonlinear_critical_all(const hunting_cycle_branch *b, int *found, double *p,
-                                         double *amplitude, int *at_fold, size_t *branch)
+const char *hunting_vn_reason_name(int reason)
+{
+    switch (reason) {
+    case HUNTING_VN_FOLD: return "fold";
+    case HUNTING_VN_PD: return "period-doubling";
+    case HUNTING_VN_NS: return "neimark-sacker";
+    case HUNTING_VN_HOPF: return "hopf";
+    case HUNTING_VN_RANGE: return "range";
+    case HUNTING_VN_NO_STABLE_CYCLE: return "no-stable-cycle";
+    case HUNTING_VN_NO_HOPF: return "no-hopf";
+    case HUNTING_VN_BP: return "branch-point";
+    default: return NULL;
+    }
+}
+
+/* The V_N reason of a window's lower edge type. */
+static int vn_reason_of_edge(int type)
+{
+    switch (type) {
+    case HUNTING_CYCLE_LPC: return HUNTING_VN_FOLD;
+    case HUNTING_CYCLE_PD: return HUNTING_VN_PD;
+    case HUNTING_CYCLE_NS: return HUNTING_VN_NS;
+    case HUNTING_CYCLE_BP: return HUNTING_VN_BP;
+    case HUNTING_CYCLE_HOPF: return HUNTING_VN_HOPF;
+    default: return HUNTING_VN_RANGE;
+    }
+}
+
+int hunting_cycle_nonlinear_critical(const hunting_cycle_branch *b, int *found, double *p,
+                                     double *amplitude, int *reason, size_t *branch)
 {
     HX_CHECK_NULL(b);
     HX_CHECK_NULL(found);
@@ -1564,10 +1586,13 @@ int hunting_cycle_nonlinear_critical_all(const hunting_cycle_branch *b, int *fou
         const struct window *w = lowest_window(b->sub[k]);
         if (w && (!best || w->lo < best->lo)) best = w, bb = k + 1;
     }
+    if (!best && b->multiple == 1) /* cycles born stable at the Hopf point */
+        for (size_t k = 0; k < b->nwin && !best; k++)
+            if (b->win[k].lo_type == HUNTING_CYCLE_HOPF) best = &b->win[k];
     *found = best != NULL;
     if (p) *p = best ? best->lo : NAN;
     if (amplitude) *amplitude = best ? best->lo_amp : NAN;
-    if (at_fold) *at_fold = best ? best->lo_type == HUNTING_CYCLE_LPC : 0;
+    if (reason) *reason = best ? vn_reason_of_edge(best->lo_type) : HUNTING_VN_NO_STABLE_CYCLE;
     if (branch) *branch = best ? bb : 0;
     return HUNTING_OK;
 }

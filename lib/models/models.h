@@ -18,4 +18,9 @@ const double *hx_vehicle_values(const hunting_vehicle *v);
  * records the error under `func` and returns its code. */
 int hx_vehicle_check(const char *func, int param, double value);
 
+/* 1 when s is a built-in wheelset (hunting_wheelset_create or a copy of
+ * one), else 0 (NULL included). */
+struct hunting_system;
+int hx_system_is_wheelset(const struct hunting_system *s);
+
 #endif

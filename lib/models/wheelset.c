@@ -180,3 +180,8 @@ int hunting_wheelset_create(hunting_system **out, const hunting_vehicle *vehicle
     return hx_system_create_builtin(out, HUNTING_WHEELSET_DIM, HUNTING_WHEELSET_NPARAMS, names,
                                     values, ws_rhs, ws_jac, ws_d2, ws_d3, md, &ws_ops);
 }
+
+int hx_system_is_wheelset(const hunting_system *s)
+{
+    return s != NULL && s->ops == &ws_ops;
+}
