@@ -15,6 +15,9 @@
 # Each program checks hunting_version() against HUNTING_VERSION_STRING, calls
 # hunting_strerror and reads the vehicle mass (1780); the driver checks the
 # output, the exit status, and (with ldd) that the installed library was loaded.
+# The CMake-built modes also build consumer_report.c, a consumer of the report
+# layer (report.h: V_H, l1, V_N with its reason, the hysteresis window of the
+# 100k wheelset from the installed headers and library), and check its verdict.
 # consumer_install is the FIXTURES_SETUP step the other three require.
 
 if(IS_ABSOLUTE "${CMAKE_INSTALL_LIBDIR}" OR IS_ABSOLUTE "${CMAKE_INSTALL_INCLUDEDIR}"

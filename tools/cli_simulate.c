@@ -1,7 +1,8 @@
 /* hunting CLI: the command simulate (time integration at one speed), from a
  * disturbed straight run or, with --from-cycle, from the stable cycle of the
- * branch born at the first Hopf point (corrected onto the branch at exactly
- * that speed by hunting_cycle_at_param, cyclestate.h). */
+ * branch born at the critical Hopf point (the report layer, report.h;
+ * corrected onto the branch at exactly that speed by hunting_cycle_at_param,
+ * cyclestate.h). */
 #include "cli.h"
 
 #include <math.h>
@@ -23,8 +24,8 @@ struct sim_start {
     size_t n, pick; /* pick: 0-based index of the chosen one */
 };
 
-/* The stable cycles at o->speed of the branch born at the first Hopf point
- * in [CLI_DEFAULT_VMIN, CLI_DEFAULT_VMAX] (cycle options as for the cycles
+/* The stable cycles at o->speed of the branch born at the critical Hopf
+ * point in [CLI_DEFAULT_VMIN, CLI_DEFAULT_VMAX] (cycle options as for the cycles
  * command): every branch interval whose ends bracket the speed and of which
  * one end is stable is corrected onto the branch at that speed; the stable
  * results, duplicates (a speed at a branch point) removed, in branch order.
@@ -32,27 +33,14 @@ struct sim_start {
 static int find_start_cycles(const struct cli_options *o, const hunting_system *sys,
                              struct sim_start *st)
 {
-    hunting_hopf_list *list = NULL;
+    hunting_report *rep = NULL;
     hunting_cycle_options *opts = NULL;
-    hunting_cycle_branch *br = NULL;
+    const hunting_cycle_branch *br = NULL;
     size_t i, count;
-    int rc = CLI_EXIT_OK, s;
+    int rc = CLI_EXIT_OK, s, found = 0;
 
     memset(st, 0, sizeof *st);
-    s = hunting_hopf_find(sys, HUNTING_WHEELSET_V, CLI_DEFAULT_VMIN, CLI_DEFAULT_VMAX, NULL, 0,
-                          &list);
-    if (s != HUNTING_OK) {
-        report_library_error("simulate: Hopf point search failed", s);
-        return CLI_EXIT_NUMERIC;
-    }
-    if (hunting_hopf_count(list) == 0) {
-        fprintf(stderr, "hunting: simulate: --from-cycle: no Hopf point in [%g, %g] m/s, so no "
-                        "cycle branch to start on\n", CLI_DEFAULT_VMIN, CLI_DEFAULT_VMAX);
-        rc = CLI_EXIT_NUMERIC;
-        goto done;
-    }
-    if ((s = hunting_hopf_param(list, 0, &st->v_hopf)) != HUNTING_OK ||
-        (s = hunting_cycle_options_create(&opts)) != HUNTING_OK ||
+    if ((s = hunting_cycle_options_create(&opts)) != HUNTING_OK ||
         (s = hunting_cycle_options_set(opts, HUNTING_CYCLE_PMIN, CLI_DEFAULT_VMIN)) != HUNTING_OK ||
         (s = hunting_cycle_options_set(opts, HUNTING_CYCLE_PMAX, CLI_DEFAULT_VMAX)) != HUNTING_OK ||
         (s = hunting_cycle_options_set(opts, HUNTING_CYCLE_MAX_AMPLITUDE,
@@ -64,15 +52,37 @@ static int find_start_cycles(const struct cli_options *o, const hunting_system *
         rc = CLI_EXIT_NUMERIC;
         goto done;
     }
-    s = hunting_cycles_from_hopf(sys, HUNTING_WHEELSET_V, list, 0, opts, &br);
+    s = hunting_report_run(sys, HUNTING_WHEELSET_V, CLI_DEFAULT_VMIN, CLI_DEFAULT_VMAX, NULL, 0,
+                           opts, &rep);
+    if (rep == NULL) {
+        report_library_error("simulate: Hopf point search failed", s);
+        rc = CLI_EXIT_NUMERIC;
+        goto done;
+    }
+    if (hunting_report_critical(rep, &found, NULL) != HUNTING_OK || !found) {
+        fprintf(stderr, "hunting: simulate: --from-cycle: no Hopf point in [%g, %g] m/s where "
+                        "straight running loses stability, so no cycle branch to start on\n",
+                CLI_DEFAULT_VMIN, CLI_DEFAULT_VMAX);
+        rc = CLI_EXIT_NUMERIC;
+        goto done;
+    }
     if (s != HUNTING_OK) {
-        if (br == NULL) {
-            report_library_error("simulate: limit-cycle continuation failed", s);
+        /* Keep the message now: the detail lasts only until the next call. */
+        const char *detail = hunting_last_error();
+        if (hunting_report_branch(rep, &br) != HUNTING_OK) {
+            fprintf(stderr, "hunting: simulate: limit-cycle continuation failed: %s (%s)\n",
+                    detail, hunting_strerror(s));
             rc = CLI_EXIT_NUMERIC;
             goto done;
         }
         fprintf(stderr, "hunting: simulate: warning: the cycle continuation stopped early (%s); "
                         "only the branch computed up to there is searched\n", hunting_strerror(s));
+    }
+    if ((s = hunting_report_critical_point(rep, &st->v_hopf, NULL, NULL, NULL)) != HUNTING_OK ||
+        (s = hunting_report_branch(rep, &br)) != HUNTING_OK) {
+        report_library_error("simulate: reading the report", s);
+        rc = CLI_EXIT_NUMERIC;
+        goto done;
     }
     count = hunting_cycle_count(br);
     for (i = 0; i + 1 < count && st->n < SIM_MAX_CYCLES; i++) {
@@ -142,9 +152,8 @@ static int find_start_cycles(const struct cli_options *o, const hunting_system *
     }
 
 done:
-    hunting_cycle_branch_free(br);
     hunting_cycle_options_free(opts);
-    hunting_hopf_list_free(list);
+    hunting_report_free(rep);
     return rc;
 }
 

@@ -66,7 +66,13 @@ set_target_properties(consumer_c PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
 add_executable(consumer_cxx consumer.cpp)
 set_target_properties(consumer_cxx PROPERTIES
   CXX_STANDARD 11 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
-foreach(t consumer_c consumer_cxx)
+# The report layer from the installed headers (report.h).
+add_executable(consumer_report consumer_report.c)
+set_target_properties(consumer_report PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+if(UNIX)
+  target_link_libraries(consumer_report PRIVATE m)
+endif()
+foreach(t consumer_c consumer_cxx consumer_report)
   target_compile_options(${t} PRIVATE -pedantic -Wall -Wextra -Werror)
   target_link_libraries(${t} PRIVATE ${consumer_lib})
   if(CONSUMER_OWN_SYMBOL)

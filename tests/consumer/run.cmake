@@ -116,6 +116,17 @@ function(run_consumer exe)
   message(STATUS "${exe} loads ${loaded}")
 endfunction()
 
+# run_report_consumer(<exe>): run the report-layer consumer (consumer_report.c)
+# and check that it printed V_H, V_N with a reason and its verdict.
+function(run_report_consumer exe)
+  run("run ${exe}" COMMAND "${exe}" OUTPUT_VAR out)
+  foreach(re "V_H = [0-9.]+ m/s" "V_N = [0-9.]+ m/s \\([a-z-]+, branch" "report consumer OK")
+    if(NOT out MATCHES "${re}")
+      message(FATAL_ERROR "${exe}: output does not match '${re}'")
+    endif()
+  endforeach()
+endfunction()
+
 # The static archive: every defined global symbol (nm -g --defined-only) is a
 # function hunting_*, there is at least one (hunting_version), and the
 # library's internal cross-file functions are there but local: readelf shows
@@ -303,6 +314,7 @@ elseif(MODE STREQUAL "pkgconfig-cmake" OR MODE STREQUAL "config-cmake")
   run("build consumer" COMMAND "${CMAKE_COMMAND}" --build "${WORK_DIR}/build")
   run_consumer("${WORK_DIR}/build/consumer_c")
   run_consumer("${WORK_DIR}/build/consumer_cxx")
+  run_report_consumer("${WORK_DIR}/build/consumer_report")
 
   if(MODE STREQUAL "config-cmake" AND NOT SKIP_PROBE)
     # SameMajorVersion: the next major and a newer minor are refused, the
@@ -383,6 +395,7 @@ elseif(MODE STREQUAL "static-config-cmake")
   run("build consumer" COMMAND "${CMAKE_COMMAND}" --build "${WORK_DIR}/build")
   run_consumer("${WORK_DIR}/build/consumer_c" STATIC "${own}")
   run_consumer("${WORK_DIR}/build/consumer_cxx" STATIC "${own}")
+  run_report_consumer("${WORK_DIR}/build/consumer_report")
 
 # ---------------------------------------------------------------------------
 elseif(MODE STREQUAL "deb")
