@@ -52,7 +52,7 @@ int main(int argc, char **argv)
     TRY(hunting_wheelset_create(&sys, veh, con, fl, 5.0));
 
     /* 2. Continuation options: NULL, the wheelset's defaults (the library's
-     *    hunting_cycle_options_wheelset): stop beyond 15 mm of lateral
+     *    hunting_options_wheelset): stop beyond 15 mm of lateral
      *    amplitude, measure the amplitude in y, and scale the arclength so
      *    that one unit is about 1 mm of amplitude (1e-3 m) or 1 m/s of speed:
      *    the step control then treats both alike; the period-2 branches born
@@ -62,7 +62,7 @@ int main(int argc, char **argv)
      *    first where straight running loses stability), the branch born
      *    there.  When the continuation stops early the report still holds
      *    the branch computed so far (and the status says why). */
-    st = hunting_report_run(sys, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, 0, NULL, &rep);
+    st = hunting_report_run(sys, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, NULL, NULL, &rep);
     if (st != HUNTING_OK) {
         fprintf(stderr, "cycles: the report stopped early: %s (%s)\n", hunting_strerror(st),
                 hunting_last_error());

@@ -170,7 +170,7 @@ int main(int argc, char **argv)
     TRY(hunting_conicity_create_preset(&con, preset));
     TRY(hunting_flange_create_by_name(&fl, "exponential"));
     TRY(hunting_wheelset_create(&sys, veh, con, fl, 5.0));
-    TRY(hunting_report_run(sys, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, 0, NULL, &rep));
+    TRY(hunting_report_run(sys, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, NULL, NULL, &rep));
     TRY(hunting_report_critical(rep, &found, NULL));
     if (!found) {
         printf("%s: no Hopf point in [5, 200] m/s where straight running loses stability\n",

@@ -82,7 +82,7 @@ static int analyse(const struct paper_row *row, struct vn_result *vn)
      *    Hopf point, takes the critical one -- the first where straight
      *    running loses stability (stable just below it) -- and continues the
      *    cycles born there. */
-    TRY(hunting_report_run(sys, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, 0, NULL, &rep), "report");
+    TRY(hunting_report_run(sys, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, NULL, NULL, &rep), "report");
     TRY(hunting_report_critical(rep, &found, &i), "critical point");
     if (!found) {
         fprintf(stderr, "table2: %s: no stability-losing Hopf point in [5, 200] m/s\n",

@@ -33,14 +33,14 @@ static void test_bautin_subcritical(void **state)
         assert_ok(oracle_make(&s, ORACLE_BAUTIN, 3, pv));
         /* k = 0: the generic defaults; k = 1: options with a tighter
          * tolerance and a PMAX beyond the report's range (narrowed to it) */
-        hunting_cycle_options *o = NULL;
+        hunting_options *o = NULL;
         if (k == 1) {
-            assert_ok(hunting_cycle_options_create(&o));
-            assert_ok(hunting_cycle_options_set(o, HUNTING_CYCLE_RTOL, 1e-12));
-            assert_ok(hunting_cycle_options_set(o, HUNTING_CYCLE_PMAX, 10.0));
+            assert_ok(hunting_options_create(&o, HUNTING_ANALYSIS_CYCLES));
+            assert_ok(hunting_options_set_double(o, HUNTING_CYCLES_OPT_RTOL, 1e-12));
+            assert_ok(hunting_options_set_double(o, HUNTING_CYCLES_OPT_PMAX, 10.0));
         }
         hunting_report *r;
-        assert_ok(hunting_report_run(s, 0, -0.5, 0.5, NULL, 0, o, &r));
+        assert_ok(hunting_report_run(s, 0, -0.5, 0.5, NULL, NULL, o, &r));
         int found, type, reason;
         size_t idx, vb;
         double p, omega, l1, vn, amp, from, to;
@@ -79,12 +79,15 @@ static void test_bautin_subcritical(void **state)
         }
         long long rhs, jac, steps;
         assert_ok(hunting_report_evaluations(r, &rhs, &jac, &steps));
-        long brhs, bjac, bsteps;
+        long long brhs, bjac, bsteps, hrhs, hjac, hsteps;
         assert_ok(hunting_cycle_evaluations(b, &brhs, &bjac, &bsteps));
-        assert_true(rhs > 0 && jac > 0 && steps > 0);
-        assert_true(rhs == brhs && jac == bjac && steps == bsteps);
+        const hunting_hopf_list *hl;
+        assert_ok(hunting_report_hopf_list(r, &hl));
+        assert_ok(hunting_hopf_evaluations(hl, &hrhs, &hjac, &hsteps));
+        assert_true(brhs > 0 && bjac > 0 && bsteps > 0 && hrhs > 0 && hsteps > 0);
+        assert_true(rhs == brhs + hrhs && jac == bjac + hjac && steps == bsteps + hsteps);
         hunting_report_free(r);
-        hunting_cycle_options_free(o);
+        hunting_options_free(o);
         hunting_system_free(s);
     }
 }
@@ -99,7 +102,7 @@ static void test_stuart_landau_supercritical(void **state)
     hunting_system *s;
     assert_ok(oracle_make(&s, ORACLE_STUART_LANDAU, 3, pv));
     hunting_report *r;
-    assert_ok(hunting_report_run(s, 0, -1.0, 0.9, NULL, 0, NULL, &r));
+    assert_ok(hunting_report_run(s, 0, -1.0, 0.9, NULL, NULL, NULL, &r));
     int found, type, reason;
     double p, omega, l1, vn, amp, from, to;
     size_t vb;
@@ -130,7 +133,7 @@ static void test_no_hopf(void **state)
     hunting_system *s;
     assert_ok(oracle_make(&s, ORACLE_STUART_LANDAU, 3, pv));
     hunting_report *r;
-    assert_ok(hunting_report_run(s, 0, -0.5, -0.1, NULL, 0, NULL, &r));
+    assert_ok(hunting_report_run(s, 0, -0.5, -0.1, NULL, NULL, NULL, &r));
     const hunting_hopf_list *h;
     assert_ok(hunting_report_hopf_list(r, &h));
     assert_int_equal(hunting_hopf_count(h), 0);
@@ -154,9 +157,11 @@ static void test_no_hopf(void **state)
     found = -1;
     assert_ok(hunting_report_hysteresis(r, &found, &from, &to));
     assert_int_equal(found, 0);
-    long long rhs = -1, jac = -1, steps = -1;
+    /* only the Hopf search's work */
+    long long rhs = -1, jac = -1, steps = -1, hrhs, hjac, hsteps;
     assert_ok(hunting_report_evaluations(r, &rhs, &jac, &steps));
-    assert_true(rhs == 0 && jac == 0 && steps == 0);
+    assert_ok(hunting_hopf_evaluations(h, &hrhs, &hjac, &hsteps));
+    assert_true(rhs == hrhs && jac == hjac && steps == hsteps && steps > 0);
     hunting_report_free(r);
     hunting_system_free(s);
 }
@@ -234,7 +239,7 @@ static void test_critical_rule(void **state)
     struct two_osc t = {0.5};
     hunting_system *s = two_system(&t);
     hunting_report *r;
-    assert_ok(hunting_report_run(s, 0, 0.0, 2.0, NULL, 0, NULL, &r));
+    assert_ok(hunting_report_run(s, 0, 0.0, 2.0, NULL, NULL, NULL, &r));
     const hunting_hopf_list *h;
     assert_ok(hunting_report_hopf_list(r, &h));
     assert_int_equal(hunting_hopf_count(h), 2);
@@ -272,7 +277,7 @@ static void test_critical_rule(void **state)
     /* c_B = 1.5: A's crossing at 1 happens on an unstable equilibrium, B's at
      * 1.5 stabilises it: two Hopf points, no loss of stability */
     t.cb = 1.5;
-    assert_ok(hunting_report_run(s, 0, 0.0, 2.0, NULL, 0, NULL, &r));
+    assert_ok(hunting_report_run(s, 0, 0.0, 2.0, NULL, NULL, NULL, &r));
     assert_ok(hunting_report_hopf_list(r, &h));
     assert_int_equal(hunting_hopf_count(h), 2);
     size_t unst;
@@ -295,11 +300,11 @@ static void test_failure_is_a_status(void **state)
     double pv[3] = {0, 1.0, -1.0};
     hunting_system *s;
     assert_ok(oracle_make(&s, ORACLE_BAUTIN, 3, pv));
-    hunting_cycle_options *o;
-    assert_ok(hunting_cycle_options_create(&o));
-    assert_ok(hunting_cycle_options_set(o, HUNTING_CYCLE_MAX_EVALS, 1000));
+    hunting_options *o;
+    assert_ok(hunting_options_create(&o, HUNTING_ANALYSIS_CYCLES));
+    assert_ok(hunting_options_set_int(o, HUNTING_CYCLES_OPT_MAX_EVALS, 1000));
     hunting_report *r = NULL;
-    assert_status(hunting_report_run(s, 0, -0.5, 0.5, NULL, 0, o, &r), HUNTING_EBUDGET);
+    assert_status(hunting_report_run(s, 0, -0.5, 0.5, NULL, NULL, o, &r), HUNTING_EBUDGET);
     assert_non_null(r);
     assert_non_null(strstr(hunting_last_error(), "budget"));
     int found = -1, reason = -1;
@@ -323,7 +328,68 @@ static void test_failure_is_a_status(void **state)
     assert_int_equal(found, 0);
     assert_true(isnan(from));
     hunting_report_free(r);
-    hunting_cycle_options_free(o);
+    hunting_options_free(o);
+    hunting_system_free(s);
+}
+
+/* A progress callback that stops after *user points. */
+static int stop_after(int analysis, double fraction, size_t points, void *user)
+{
+    (void)analysis;
+    (void)fraction;
+    return points >= *(size_t *)user ? 7 : 0;
+}
+
+/* Cancelled by the cycles' or the Hopf search's progress callback: the
+ * status HUNTING_ECANCELLED with what was computed so far, never "not
+ * found"; options of another analysis: HUNTING_EINVAL. */
+static void test_cancel_and_wrong_options(void **state)
+{
+    (void)state;
+    double pv[3] = {0, 1.0, -1.0};
+    hunting_system *s;
+    assert_ok(oracle_make(&s, ORACLE_BAUTIN, 3, pv));
+    size_t limit = 5;
+    hunting_options *co, *ho;
+    assert_ok(hunting_options_create(&co, HUNTING_ANALYSIS_CYCLES));
+    assert_ok(hunting_options_create(&ho, HUNTING_ANALYSIS_HOPF));
+    hunting_report *r = NULL;
+    /* wrong analyses */
+    assert_status(hunting_report_run(s, 0, -0.5, 0.5, NULL, NULL, ho, &r), HUNTING_EINVAL);
+    hunting_report_free(r);
+    r = NULL;
+    assert_status(hunting_report_run(s, 0, -0.5, 0.5, NULL, co, NULL, &r), HUNTING_EINVAL);
+    assert_null(r);
+    /* the cycles cancelled after 5 points */
+    assert_ok(hunting_options_set_progress(co, stop_after, &limit));
+    assert_status(hunting_report_run(s, 0, -0.5, 0.5, NULL, NULL, co, &r), HUNTING_ECANCELLED);
+    assert_non_null(r);
+    assert_int_equal(hunting_last_callback_status(), 7);
+    const hunting_cycle_branch *b;
+    assert_ok(hunting_report_branch(r, &b));
+    assert_true(hunting_cycle_count(b) >= 2 && hunting_cycle_count(b) <= limit + 1);
+    int found = -1;
+    assert_status(hunting_report_nonlinear_critical(r, &found, NULL, NULL, NULL, NULL),
+                  HUNTING_ECANCELLED);
+    assert_int_equal(found, 0);
+    hunting_report_free(r);
+    /* the Hopf search cancelled after its first point: no critical point is
+     * claimed (an earlier loss of stability may lie beyond) */
+    limit = 1;
+    assert_ok(hunting_options_set_progress(ho, stop_after, &limit));
+    r = NULL;
+    assert_status(hunting_report_run(s, 0, -0.5, 0.5, NULL, ho, NULL, &r), HUNTING_ECANCELLED);
+    assert_non_null(r);
+    found = -1;
+    assert_status(hunting_report_critical(r, &found, NULL), HUNTING_ECANCELLED);
+    assert_int_equal(found, 0);
+    assert_status(hunting_report_critical_point(r, NULL, NULL, NULL, NULL), HUNTING_ECANCELLED);
+    assert_status(hunting_report_nonlinear_critical(r, &found, NULL, NULL, NULL, NULL),
+                  HUNTING_ECANCELLED);
+    assert_status(hunting_report_branch(r, &b), HUNTING_EEMPTY);
+    hunting_report_free(r);
+    hunting_options_free(co);
+    hunting_options_free(ho);
     hunting_system_free(s);
 }
 
@@ -342,7 +408,7 @@ static void test_wheelset_presets(void **state)
     for (size_t k = 0; k < sizeof rows / sizeof rows[0]; k++) {
         hunting_system *s = wheelset_preset(rows[k].preset);
         hunting_report *r;
-        assert_ok(hunting_report_run(s, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, 0, NULL, &r));
+        assert_ok(hunting_report_run(s, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, NULL, NULL, &r));
         int found, reason, type;
         size_t idx, vb;
         double vh, l1, vn, amp;
@@ -354,7 +420,7 @@ static void test_wheelset_presets(void **state)
 
         /* the direct path */
         hunting_hopf_list *h;
-        hunting_cycle_options *o;
+        hunting_options *o;
         hunting_cycle_branch *b;
         assert_ok(hunting_hopf_find(s, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, 0, &h));
         size_t i, unst = 1;
@@ -368,8 +434,8 @@ static void test_wheelset_presets(void **state)
         size_t vb2;
         assert_ok(hunting_hopf_param(h, i, &vh2));
         assert_ok(hunting_hopf_lyapunov(h, i, &l12, NULL));
-        assert_ok(hunting_cycle_options_create(&o));
-        assert_ok(hunting_cycle_options_wheelset(o));
+        assert_ok(hunting_options_create(&o, HUNTING_ANALYSIS_CYCLES));
+        assert_ok(hunting_options_wheelset(o));
         assert_ok(hunting_cycles_from_hopf(s, HUNTING_WHEELSET_V, h, i, o, &b));
         assert_ok(hunting_cycle_nonlinear_critical(b, &found2, &vn2, &amp2, &reason2, &vb2));
         print_message("%s: report V_H = %.10f, V_N = %.10f (%s, branch %zu); direct V_H = "
@@ -396,7 +462,7 @@ static void test_wheelset_presets(void **state)
             assert_near(vn, 33.8816, 1e-4);
         }
         hunting_cycle_branch_free(b);
-        hunting_cycle_options_free(o);
+        hunting_options_free(o);
         hunting_hopf_list_free(h);
         hunting_report_free(r);
         hunting_system_free(s);
@@ -411,10 +477,10 @@ static void test_null_and_names(void **state)
     double pv[4] = {-0.2, 1.3, -0.8, 0.6};
     hunting_system *s;
     assert_ok(oracle_make(&s, ORACLE_STUART_LANDAU, 3, pv));
-    assert_status(hunting_report_run(NULL, 0, -1, 1, NULL, 0, NULL, &r), HUNTING_ENULL);
+    assert_status(hunting_report_run(NULL, 0, -1, 1, NULL, NULL, NULL, &r), HUNTING_ENULL);
     assert_null(r);
-    assert_status(hunting_report_run(s, 0, -1, 1, NULL, 0, NULL, NULL), HUNTING_ENULL);
-    assert_status(hunting_report_run(s, 0, 1, -1, NULL, 0, NULL, &r), HUNTING_ERANGE);
+    assert_status(hunting_report_run(s, 0, -1, 1, NULL, NULL, NULL, NULL), HUNTING_ENULL);
+    assert_status(hunting_report_run(s, 0, 1, -1, NULL, NULL, NULL, &r), HUNTING_ERANGE);
     assert_null(r);
     hunting_report_free(NULL);
     int found;
@@ -430,7 +496,7 @@ static void test_null_and_names(void **state)
                   HUNTING_ENULL);
     assert_status(hunting_report_hysteresis(NULL, &found, NULL, NULL), HUNTING_ENULL);
     assert_status(hunting_report_evaluations(NULL, &n, NULL, NULL), HUNTING_ENULL);
-    assert_ok(hunting_report_run(s, 0, -0.5, -0.1, NULL, 0, NULL, &r));
+    assert_ok(hunting_report_run(s, 0, -0.5, -0.1, NULL, NULL, NULL, &r));
     assert_status(hunting_report_hopf_list(r, NULL), HUNTING_ENULL);
     assert_status(hunting_report_critical(r, NULL, NULL), HUNTING_ENULL);
     assert_status(hunting_report_branch(r, NULL), HUNTING_ENULL);
@@ -459,6 +525,7 @@ int main(void)
         cmocka_unit_test(test_no_hopf),
         cmocka_unit_test(test_critical_rule),
         cmocka_unit_test(test_failure_is_a_status),
+        cmocka_unit_test(test_cancel_and_wrong_options),
         cmocka_unit_test(test_wheelset_presets),
         cmocka_unit_test(test_null_and_names),
     };

@@ -34,25 +34,24 @@ static int find_start_cycles(const struct cli_options *o, const hunting_system *
                              struct sim_start *st)
 {
     hunting_report *rep = NULL;
-    hunting_cycle_options *opts = NULL;
+    hunting_options *opts = NULL;
     const hunting_cycle_branch *br = NULL;
     size_t i, count;
     int rc = CLI_EXIT_OK, s, found = 0;
 
     memset(st, 0, sizeof *st);
-    if ((s = hunting_cycle_options_create(&opts)) != HUNTING_OK ||
-        (s = hunting_cycle_options_set(opts, HUNTING_CYCLE_PMIN, CLI_DEFAULT_VMIN)) != HUNTING_OK ||
-        (s = hunting_cycle_options_set(opts, HUNTING_CYCLE_PMAX, CLI_DEFAULT_VMAX)) != HUNTING_OK ||
-        (s = hunting_cycle_options_set(opts, HUNTING_CYCLE_MAX_AMPLITUDE,
+    if ((s = hunting_options_create(&opts, HUNTING_ANALYSIS_CYCLES)) != HUNTING_OK ||
+        (s = hunting_options_set_double(opts, HUNTING_CYCLES_OPT_PMIN, CLI_DEFAULT_VMIN)) != HUNTING_OK ||
+        (s = hunting_options_set_double(opts, HUNTING_CYCLES_OPT_PMAX, CLI_DEFAULT_VMAX)) != HUNTING_OK ||
+        (s = hunting_options_set_double(opts, HUNTING_CYCLES_OPT_MAX_AMPLITUDE,
                                        CLI_DEFAULT_MAX_AMPLITUDE_MM * 1e-3)) != HUNTING_OK ||
-        (s = hunting_cycle_options_set(opts, HUNTING_CYCLE_AMPLITUDE_COMPONENT,
-                                       HUNTING_WHEELSET_Y)) != HUNTING_OK ||
-        (s = hunting_cycle_options_set(opts, HUNTING_CYCLE_AMPLITUDE_SCALE, 1e-3)) != HUNTING_OK) {
+        (s = hunting_options_set_int(opts, HUNTING_CYCLES_OPT_AMPLITUDE_COMPONENT, (long long)(HUNTING_WHEELSET_Y))) != HUNTING_OK ||
+        (s = hunting_options_set_double(opts, HUNTING_CYCLES_OPT_AMPLITUDE_SCALE, 1e-3)) != HUNTING_OK) {
         report_library_error("simulate: cycle options", s);
         rc = CLI_EXIT_NUMERIC;
         goto done;
     }
-    s = hunting_report_run(sys, HUNTING_WHEELSET_V, CLI_DEFAULT_VMIN, CLI_DEFAULT_VMAX, NULL, 0,
+    s = hunting_report_run(sys, HUNTING_WHEELSET_V, CLI_DEFAULT_VMIN, CLI_DEFAULT_VMAX, NULL, NULL,
                            opts, &rep);
     if (rep == NULL) {
         report_library_error("simulate: Hopf point search failed", s);
@@ -152,7 +151,7 @@ static int find_start_cycles(const struct cli_options *o, const hunting_system *
     }
 
 done:
-    hunting_cycle_options_free(opts);
+    hunting_options_free(opts);
     hunting_report_free(rep);
     return rc;
 }

@@ -22,14 +22,18 @@
  * HUNTING_OK (a loss of stability through a real eigenvalue is not a Hopf
  * point and is not reported here).  V_H denotes the critical point's p.
  *
- * Cycle options.  cycle_opt is used as given, except that its PMIN and PMAX
- * are narrowed to [pmin, pmax] (the report's range: the branch never leaves
- * it).  cycle_opt NULL: the generic defaults (cycles.h), or, for the
- * built-in wheelset (hunting_wheelset_create) in its speed
- * (HUNTING_WHEELSET_V), the wheelset's defaults
- * (hunting_cycle_options_wheelset: 15 mm of y, 1 mm / 1 m/s arclength
- * scales, 5..200 m/s), narrowed the same way.  The PD_DEPTH option decides
- * how many levels of period-doubled branches are followed.
+ * Options.  hopf_opt (options of HUNTING_ANALYSIS_HOPF, NULL: the defaults)
+ * goes to hunting_hopf_find as given.  cycle_opt (HUNTING_ANALYSIS_CYCLES)
+ * is used as given, except that its "pmin" and "pmax" are narrowed to
+ * [pmin, pmax] (the report's range: the branch never leaves it).  cycle_opt
+ * NULL: the generic defaults, or, for the built-in wheelset
+ * (hunting_wheelset_create) in its speed (HUNTING_WHEELSET_V), the
+ * wheelset's (hunting_options_wheelset: 15 mm of y, 1 mm / 1 m/s arclength
+ * scales, 5..200 m/s), narrowed the same way.  "pd_depth" decides how many
+ * levels of period-doubled branches are followed.  HUNTING_EINVAL when an
+ * options handle is of another analysis.  A progress callback of either
+ * handle that asks to stop makes the report stop with HUNTING_ECANCELLED
+ * (a failure as below, with what was computed so far).
  *
  * V_N is hunting_cycle_nonlinear_critical of the branch (cycles.h: the lowest
  * lower edge below V_H of a stable window of any followed branch, with its
@@ -42,14 +46,18 @@
  * below V_H) is a success with *found = 0 and a reason.  A failure inside is
  * a status with a message (hunting_last_error), never "not found":
  * hunting_report_run returns the status of the Hopf search, of the cycle
- * continuation (HUNTING_ECONVERGE, HUNTING_ECALLBACK, HUNTING_EBUDGET, ...)
- * or HUNTING_ENONFINITE for a value that is not finite.  Once the Hopf
- * search has succeeded *out holds the report whatever the status: the Hopf
- * list and the critical point, and the branch computed up to the failure
- * (hunting_report_branch, for display); hunting_report_nonlinear_critical
- * and hunting_report_hysteresis then return the failure's status again
- * (with its message) and no value, since a partial branch may have missed a
- * lower window.  Every value returned with HUNTING_OK is finite.
+ * continuation (HUNTING_ECONVERGE, HUNTING_ECALLBACK, HUNTING_EBUDGET,
+ * HUNTING_ECANCELLED, ...) or HUNTING_ENONFINITE for a value that is not
+ * finite.  Once the Hopf search has returned a list (on success, or
+ * HUNTING_ECANCELLED with the points found so far) *out holds the report
+ * whatever the status: the Hopf list and the critical point, and the branch
+ * computed up to the failure (hunting_report_branch, for display).
+ * hunting_report_nonlinear_critical and hunting_report_hysteresis then
+ * return the failure's status again (with its message) and no value, since
+ * a partial branch may have missed a lower window; after a cancelled Hopf
+ * search hunting_report_critical and hunting_report_critical_point do too
+ * (the points not yet searched may hold an earlier loss of stability).
+ * Every value returned with HUNTING_OK is finite.
  *
  * Lifetimes: the Hopf list and branch handles returned are borrowed, owned by
  * the report (never free them; they live until hunting_report_free). */
@@ -60,6 +68,7 @@
 #include "export.h"
 #include "system.h"
 #include "hopf.h"
+#include "options.h"
 #include "cycles.h" /* enum hunting_vn_reason, hunting_vn_reason_name */
 
 HUNTING_BEGIN_DECLS
@@ -67,17 +76,15 @@ HUNTING_BEGIN_DECLS
 typedef struct hunting_report hunting_report;
 
 /* Run the study of parameter ipar of s on [pmin, pmax] (pmin < pmax,
- * finite): hunting_hopf_find(s, ipar, pmin, pmax, x0, ngrid) (x0 NULL: the
- * origin; ngrid 0: the default step), the critical point by the rule above,
- * its cycle branch with cycle_opt (NULL: defaults, see above), V_N and the
- * hysteresis window.  HUNTING_ENULL when s or out is NULL; the statuses of
- * hunting_hopf_find for bad arguments; see "Failures" for the rest.  Free
- * *out with hunting_report_free.
- * (The 1.0 design passes the Hopf search's options as a hunting_options
- * handle in place of ngrid, and the cycle options as hunting_options.) */
+ * finite): hunting_hopf_find(s, ipar, pmin, pmax, x0, hopf_opt) (x0 NULL:
+ * the origin), the critical point by the rule above, its cycle branch with
+ * cycle_opt (NULL: defaults, see above), V_N and the hysteresis window.
+ * HUNTING_ENULL when s or out is NULL; the statuses of hunting_hopf_find for
+ * bad arguments; see "Failures" for the rest.  Free *out with
+ * hunting_report_free. */
 HUNTING_API int hunting_report_run(const hunting_system *s, size_t ipar, double pmin, double pmax,
-                                   const double *x0, size_t ngrid,
-                                   const hunting_cycle_options *cycle_opt, hunting_report **out);
+                                   const double *x0, const hunting_options *hopf_opt,
+                                   const hunting_options *cycle_opt, hunting_report **out);
 /* Release; NULL is accepted and ignored. */
 HUNTING_API void hunting_report_free(hunting_report *r);
 
@@ -110,10 +117,11 @@ HUNTING_API int hunting_report_nonlinear_critical(const hunting_report *r, int *
  * continuation: its status. */
 HUNTING_API int hunting_report_hysteresis(const hunting_report *r, int *found, double *from,
                                           double *to);
-/* Model evaluations spent by the report's analyses: right-hand sides,
- * Jacobians and continuation steps of the cycle continuation (every followed
- * branch; hunting_cycle_evaluations), 0 when no branch was computed.  The
- * Hopf search does not count its evaluations yet.  Any output may be NULL. */
+/* Work spent by the report's analyses: the sums of the Hopf search's
+ * (hunting_hopf_evaluations) and the cycle continuation's (every followed
+ * branch; hunting_cycle_evaluations, 0 when no branch was computed)
+ * right-hand side and Jacobian evaluations and continuation steps.  Any
+ * output may be NULL. */
 HUNTING_API int hunting_report_evaluations(const hunting_report *r, long long *rhs,
                                            long long *jac, long long *steps);
 

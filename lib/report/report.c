@@ -19,7 +19,9 @@ struct hunting_report {
     size_t index;                 /* its index in hopf */
     double p, omega, l1;
     int type;
-    int failed;                   /* status of the cycle continuation (0: success) */
+    int failed;                   /* status of the cycle continuation or of a cancelled
+                                     Hopf search (0: success) */
+    int hopf_failed;              /* the Hopf search was cancelled (its status) */
     char failure[512];            /* its message */
     int vn_found, vn_reason;
     double vn, vn_amp;
@@ -56,27 +58,31 @@ static int critical_index(const hunting_hopf_list *h, int *found, size_t *index)
 }
 
 /* The cycle options of the report: a copy of opt (or the defaults of the
- * system, report.h) with PMIN and PMAX narrowed to [pmin, pmax]. */
+ * system, report.h) with pmin and pmax narrowed to [pmin, pmax]. */
 static int report_cycle_options(const hunting_system *s, size_t ipar, double pmin, double pmax,
-                                const hunting_cycle_options *opt, hunting_cycle_options **out)
+                                const hunting_options *opt, hunting_options **out)
 {
-    hunting_cycle_options *o = NULL;
+    hunting_options *o = NULL;
     double lo, hi;
-    int rc = hunting_cycle_options_create(&o);
-    if (rc == HUNTING_OK && opt)
-        for (int k = 0; k < HUNTING_CYCLE_NOPTIONS && rc == HUNTING_OK; k++) {
-            double v;
-            rc = hunting_cycle_options_get(opt, k, &v);
-            if (rc == HUNTING_OK) rc = hunting_cycle_options_set(o, k, v);
-        }
-    else if (rc == HUNTING_OK && hx_system_is_wheelset(s) && ipar == HUNTING_WHEELSET_V)
-        rc = hunting_cycle_options_wheelset(o);
-    if (rc == HUNTING_OK) rc = hunting_cycle_options_get(o, HUNTING_CYCLE_PMIN, &lo);
-    if (rc == HUNTING_OK) rc = hunting_cycle_options_get(o, HUNTING_CYCLE_PMAX, &hi);
-    if (rc == HUNTING_OK) rc = hunting_cycle_options_set(o, HUNTING_CYCLE_PMIN, fmax(lo, pmin));
-    if (rc == HUNTING_OK) rc = hunting_cycle_options_set(o, HUNTING_CYCLE_PMAX, fmin(hi, pmax));
+    int rc;
+    if (opt) {
+        int analysis;
+        rc = hunting_options_analysis(opt, &analysis);
+        if (rc == HUNTING_OK && analysis != HUNTING_ANALYSIS_CYCLES)
+            return hx_fail(HUNTING_EINVAL, "hunting_report_run", "cycle_opt holds options of "
+                           "the analysis \"%s\", not \"cycles\"", hunting_analysis_name(analysis));
+        if (rc == HUNTING_OK) rc = hunting_options_copy(&o, opt);
+    } else {
+        rc = hunting_options_create(&o, HUNTING_ANALYSIS_CYCLES);
+        if (rc == HUNTING_OK && hx_system_is_wheelset(s) && ipar == HUNTING_WHEELSET_V)
+            rc = hunting_options_wheelset(o);
+    }
+    if (rc == HUNTING_OK) rc = hunting_options_get_double(o, HUNTING_CYCLES_OPT_PMIN, &lo);
+    if (rc == HUNTING_OK) rc = hunting_options_get_double(o, HUNTING_CYCLES_OPT_PMAX, &hi);
+    if (rc == HUNTING_OK) rc = hunting_options_set_double(o, HUNTING_CYCLES_OPT_PMIN, fmax(lo, pmin));
+    if (rc == HUNTING_OK) rc = hunting_options_set_double(o, HUNTING_CYCLES_OPT_PMAX, fmin(hi, pmax));
     if (rc != HUNTING_OK) {
-        hunting_cycle_options_free(o);
+        hunting_options_free(o);
         return rc;
     }
     *out = o;
@@ -95,10 +101,10 @@ static int record_failure(hunting_report *r, int rc, const char *func)
 
 /* The critical point's values and the branch with V_N. */
 static int report_analyse(hunting_report *r, const hunting_system *s, size_t ipar, double pmin,
-                          double pmax, const hunting_cycle_options *cycle_opt)
+                          double pmax, const hunting_options *cycle_opt)
 {
     static const char func[] = "hunting_report_run";
-    hunting_cycle_options *o = NULL;
+    hunting_options *o = NULL;
     int rc = hunting_hopf_param(r->hopf, r->index, &r->p);
     if (rc == HUNTING_OK) rc = hunting_hopf_omega(r->hopf, r->index, &r->omega);
     if (rc == HUNTING_OK) rc = hunting_hopf_lyapunov(r->hopf, r->index, &r->l1, NULL);
@@ -111,7 +117,7 @@ static int report_analyse(hunting_report *r, const hunting_system *s, size_t ipa
     rc = report_cycle_options(s, ipar, pmin, pmax, cycle_opt, &o);
     if (rc != HUNTING_OK) return rc;
     rc = hunting_cycles_from_hopf(s, ipar, r->hopf, r->index, o, &r->branch);
-    hunting_cycle_options_free(o);
+    hunting_options_free(o);
     if (rc != HUNTING_OK) return record_failure(r, rc, func);
 
     rc = hunting_cycle_nonlinear_critical(r->branch, &r->vn_found, &r->vn, &r->vn_amp,
@@ -125,8 +131,8 @@ static int report_analyse(hunting_report *r, const hunting_system *s, size_t ipa
 }
 
 int hunting_report_run(const hunting_system *s, size_t ipar, double pmin, double pmax,
-                       const double *x0, size_t ngrid, const hunting_cycle_options *cycle_opt,
-                       hunting_report **out)
+                       const double *x0, const hunting_options *hopf_opt,
+                       const hunting_options *cycle_opt, hunting_report **out)
 {
     HX_CHECK_NULL(out);
     *out = NULL;
@@ -135,7 +141,16 @@ int hunting_report_run(const hunting_system *s, size_t ipar, double pmin, double
     if (!r) return hx_fail(HUNTING_ENOMEM, __func__, "out of memory");
     r->vn = r->vn_amp = NAN;
     r->vn_reason = HUNTING_VN_NO_HOPF;
-    int rc = hunting_hopf_find(s, ipar, pmin, pmax, x0, ngrid, &r->hopf);
+    int rc = hunting_hopf_find(s, ipar, pmin, pmax, x0, hopf_opt, &r->hopf);
+    if (rc == HUNTING_ECANCELLED && r->hopf) {
+        /* the points found so far, for display; no critical point claimed */
+        r->hopf_failed = rc;
+        snprintf(r->failure, sizeof r->failure, "the Hopf search was cancelled: %s",
+                 hunting_last_error());
+        r->failed = rc;
+        *out = r;
+        return hx_fail(rc, __func__, "%s", r->failure);
+    }
     if (rc == HUNTING_OK) rc = critical_index(r->hopf, &r->critical, &r->index);
     if (rc != HUNTING_OK) {
         hunting_report_free(r);
@@ -159,6 +174,9 @@ int hunting_report_critical(const hunting_report *r, int *found, size_t *index)
 {
     HX_CHECK_NULL(r);
     HX_CHECK_NULL(found);
+    *found = 0;
+    if (index) *index = 0;
+    if (r->hopf_failed) return hx_fail(r->hopf_failed, __func__, "%s", r->failure);
     *found = r->critical;
     if (index) *index = r->critical ? r->index : 0;
     return HUNTING_OK;
@@ -168,6 +186,7 @@ int hunting_report_critical_point(const hunting_report *r, double *p, double *om
                                   int *type)
 {
     HX_CHECK_NULL(r);
+    if (r->hopf_failed) return hx_fail(r->hopf_failed, __func__, "%s", r->failure);
     if (!r->critical)
         return hx_fail(HUNTING_EEMPTY, __func__, "no Hopf point where the equilibrium loses "
                        "stability in the range");
@@ -231,13 +250,12 @@ int hunting_report_evaluations(const hunting_report *r, long long *rhs, long lon
                                long long *steps)
 {
     HX_CHECK_NULL(r);
-    long nr = 0, nj = 0, ns = 0;
-    if (r->branch) {
-        int rc = hunting_cycle_evaluations(r->branch, &nr, &nj, &ns);
-        if (rc != HUNTING_OK) return rc;
-    }
-    if (rhs) *rhs = nr;
-    if (jac) *jac = nj;
-    if (steps) *steps = ns;
+    long long hr = 0, hj = 0, hs = 0, br = 0, bj = 0, bs = 0;
+    int rc = hunting_hopf_evaluations(r->hopf, &hr, &hj, &hs);
+    if (rc == HUNTING_OK && r->branch) rc = hunting_cycle_evaluations(r->branch, &br, &bj, &bs);
+    if (rc != HUNTING_OK) return rc;
+    if (rhs) *rhs = hr + br;
+    if (jac) *jac = hj + bj;
+    if (steps) *steps = hs + bs;
     return HUNTING_OK;
 }

@@ -39,7 +39,7 @@ int main(void)
     CHECK(hunting_conicity_create_preset(&c, "lma-100k"));
     CHECK(hunting_flange_create_by_name(&f, "exponential"));
     CHECK(hunting_wheelset_create(&s, v, c, f, 5.0));
-    CHECK(hunting_report_run(s, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, 0, NULL, &r));
+    CHECK(hunting_report_run(s, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, NULL, NULL, &r));
     CHECK(hunting_report_critical(r, &found, &idx));
     if (!found) {
         printf("FAIL: no critical Hopf point\n");
