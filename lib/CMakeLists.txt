@@ -18,6 +18,7 @@ set(HUNTING_SOURCES
   profiles/profile.c
   profiles/contact.c
   profiles/eqconicity.c
+  profiles/geometry.c
   analyses/equilibrium.c
   analyses/eigen.c
   analyses/hopf.c

@@ -19,5 +19,6 @@
 #include "twopar.h"
 #include "profile.h"
 #include "contact.h"
+#include "geometry.h"
 
 #endif

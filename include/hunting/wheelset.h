@@ -10,6 +10,11 @@
  * with L(y) = lam_scale * lam(y) from the conicity model and Ft from the
  * flange law.  The Jacobian and the second and third derivatives are
  * analytic.  y = 0 is an equilibrium at every speed (straight running).
+ * hunting_wheelset_create_geometry builds the same system from a profile
+ * geometry (geometry.h), by the paper's way (lam(y) above) or the direct way
+ * (Delta r(y) and the contact-angle difference in place of the lam(y) y
+ * terms; an asymmetric Delta r then moves the equilibrium off y = 0; it does
+ * not depend on the speed).
  *
  * Parameters of the system (index, name): the speed, the ten vehicle
  * parameters in the order of enum hunting_vehicle_param shifted by one, and a
@@ -22,6 +27,7 @@
 #include "vehicle.h"
 #include "conicity.h"
 #include "flange.h"
+#include "geometry.h"
 
 HUNTING_BEGIN_DECLS
 
@@ -55,6 +61,19 @@ enum hunting_wheelset_state {
 HUNTING_API int hunting_wheelset_create(hunting_system **out, const hunting_vehicle *vehicle,
                                         const hunting_conicity *conicity,
                                         const hunting_flange *flange, double speed);
+
+/* The wheelset on a profile geometry (copied), by `way` (enum hunting_way):
+ * HUNTING_WAY_PAPER is hunting_wheelset_create with the geometry's lam(y);
+ * HUNTING_WAY_DIRECT puts Delta r(y) into the yaw equation and the
+ * contact-angle difference into the lateral one (geometry.h; the equations in
+ * docs/conicity.md).  lam_scale scales every geometry function.  The flange
+ * law is added as given: pass hunting_flange_create_none when the geometry
+ * covers flange contact (hunting_geometry_flange_contact), or the flange is
+ * counted twice.  HUNTING_EINVAL for a bad way. */
+HUNTING_API int hunting_wheelset_create_geometry(hunting_system **out,
+                                                 const hunting_vehicle *vehicle,
+                                                 const hunting_geometry *geometry, int way,
+                                                 const hunting_flange *flange, double speed);
 
 HUNTING_END_DECLS
 

@@ -1,31 +1,39 @@
 /* The built-in single-wheelset system with analytic derivatives of order 1-3.
  *
- * With L(y) = s lam(y) (s = lam_scale) and g(y) = L(y) y, the right-hand side
- * is (x = (y, y', psi, psi'))
+ * With L(y) = s lam(y) (s = lam_scale) the right-hand side is
+ * (x = (y, y', psi, psi'))
  *   f1 = x2
- *   f2 = -(C1/v x2 + K1y x1 + (W/b) g(x1) - 2 f22 x3 + Ft(x1)) / m
+ *   f2 = -(C1/v x2 + K1y x1 + W G(x1) - 2 f22 x3 + Ft(x1)) / m
  *   f3 = x4
- *   f4 = -(C2/v x4 + (2 f11 b/r0) g(x1) + K1x b1^2 x3 - W b L(x1) x3) / J
- * C1 = 2 f22, C2 = 2 f11 b^2.  Only x1 enters nonlinearly, and x1 x3 through
- * L(x1) x3, which fixes the sparsity of B and C below. */
+ *   f4 = -(C2/v x4 + (f11 b/r0) E(x1) + K1x b1^2 x3 - W b L(x1) x3) / J
+ * C1 = 2 f22, C2 = 2 f11 b^2, and, by the way (geometry.h):
+ *   paper:  G = L y / b,                E = 2 L y
+ *   direct: G = s (tan d_L - tan d_R)/2, E = s Delta r(y)
+ *           (G = L y / b when the geometry has no contact angles).
+ * Only x1 enters nonlinearly, and x1 x3 through L(x1) x3, which fixes the
+ * sparsity of B and C below. */
 #include <stdlib.h>
 #include <string.h>
 
 #include "core/status.h"
 #include "models/models.h"
+#include "profiles/profiles.h"
 #include "systems/system_impl.h"
 #include "hunting/wheelset.h"
 
 struct ws_model {
     hunting_conicity *con;
     hunting_flange *fl;
+    hunting_conicity *dr; /* direct way: Delta r [mm] over y [mm], or NULL (paper way) */
+    hunting_conicity *td; /* direct way: (tan d_L - tan d_R) / 2, or NULL */
 };
 
 enum { P_V, P_M, P_J, P_R0, P_B, P_B1, P_K1X, P_K1Y, P_F11, P_F22, P_W, P_S };
 
 /* Coefficients of the nonlinear terms at lateral displacement y. */
 struct ws_local {
-    double g[4];   /* g = L y and its derivatives */
+    double G[4];   /* lateral gravitational force / W, and its derivatives */
+    double E[4];   /* yaw creep function (E = 2 L y for the paper's way) */
     double L[4];   /* L and its derivatives */
     double ft[4];  /* flange force and its derivatives */
 };
@@ -37,14 +45,27 @@ struct ws_local {
  * derivatives. */
 static int ws_local_eval(const struct ws_model *md, const double *p, double y, struct ws_local *o)
 {
-    double lam[4];
+    double lam[4], g[4], d[4];
     if (hunting_conicity_eval(md->con, y, lam) != HUNTING_OK) return 1;
     if (hunting_flange_eval(md->fl, y, o->ft) != HUNTING_OK) return 1;
-    for (int k = 0; k < 4; k++) o->L[k] = p[P_S] * lam[k];
-    o->g[0] = o->L[0] * y;
-    o->g[1] = o->L[0] + o->L[1] * y;
-    o->g[2] = 2.0 * o->L[1] + o->L[2] * y;
-    o->g[3] = 3.0 * o->L[2] + o->L[3] * y;
+    double s = p[P_S];
+    for (int k = 0; k < 4; k++) o->L[k] = s * lam[k];
+    g[0] = o->L[0] * y; /* g = L y */
+    g[1] = o->L[0] + o->L[1] * y;
+    g[2] = 2.0 * o->L[1] + o->L[2] * y;
+    g[3] = 3.0 * o->L[2] + o->L[3] * y;
+    for (int k = 0; k < 4; k++) {
+        o->G[k] = g[k] / p[P_B];
+        o->E[k] = 2.0 * g[k];
+    }
+    if (md->dr != NULL) {
+        if (hunting_conicity_eval(md->dr, y, d) != HUNTING_OK) return 1;
+        for (int k = 0; k < 4; k++) o->E[k] = s * 1e-3 * d[k]; /* mm -> m */
+    }
+    if (md->td != NULL) {
+        if (hunting_conicity_eval(md->td, y, d) != HUNTING_OK) return 1;
+        for (int k = 0; k < 4; k++) o->G[k] = s * d[k];
+    }
     return 0;
 }
 
@@ -54,10 +75,10 @@ static int ws_rhs(const double *x, const double *p, double *f, void *user)
     if (ws_local_eval(user, p, x[0], &c)) return 1;
     double v = p[P_V], b = p[P_B];
     f[0] = x[1];
-    f[1] = -(2.0 * p[P_F22] / v * x[1] + p[P_K1Y] * x[0] + p[P_W] / b * c.g[0] -
+    f[1] = -(2.0 * p[P_F22] / v * x[1] + p[P_K1Y] * x[0] + p[P_W] * c.G[0] -
              2.0 * p[P_F22] * x[2] + c.ft[0]) / p[P_M];
     f[2] = x[3];
-    f[3] = -(2.0 * p[P_F11] * b * b / v * x[3] + 2.0 * p[P_F11] * b / p[P_R0] * c.g[0] +
+    f[3] = -(2.0 * p[P_F11] * b * b / v * x[3] + p[P_F11] * b / p[P_R0] * c.E[0] +
              p[P_K1X] * p[P_B1] * p[P_B1] * x[2] - p[P_W] * b * c.L[0] * x[2]) / p[P_J];
     return 0;
 }
@@ -71,10 +92,10 @@ static int ws_jac(const double *x, const double *p, double *jac, void *user)
 #define A(i, j) jac[(i) + 4 * (j)]
     A(0, 1) = 1.0;
     A(2, 3) = 1.0;
-    A(1, 0) = -(p[P_K1Y] + p[P_W] / b * c.g[1] + c.ft[1]) / m;
+    A(1, 0) = -(p[P_K1Y] + p[P_W] * c.G[1] + c.ft[1]) / m;
     A(1, 1) = -2.0 * p[P_F22] / (m * v);
     A(1, 2) = 2.0 * p[P_F22] / m;
-    A(3, 0) = -(2.0 * p[P_F11] * b / p[P_R0] * c.g[1] - p[P_W] * b * c.L[1] * x[2]) / J;
+    A(3, 0) = -(p[P_F11] * b / p[P_R0] * c.E[1] - p[P_W] * b * c.L[1] * x[2]) / J;
     A(3, 2) = -(p[P_K1X] * p[P_B1] * p[P_B1] - p[P_W] * b * c.L[0]) / J;
     A(3, 3) = -2.0 * p[P_F11] * b * b / (J * v);
 #undef A
@@ -89,8 +110,8 @@ static int ws_d2(const double *x, const double *p, const double *u, const double
     double b = p[P_B];
     out[0] = 0.0;
     out[2] = 0.0;
-    out[1] = -(p[P_W] / b * c.g[2] + c.ft[2]) * u[0] * w[0] / p[P_M];
-    out[3] = (-(2.0 * p[P_F11] * b / p[P_R0] * c.g[2] - p[P_W] * b * c.L[2] * x[2]) * u[0] * w[0] +
+    out[1] = -(p[P_W] * c.G[2] + c.ft[2]) * u[0] * w[0] / p[P_M];
+    out[3] = (-(p[P_F11] * b / p[P_R0] * c.E[2] - p[P_W] * b * c.L[2] * x[2]) * u[0] * w[0] +
               p[P_W] * b * c.L[1] * (u[0] * w[2] + u[2] * w[0])) / p[P_J];
     return 0;
 }
@@ -104,8 +125,8 @@ static int ws_d3(const double *x, const double *p, const double *u, const double
     double uvw = u[0] * v[0] * w[0];
     out[0] = 0.0;
     out[2] = 0.0;
-    out[1] = -(p[P_W] / b * c.g[3] + c.ft[3]) * uvw / p[P_M];
-    out[3] = (-(2.0 * p[P_F11] * b / p[P_R0] * c.g[3] - p[P_W] * b * c.L[3] * x[2]) * uvw +
+    out[1] = -(p[P_W] * c.G[3] + c.ft[3]) * uvw / p[P_M];
+    out[3] = (-(p[P_F11] * b / p[P_R0] * c.E[3] - p[P_W] * b * c.L[3] * x[2]) * uvw +
               p[P_W] * b * c.L[2] * (u[0] * v[0] * w[2] + u[0] * v[2] * w[0] + u[2] * v[0] * w[0])) /
              p[P_J];
     return 0;
@@ -131,6 +152,8 @@ static void ws_free(void *user)
     if (!md) return;
     hunting_conicity_free(md->con);
     hunting_flange_free(md->fl);
+    hunting_conicity_free(md->dr);
+    hunting_conicity_free(md->td);
     free(md);
 }
 
@@ -140,7 +163,9 @@ static void *ws_copy(const void *user)
     struct ws_model *md = calloc(1, sizeof *md);
     if (!md) return NULL;
     if (hunting_conicity_copy(&md->con, src->con) != HUNTING_OK ||
-        hunting_flange_copy(&md->fl, src->fl) != HUNTING_OK) {
+        hunting_flange_copy(&md->fl, src->fl) != HUNTING_OK ||
+        (src->dr != NULL && hunting_conicity_copy(&md->dr, src->dr) != HUNTING_OK) ||
+        (src->td != NULL && hunting_conicity_copy(&md->td, src->td) != HUNTING_OK)) {
         ws_free(md);
         return NULL;
     }
@@ -149,17 +174,14 @@ static void *ws_copy(const void *user)
 
 static const struct hx_system_ops ws_ops = {ws_check_param, ws_copy, ws_free};
 
-int hunting_wheelset_create(hunting_system **out, const hunting_vehicle *vehicle,
-                            const hunting_conicity *conicity, const hunting_flange *flange,
-                            double speed)
+/* The system from copies of the models; dr and td NULL for the paper's way. */
+static int ws_create(hunting_system **out, const hunting_vehicle *vehicle,
+                     const hunting_conicity *conicity, const hunting_conicity *dr,
+                     const hunting_conicity *td, const hunting_flange *flange, double speed,
+                     const char *func)
 {
-    HX_CHECK_NULL(out);
-    *out = NULL;
-    HX_CHECK_NULL(vehicle);
-    HX_CHECK_NULL(conicity);
-    HX_CHECK_NULL(flange);
-    int rc = hx_check_finite(__func__, "speed", speed);
-    if (rc == HUNTING_OK) rc = ws_check_param(__func__, P_V, speed);
+    int rc = hx_check_finite(func, "speed", speed);
+    if (rc == HUNTING_OK) rc = ws_check_param(func, P_V, speed);
     if (rc != HUNTING_OK) return rc;
 
     static const char *const names[HUNTING_WHEELSET_NPARAMS] = {
@@ -171,12 +193,43 @@ int hunting_wheelset_create(hunting_system **out, const hunting_vehicle *vehicle
     values[P_S] = 1.0;
 
     struct ws_model *md = calloc(1, sizeof *md);
-    if (!md) return hx_fail(HUNTING_ENOMEM, __func__, "out of memory");
+    if (!md) return hx_fail(HUNTING_ENOMEM, func, "out of memory");
     if ((rc = hunting_conicity_copy(&md->con, conicity)) != HUNTING_OK ||
-        (rc = hunting_flange_copy(&md->fl, flange)) != HUNTING_OK) {
+        (rc = hunting_flange_copy(&md->fl, flange)) != HUNTING_OK ||
+        (dr != NULL && (rc = hunting_conicity_copy(&md->dr, dr)) != HUNTING_OK) ||
+        (td != NULL && (rc = hunting_conicity_copy(&md->td, td)) != HUNTING_OK)) {
         ws_free(md);
         return rc;
     }
     return hx_system_create_builtin(out, HUNTING_WHEELSET_DIM, HUNTING_WHEELSET_NPARAMS, names,
                                     values, ws_rhs, ws_jac, ws_d2, ws_d3, md, &ws_ops);
+}
+
+int hunting_wheelset_create(hunting_system **out, const hunting_vehicle *vehicle,
+                            const hunting_conicity *conicity, const hunting_flange *flange,
+                            double speed)
+{
+    HX_CHECK_NULL(out);
+    *out = NULL;
+    HX_CHECK_NULL(vehicle);
+    HX_CHECK_NULL(conicity);
+    HX_CHECK_NULL(flange);
+    return ws_create(out, vehicle, conicity, NULL, NULL, flange, speed, __func__);
+}
+
+int hunting_wheelset_create_geometry(hunting_system **out, const hunting_vehicle *vehicle,
+                                     const hunting_geometry *geometry, int way,
+                                     const hunting_flange *flange, double speed)
+{
+    HX_CHECK_NULL(out);
+    *out = NULL;
+    HX_CHECK_NULL(vehicle);
+    HX_CHECK_NULL(geometry);
+    HX_CHECK_NULL(flange);
+    if (way != HUNTING_WAY_PAPER && way != HUNTING_WAY_DIRECT)
+        return hx_fail(HUNTING_EINVAL, __func__, "bad way %d (paper 0 or direct 1)", way);
+    const hunting_conicity *lam, *dr, *td;
+    hx_geometry_parts(geometry, &lam, &dr, &td);
+    if (way == HUNTING_WAY_PAPER) dr = td = NULL;
+    return ws_create(out, vehicle, lam, dr, td, flange, speed, __func__);
 }

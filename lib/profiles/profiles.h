@@ -25,4 +25,11 @@ void hx_profile_eval3(const hunting_profile *p, double y, double d[3]);
 int hx_profile_build(hunting_profile **out, int kind, size_t n, const double *y, const double *z,
                      const char *path, const size_t *lines, const char *func);
 
+/* The splines of a geometry (lib/profiles/geometry.c): lam(y), Delta r [mm]
+ * over y (eval in metres: mm and mm per m^k), (tan delta_L - tan delta_R) / 2
+ * (NULL without contact angles); borrowed. */
+struct hunting_geometry;
+void hx_geometry_parts(const struct hunting_geometry *g, const hunting_conicity **lam,
+                       const hunting_conicity **dr_mm, const hunting_conicity **tan_half);
+
 #endif
