@@ -48,8 +48,25 @@ hunting_cli_add_test(hopf_profiles_bad 2 STDERR "is not profiles:WHEEL,RAIL"
   ARGS hopf --conicity profiles:s1002)
 hunting_cli_add_test(hopf_delta_r_harmonic 0 STDOUT "\n140\\.908"
   ARGS hopf --conicity delta-r:${_d}/delta_r_linear.csv --conicity-option method=harmonic
-       --conicity-option step=0.5 --format csv)
+       --conicity-option smoothing=0 --format csv)
 hunting_cli_add_test(hopf_conicity_option_unknown 2 STDERR "unknown key \"foo\""
   ARGS hopf --conicity profiles:s1002,60e1 --conicity-option foo=1)
 hunting_cli_add_test(hopf_conicity_option_misplaced 2 STDERR "applies to the delta-r: and profiles:"
   ARGS hopf --preset lma-50k --conicity-option roll=0)
+# The two ways into the model (geometry.h).  A Delta r table has no contact
+# angles: the direct way is then the paper's for a linear Delta r (V_H of
+# MODEL.md's closed form, 140.9088 m/s for 0.05).
+hunting_cli_add_test(hopf_delta_r_direct 0 STDOUT "\n140\\.908"
+  ARGS hopf --conicity delta-r:${_d}/delta_r_linear.csv --conicity-option way=direct --format csv)
+# Profiles: the way and the smoothing length are reported, and the flange law
+# is none because the geometry covers flange contact (unless --flange says).
+hunting_cli_add_test(hopf_profiles_direct 0
+  STDOUT "\"way\": \"direct\",\n +\"smoothing_mm\": 0\\.25,\n +\"flange\": \"none\",\n +\"flange_note\": \"the profile geometry covers flange contact\""
+  ARGS hopf --conicity profiles:s1002,60e1 --conicity-option way=direct
+       --conicity-option smoothing=0.25 --format json)
+hunting_cli_add_test(hopf_profiles_flange_given 0 STDOUT "paper way, smoothing length 0\\.5 mm\\), flange exponential"
+  ARGS hopf --conicity profiles:s1002,60e1 --flange exponential)
+hunting_cli_add_test(hopf_profiles_bad_way 2 STDERR "way: \"sideways\" is not paper or direct"
+  ARGS hopf --conicity profiles:s1002,60e1 --conicity-option way=sideways)
+hunting_cli_add_test(hopf_profiles_bad_smoothing 2 STDERR "smoothing_mm = 3 must be in \\[0, 2\\]"
+  ARGS hopf --conicity profiles:s1002,60e1 --conicity-option smoothing=3)

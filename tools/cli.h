@@ -107,6 +107,10 @@ struct cli_options {
     struct cli_con_options con;          /* conicity */
     const char **con_opts;               /* --conicity-option KEY=VALUE, in order */
     size_t ncon_opts;
+    int flange_given;                    /* --flange given */
+    hunting_geometry *geometry;          /* delta-r: and profiles: (prepare_geometry), owned */
+    int way;                             /* its enum hunting_way (--conicity-option way=) */
+    const char *flange_note;             /* why the flange law was set to none, or NULL */
 };
 
 /* ---------------------------------------------- cli_model.c: parsing */
@@ -190,9 +194,15 @@ int run_conicity(const struct cli_options *o);   /* cli_conicity.c */
 void print_conicity_help(FILE *out);
 void conicity_defaults(struct cli_con_options *c);
 int parse_conicity_option(struct cli_con_options *c, const char *name, const char *value);
-/* The model's conicity from a Delta r file (delta-r:FILE) or a profile pair
- * (profiles:WHEEL,RAIL), the paper's way (Klingel); r0_mm is the rolling
- * radius of the model.  Returns an exit code. */
-int conicity_from_source(const struct cli_options *o, double r0_mm, hunting_conicity **con);
+/* For a Delta r file (delta-r:FILE) or a profile pair (profiles:WHEEL,RAIL):
+ * the geometry into o->geometry (by the --conicity-option list: way, smoothing,
+ * method, track geometry; the model's r0 unless r0= is given) and, when it
+ * covers flange contact and --flange was not given, the flange law "none"
+ * with o->flange_note saying why.  Nothing for other sources.  Returns an
+ * exit code. */
+int prepare_geometry(struct cli_options *o);
+/* "direct way, smoothing length 0.5 mm, flange law none: ..." ("" without a
+ * geometry). */
+void geometry_description(const struct cli_options *o, char *buf, size_t size);
 
 #endif

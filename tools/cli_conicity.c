@@ -496,10 +496,10 @@ int run_conicity(const struct cli_options *o)
     return rc;
 }
 
-/* The --conicity-option list into c (geometry and method), *max_amp and
- * *step.  Returns 0 or -1 after a message. */
+/* The --conicity-option list into c (geometry and method), *max_amp, *way
+ * and *smoothing.  Returns 0 or -1 after a message. */
 static int source_options(const struct cli_options *o, struct cli_con_options *c, double *max_amp,
-                          double *step)
+                          int *way, double *smoothing)
 {
     for (size_t k = 0; k < o->ncon_opts; k++) {
         const char *kv = o->con_opts[k], *eq = strchr(kv, '=');
@@ -519,39 +519,68 @@ static int source_options(const struct cli_options *o, struct cli_con_options *c
                 return -1;
             }
             c->roll_free = val[0] == '0';
-        } else if (strcmp(key, "max-amplitude") == 0 || strcmp(key, "step") == 0) {
-            double *dst = key[0] == 'm' ? max_amp : step;
-            if (parse_number("--conicity-option", val, dst) != 0) return -1;
+        } else if (strcmp(key, "max-amplitude") == 0) {
+            if (parse_number("--conicity-option max-amplitude", val, max_amp) != 0) return -1;
+        } else if (strcmp(key, "way") == 0) {
+            if (strcmp(val, hunting_way_name(HUNTING_WAY_PAPER)) == 0) {
+                *way = HUNTING_WAY_PAPER;
+            } else if (strcmp(val, hunting_way_name(HUNTING_WAY_DIRECT)) == 0) {
+                *way = HUNTING_WAY_DIRECT;
+            } else {
+                fprintf(stderr, "hunting: --conicity-option way: \"%s\" is not paper or direct\n",
+                        val);
+                return -1;
+            }
+        } else if (strcmp(key, "smoothing") == 0) {
+            if (strcmp(val, "auto") == 0) {
+                *smoothing = HUNTING_GEOMETRY_SMOOTHING_AUTO;
+            } else {
+                if (parse_number("--conicity-option smoothing", val, smoothing) != 0) return -1;
+                if (!(*smoothing >= 0.0)) {
+                    fprintf(stderr, "hunting: --conicity-option smoothing: %g must be >= 0 mm "
+                                    "(or auto)\n", *smoothing);
+                    return -1;
+                }
+            }
         } else if (strcmp(key, "method") == 0 || strcmp(key, "gauge") == 0 ||
                    strcmp(key, "flange-back") == 0 || strcmp(key, "inclination") == 0 ||
                    strcmp(key, "r0") == 0) {
             if (parse_conicity_option(c, key, val) != 0) return -1;
         } else {
-            fprintf(stderr, "hunting: --conicity-option: unknown key \"%s\" (method, gauge, "
-                            "flange-back, inclination, r0, roll, max-amplitude, step)\n", key);
+            fprintf(stderr, "hunting: --conicity-option: unknown key \"%s\" (way, smoothing, "
+                            "method, gauge, flange-back, inclination, r0, roll, "
+                            "max-amplitude)\n", key);
             return -1;
         }
     }
     return 0;
 }
 
-int conicity_from_source(const struct cli_options *o, double r0_mm, hunting_conicity **con)
+static int geometry_failed(const struct cli_options *o, int st)
+{
+    report_library_error(o->con_option, st);
+    return st == HUNTING_ENOMEM ? CLI_EXIT_NUMERIC : CLI_EXIT_USAGE;
+}
+
+int prepare_geometry(struct cli_options *o)
 {
     int st;
-    *con = NULL;
+    if ((o->con_kind != CON_DELTA_R && o->con_kind != CON_PROFILES) || o->geometry != NULL)
+        return CLI_EXIT_OK;
     struct cli_con_options c;
     conicity_defaults(&c);
-    c.r0 = r0_mm;
+    double r0 = 0.43; /* Table 1, unless --set r0= */
+    for (size_t k = 0; k < o->nsets; k++)
+        if (strcmp(o->sets[k].name, "r0") == 0) r0 = o->sets[k].value;
+    c.r0 = 1e3 * r0;
     c.r0_given = 1;
-    double max_amp = 15.0, step = 0.25;
-    if (source_options(o, &c, &max_amp, &step) != 0) return CLI_EXIT_USAGE;
+    double max_amp = CLI_DEFAULT_MAX_AMPLITUDE_MM, smoothing = HUNTING_GEOMETRY_SMOOTHING_AUTO;
+    o->way = HUNTING_WAY_PAPER;
+    if (source_options(o, &c, &max_amp, &o->way, &smoothing) != 0) return CLI_EXIT_USAGE;
     if (o->con_kind == CON_DELTA_R) {
         hunting_profile *p = NULL;
         st = hunting_profile_load(&p, HUNTING_PROFILE_DELTA_R, o->con_arg);
-        if (st != HUNTING_OK) {
-            report_library_error(o->con_option, st);
-            return st == HUNTING_ENOMEM ? CLI_EXIT_NUMERIC : CLI_EXIT_USAGE;
-        }
+        if (st != HUNTING_OK) return geometry_failed(o, st);
         size_t n = hunting_profile_size(p);
         double *y = malloc(2 * n * sizeof(double));
         if (y == NULL) {
@@ -561,16 +590,19 @@ int conicity_from_source(const struct cli_options *o, double r0_mm, hunting_coni
         }
         hunting_profile_points(p, n, y, y + n);
         hunting_profile_free(p);
-        /* amplitudes up to max-amplitude or what the table covers on both sides */
-        double ext = fmin(max_amp, fmin(-y[0], y[n - 1]) - 0.5);
-        ext = step * floor(ext / step);
-        if (ext < 2.0 * step) {
+        /* amplitudes up to max-amplitude or what the table covers on both
+         * sides (less the smoothing length), in steps of 0.25 mm */
+        double eps = smoothing > 0.0 ? smoothing : 0.0;
+        double ext = fmin(max_amp, fmin(-y[0], y[n - 1]) - 0.5 - eps);
+        ext = 0.25 * floor(ext / 0.25);
+        if (ext < 0.5) {
             fprintf(stderr, "hunting: %s: the Delta r table must cover at least +-%g mm\n",
-                    o->con_option, 2.0 * step + 0.5);
+                    o->con_option, 1.0 + eps);
             free(y);
             return CLI_EXIT_USAGE;
         }
-        st = hunting_conicity_create_from_delta_r(con, n, y, y + n, c.method, ext, step);
+        st = hunting_geometry_create_from_table(&o->geometry, n, y, y + n, NULL, c.method, ext,
+                                                smoothing);
         free(y);
     } else {
         const char *comma = strchr(o->con_arg, ',');
@@ -593,28 +625,29 @@ int conicity_from_source(const struct cli_options *o, double r0_mm, hunting_coni
         int rc = build_contact(&c, &ct);
         free(wheel);
         if (rc != CLI_EXIT_OK) return rc;
-        hunting_contact_table *t = NULL;
-        /* the table over +-(max amplitude + 2) mm at 0.01 mm, then lam(y) */
-        st = hunting_contact_compute(ct, -(max_amp + 2.0), max_amp + 2.0, 0.01, &t);
+        st = hunting_geometry_create_from_contact(&o->geometry, ct, c.method, max_amp, smoothing);
         hunting_contact_free(ct);
-        if (st == HUNTING_OK) {
-            size_t n = hunting_contact_table_size(t);
-            double *y = malloc(2 * n * sizeof(double));
-            if (y == NULL) {
-                hunting_contact_table_free(t);
-                fprintf(stderr, "hunting: out of memory\n");
-                return CLI_EXIT_NUMERIC;
-            }
-            hunting_contact_table_column(t, HUNTING_CONTACT_Y_MM, n, y);
-            hunting_contact_table_column(t, HUNTING_CONTACT_DELTA_R_MM, n, y + n);
-            st = hunting_conicity_create_from_delta_r(con, n, y, y + n, c.method, max_amp, step);
-            free(y);
-        }
-        hunting_contact_table_free(t);
     }
-    if (st != HUNTING_OK) {
-        report_library_error(o->con_option, st);
-        return st == HUNTING_ENOMEM ? CLI_EXIT_NUMERIC : CLI_EXIT_USAGE;
+    if (st != HUNTING_OK) return geometry_failed(o, st);
+    int covered = 0;
+    hunting_geometry_flange_contact(o->geometry, &covered);
+    if (covered && !o->flange_given) {
+        /* the geometry carries the flange: a flange law would count it twice */
+        o->flange = "none";
+        o->flange_note = "the profile geometry covers flange contact";
     }
     return CLI_EXIT_OK;
+}
+
+void geometry_description(const struct cli_options *o, char *buf, size_t size)
+{
+    double eps = 0.0;
+    if (o->geometry == NULL) {
+        buf[0] = '\0';
+        return;
+    }
+    hunting_geometry_smoothing(o->geometry, &eps);
+    snprintf(buf, size, "%s way, smoothing length %g mm%s%s", hunting_way_name(o->way), eps,
+             o->flange_note != NULL ? ", flange law none: " : "",
+             o->flange_note != NULL ? o->flange_note : "");
 }

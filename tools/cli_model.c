@@ -274,7 +274,12 @@ void conicity_description(const struct cli_options *o, char *buf, size_t size)
 {
     static const char *const prefixes[] = {"preset", "constant", "table", "gaussian", "delta-r",
                                            "profiles"};
-    snprintf(buf, size, "%s:%s", prefixes[o->con_kind], o->con_arg);
+    /* (the JSON "model" member writes the same prefix:arg, and the geometry
+     * apart) */
+    char geo[256];
+    geometry_description(o, geo, sizeof geo);
+    snprintf(buf, size, "%s:%s%s%s%s", prefixes[o->con_kind], o->con_arg, geo[0] ? " (" : "", geo,
+             geo[0] ? ")" : "");
 }
 
 void conicity_title(const struct cli_options *o, char *buf, size_t size)
@@ -346,12 +351,12 @@ static int make_conicity(const struct cli_options *o, hunting_conicity **con)
         st = hunting_conicity_load_gaussian(con, o->con_arg);
         break;
     case CON_DELTA_R:
-    case CON_PROFILES: {
-        double r0 = 0.43; /* Table 1, unless --set r0= */
-        for (size_t k = 0; k < o->nsets; k++)
-            if (strcmp(o->sets[k].name, "r0") == 0) r0 = o->sets[k].value;
-        return conicity_from_source(o, 1e3 * r0, con);
-    }
+    case CON_PROFILES: /* the geometry of prepare_geometry (cli_conicity.c) */
+        if (o->geometry == NULL) {
+            fprintf(stderr, "hunting: %s: the geometry was not prepared\n", o->con_option);
+            return CLI_EXIT_NUMERIC;
+        }
+        return CLI_EXIT_OK;
     }
     if (st != HUNTING_OK) {
         if (o->con_kind == CON_TABLE || o->con_kind == CON_GAUSSIAN) {
@@ -425,7 +430,10 @@ int build_system(const struct cli_options *o, double speed, hunting_system **sys
         goto done;
     }
 
-    st = hunting_wheelset_create(sys, veh, con, fl, speed);
+    if (o->geometry != NULL)
+        st = hunting_wheelset_create_geometry(sys, veh, o->geometry, o->way, fl, speed);
+    else
+        st = hunting_wheelset_create(sys, veh, con, fl, speed);
     if (st != HUNTING_OK) {
         report_library_error("building the wheelset model", st);
         rc = st == HUNTING_ENOMEM ? CLI_EXIT_NUMERIC : CLI_EXIT_USAGE;
@@ -465,11 +473,25 @@ void json_model(FILE *out, const struct cli_options *o, const hunting_system *sy
     size_t i, n = hunting_system_nparams(sys);
     int first = 1;
 
-    conicity_description(o, desc, sizeof desc);
+    static const char *const prefixes[] = {"preset", "constant", "table", "gaussian", "delta-r",
+                                           "profiles"};
+    snprintf(desc, sizeof desc, "%s:%s", prefixes[o->con_kind], o->con_arg);
     fputs("  \"model\": {\n    \"conicity\": ", out);
     cli_json_string(out, desc);
+    if (o->geometry != NULL) {
+        double eps = 0.0;
+        hunting_geometry_smoothing(o->geometry, &eps);
+        fputs(",\n    \"way\": ", out);
+        cli_json_string(out, hunting_way_name(o->way));
+        fputs(",\n    \"smoothing_mm\": ", out);
+        cli_json_number(out, eps);
+    }
     fputs(",\n    \"flange\": ", out);
     cli_json_string(out, o->flange);
+    if (o->flange_note != NULL) {
+        fputs(",\n    \"flange_note\": ", out);
+        cli_json_string(out, o->flange_note);
+    }
     fputs(",\n    \"parameters\": {", out);
     for (i = 0; i < n; i++) {
         const char *name = hunting_system_param_name(sys, i);

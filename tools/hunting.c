@@ -54,9 +54,14 @@ static void print_model_help(FILE *out)
           "                            spacing, 1:40 inclination, with roll, unless\n"
           "                            --conicity-option says otherwise\n"
           "  --conicity-option KEY=VALUE  options of delta-r: and profiles: (repeatable):\n"
+          "                            way=paper|direct (paper: lam(y) as above; direct:\n"
+          "                            Delta r(y) and the contact-angle difference in the\n"
+          "                            equations), smoothing=MM|auto (of Delta r where the\n"
+          "                            contact point jumps; auto: 0.5 mm if it does),\n"
           "                            method=klingel|regression|harmonic, gauge=MM,\n"
           "                            flange-back=MM, inclination=1:N, r0=MM, roll=0|1,\n"
-          "                            max-amplitude=MM (15), step=MM (0.25)\n"
+          "                            max-amplitude=MM (15); a geometry with flange\n"
+          "                            contact makes the flange law none unless --flange\n"
           "                            (give at most one conicity source)\n"
           "  --flange LAW              flange-force law: exponential (default), deadband,\n"
           "                            smooth-deadband, none\n"
@@ -513,6 +518,7 @@ static int apply_option(const struct cli_option_def *def, const char *value,
         return parse_conicity_spec(o, value);
     case OPT_ID_FLANGE:
         o->flange = value;
+        o->flange_given = 1;
         return 0;
     case OPT_ID_SET:
         return parse_set(o, value);
@@ -773,7 +779,11 @@ int main(int argc, char **argv)
         free(o.con_opts);
         return rc > 0 ? CLI_EXIT_OK : CLI_EXIT_USAGE;
     }
-    rc = cmd->run(&o);
+    rc = o.command == CMD_CONICITY ? CLI_EXIT_OK : prepare_geometry(&o);
+    if (rc == CLI_EXIT_OK) {
+        rc = cmd->run(&o);
+    }
+    hunting_geometry_free(o.geometry);
     free(o.sets);
     free(o.con_opts);
 
