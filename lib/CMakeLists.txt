@@ -19,6 +19,7 @@ set(HUNTING_SOURCES
   profiles/contact.c
   profiles/eqconicity.c
   profiles/geometry.c
+  profiles/life.c
   analyses/equilibrium.c
   analyses/eigen.c
   analyses/hopf.c

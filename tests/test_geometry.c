@@ -339,12 +339,49 @@ static void test_s1002_two_ways(void **state)
     hunting_profile_free(r);
 }
 
+/* Re-profiling mileage against hand-made series with closed-form answers. */
+static void test_reprofile(void **state)
+{
+    (void)state;
+    int found;
+    double km;
+    /* V(m) = 100 - 5e-4 m on four rows: falls below 40 at m = 120000 exactly */
+    const double m1[4] = {0, 50000, 100000, 200000}, v1[4] = {100, 75, 50, 0};
+    assert_ok(hunting_life_reprofile(4, m1, v1, 40.0, &found, &km));
+    assert_int_equal(found, 1);
+    assert_close(km, 120000.0, 1e-15);
+    /* not monotone: the first crossing, 50000 (40 - 50) / (38 - 50) */
+    const double v2[4] = {50, 38, 45, 30};
+    assert_ok(hunting_life_reprofile(4, m1, v2, 40.0, &found, &km));
+    assert_int_equal(found, 1);
+    assert_close(km, 50000.0 * 10.0 / 12.0, 1e-15);
+    /* above the threshold again after the first crossing: still the first */
+    const double v3[4] = {50, 45, 35, 60};
+    assert_ok(hunting_life_reprofile(4, m1, v3, 40.0, &found, &km));
+    assert_close(km, 50000.0 + 50000.0 * 5.0 / 10.0, 1e-15);
+    /* equal is not below; the first row below: its own mileage */
+    const double v4[4] = {40, 40, 41, 40};
+    assert_ok(hunting_life_reprofile(4, m1, v4, 40.0, &found, &km));
+    assert_int_equal(found, 0);
+    assert_true(isnan(km));
+    assert_ok(hunting_life_reprofile(4, m1, v2, 60.0, &found, &km));
+    assert_int_equal(found, 1);
+    assert_true(km == 0.0);
+    /* errors */
+    const double bad[4] = {0, 50000, 50000, 1e5}, vn[4] = {50, NAN, 45, 30};
+    assert_status(hunting_life_reprofile(4, bad, v1, 40.0, &found, &km), HUNTING_EUNSORTED);
+    assert_status(hunting_life_reprofile(4, m1, vn, 40.0, &found, &km), HUNTING_ENONFINITE);
+    assert_status(hunting_life_reprofile(0, m1, v1, 40.0, &found, &km), HUNTING_EEMPTY);
+    assert_status(hunting_life_reprofile(4, m1, v1, INFINITY, &found, &km), HUNTING_ENONFINITE);
+    assert_status(hunting_life_reprofile(4, NULL, v1, 40.0, &found, &km), HUNTING_ENULL);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_cone_two_ways),       cmocka_unit_test(test_shifted_equilibrium),
         cmocka_unit_test(test_smoothing_step),      cmocka_unit_test(test_geometry_errors),
-        cmocka_unit_test(test_s1002_two_ways),
+        cmocka_unit_test(test_s1002_two_ways),      cmocka_unit_test(test_reprofile),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -20,5 +20,6 @@
 #include "profile.h"
 #include "contact.h"
 #include "geometry.h"
+#include "life.h"
 
 #endif
