@@ -37,7 +37,7 @@
 
 enum cli_command {
     CMD_HOPF, CMD_EIG, CMD_CYCLES, CMD_SIMULATE, CMD_HOPF_CURVE, CMD_CRITICAL_LINE, CMD_MAP,
-    CMD_CONICITY
+    CMD_CONICITY, CMD_LIFE
 };
 enum cli_format { FMT_TEXT, FMT_JSON, FMT_CSV };
 enum cli_conicity { CON_PRESET, CON_CONSTANT, CON_TABLE, CON_GAUSSIAN, CON_DELTA_R, CON_PROFILES };
@@ -111,6 +111,10 @@ struct cli_options {
     hunting_geometry *geometry;          /* delta-r: and profiles: (prepare_geometry), owned */
     int way;                             /* its enum hunting_way (--conicity-option way=) */
     const char *flange_note;             /* why the flange law was set to none, or NULL */
+    const char **series;                 /* life --series MILEAGE_KM:SOURCE, in order */
+    size_t nseries;
+    double operating_speed, margin;      /* life --operating-speed, --margin [m/s] */
+    int operating_speed_given, margin_given;
 };
 
 /* ---------------------------------------------- cli_model.c: parsing */
@@ -184,6 +188,16 @@ void json_hopf_array(const struct hopf_row *rows, size_t n);
 int run_hopf(const struct cli_options *o);
 int run_eig(const struct cli_options *o);
 int run_cycles(const struct cli_options *o);     /* cli_cycles.c */
+/* The cycles command's V_H (first Hopf point), l1, type and V_N of sys. */
+struct cycles_summary {
+    int have_hopf, type, vn_found, failed;
+    double vh, l1, vn;
+    char note[600]; /* why V_N is what it is, or the continuation's failure */
+};
+int cycles_summary(const struct cli_options *o, const hunting_system *sys,
+                   struct cycles_summary *s);
+int run_life(const struct cli_options *o);       /* cli_life.c */
+void print_life_help(FILE *out);
 int run_simulate(const struct cli_options *o);   /* cli_simulate.c */
 int run_hopf_curve(const struct cli_options *o); /* cli_twopar.c */
 int run_critical_line(const struct cli_options *o);

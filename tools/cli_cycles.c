@@ -763,3 +763,29 @@ int run_cycles(const struct cli_options *o)
     hunting_system_free(sys);
     return rc;
 }
+
+/* The cycles command's analysis of one system, summed up for the service-life
+ * table (cli_life.c): the same Hopf search and cycle continuation as
+ * run_cycles, so a row reproduces `hunting cycles` of its source. */
+int cycles_summary(const struct cli_options *o, const hunting_system *sys,
+                   struct cycles_summary *s)
+{
+    struct cycle_result r;
+    memset(&r, 0, sizeof r);
+    memset(s, 0, sizeof *s);
+    int rc = compute_cycles(o, sys, &r);
+    if (rc == CLI_EXIT_OK) {
+        s->have_hopf = r.nhopf > 0;
+        if (s->have_hopf) {
+            s->vh = r.hopf[0].speed;
+            s->l1 = r.hopf[0].l1;
+            s->type = r.hopf[0].type;
+        }
+        s->vn_found = r.vn_found;
+        s->vn = r.vn;
+        s->failed = r.failed;
+        snprintf(s->note, sizeof s->note, "%s", r.failed ? r.failure : r.note);
+    }
+    cycle_result_free(&r);
+    return rc;
+}

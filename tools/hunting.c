@@ -115,6 +115,8 @@ static void print_main_help(FILE *out)
             "                 parameters (in parallel threads)\n"
             "  conicity       contact geometry and equivalent conicity (EN 15302 methods)\n"
             "                 from wheel and rail profiles or a Delta r table\n"
+            "  life           V_H, l1 and V_N over the wheels' service life (a series of\n"
+            "                 conicity sources at mileages) and when to re-profile\n"
             "\n",
             hunting_version());
     print_model_help(out);
@@ -347,6 +349,7 @@ static const struct cli_command_def {
     {"critical-line", CMD_CRITICAL_LINE, print_critical_line_help, run_critical_line},
     {"map", CMD_MAP, print_map_help, run_map},
     {"conicity", CMD_CONICITY, print_conicity_help, run_conicity},
+    {"life", CMD_LIFE, print_life_help, run_life},
 };
 #define CLI_NCOMMANDS (sizeof cli_commands / sizeof cli_commands[0])
 
@@ -376,6 +379,7 @@ static const struct cli_command_def *find_command(const char *name)
 #define OPT_TWOPAR (OPT_HCURVE | OPT_CLINE | OPT_MAP)
 #define OPT_ALL (OPT_HOPF | OPT_EIG | OPT_CYCLES | OPT_SIM | OPT_TWOPAR)
 #define OPT_CON (1u << CMD_CONICITY)
+#define OPT_LIFE (1u << CMD_LIFE)
 
 /* Options whose value is one number are OPT_ID_NUMBER: the table says where
  * the number goes, which flag says it was given, and whether it must be > 0
@@ -386,7 +390,7 @@ enum cli_option_id {
     OPT_ID_FORMAT, OPT_ID_PLOT, OPT_ID_RTOL, OPT_ID_SAMPLES, OPT_ID_PARAM, OPT_ID_PARAMS,
     OPT_ID_RANGE1, OPT_ID_RANGE2, OPT_ID_GRID, OPT_ID_THREADS, OPT_ID_CRITICAL_LINE,
     OPT_ID_CON, OPT_ID_CON_OPTION, OPT_ID_SIZE, OPT_ID_JOURNAL, OPT_ID_PLOT_LAYOUT,
-    OPT_ID_FROM_CYCLE, OPT_ID_CYCLE
+    OPT_ID_FROM_CYCLE, OPT_ID_CYCLE, OPT_ID_SERIES
 };
 #define NO_FIELD ((size_t)-1)
 struct cli_option_def {
@@ -404,28 +408,28 @@ struct cli_option_def {
     {name, OPT_ID_NUMBER, 1, commands, offsetof(struct cli_options, field), given, unit}
 #define GIVEN(field) offsetof(struct cli_options, field)
 static const struct cli_option_def cli_option_table[] = {
-    OPT("--help", OPT_ID_HELP, 0, OPT_ALL | OPT_CON),
-    OPT("-h", OPT_ID_HELP, 0, OPT_ALL | OPT_CON),
+    OPT("--help", OPT_ID_HELP, 0, OPT_ALL | OPT_CON | OPT_LIFE),
+    OPT("-h", OPT_ID_HELP, 0, OPT_ALL | OPT_CON | OPT_LIFE),
     OPT("--preset", OPT_ID_PRESET, 1, OPT_ALL),
     OPT("--conicity", OPT_ID_CONICITY, 1, OPT_ALL),
-    OPT("--flange", OPT_ID_FLANGE, 1, OPT_ALL),
-    OPT("--set", OPT_ID_SET, 1, OPT_ALL),
-    OPT("--conicity-option", OPT_ID_CON_OPTION, 1, OPT_ALL),
-    OPT_NUM("--vmin", OPT_HOPF | OPT_CYCLES | OPT_TWOPAR, vmin, GIVEN(vmin_given), NULL),
-    OPT_NUM("--vmax", OPT_HOPF | OPT_CYCLES | OPT_TWOPAR, vmax, GIVEN(vmax_given), NULL),
+    OPT("--flange", OPT_ID_FLANGE, 1, OPT_ALL | OPT_LIFE),
+    OPT("--set", OPT_ID_SET, 1, OPT_ALL | OPT_LIFE),
+    OPT("--conicity-option", OPT_ID_CON_OPTION, 1, OPT_ALL | OPT_LIFE),
+    OPT_NUM("--vmin", OPT_HOPF | OPT_CYCLES | OPT_TWOPAR | OPT_LIFE, vmin, GIVEN(vmin_given), NULL),
+    OPT_NUM("--vmax", OPT_HOPF | OPT_CYCLES | OPT_TWOPAR | OPT_LIFE, vmax, GIVEN(vmax_given), NULL),
     OPT_NUM("--speed", OPT_EIG | OPT_SIM, speed, GIVEN(speed_given), NULL),
-    OPT("--format", OPT_ID_FORMAT, 1, OPT_ALL | OPT_CON),
-    OPT_NUM("--max-amplitude", OPT_CYCLES, max_amplitude_mm, NO_FIELD, " mm"),
-    OPT_NUM("--ntst", OPT_CYCLES, ntst, GIVEN(ntst_given), ""),
-    OPT_NUM("--ncol", OPT_CYCLES, ncol, GIVEN(ncol_given), ""),
-    OPT_NUM("--max-steps", OPT_CYCLES, max_steps, GIVEN(max_steps_given), ""),
-    OPT_NUM("--max-evals", OPT_CYCLES, max_evals, GIVEN(max_evals_given), ""),
-    OPT_NUM("--pd-depth", OPT_CYCLES, pd_depth, GIVEN(pd_depth_given), NULL),
-    OPT("--plot", OPT_ID_PLOT, 1, OPT_CYCLES | OPT_TWOPAR),
-    OPT("--size", OPT_ID_SIZE, 1, OPT_CYCLES | OPT_TWOPAR),
-    OPT_NUM("--font-size", OPT_CYCLES | OPT_TWOPAR, page.font_pt, GIVEN(font_given), " pt"),
-    OPT("--journal", OPT_ID_JOURNAL, 0, OPT_CYCLES | OPT_TWOPAR),
-    OPT("--plot-layout", OPT_ID_PLOT_LAYOUT, 1, OPT_CYCLES | OPT_TWOPAR),
+    OPT("--format", OPT_ID_FORMAT, 1, OPT_ALL | OPT_CON | OPT_LIFE),
+    OPT_NUM("--max-amplitude", OPT_CYCLES | OPT_LIFE, max_amplitude_mm, NO_FIELD, " mm"),
+    OPT_NUM("--ntst", OPT_CYCLES | OPT_LIFE, ntst, GIVEN(ntst_given), ""),
+    OPT_NUM("--ncol", OPT_CYCLES | OPT_LIFE, ncol, GIVEN(ncol_given), ""),
+    OPT_NUM("--max-steps", OPT_CYCLES | OPT_LIFE, max_steps, GIVEN(max_steps_given), ""),
+    OPT_NUM("--max-evals", OPT_CYCLES | OPT_LIFE, max_evals, GIVEN(max_evals_given), ""),
+    OPT_NUM("--pd-depth", OPT_CYCLES | OPT_LIFE, pd_depth, GIVEN(pd_depth_given), NULL),
+    OPT("--plot", OPT_ID_PLOT, 1, OPT_CYCLES | OPT_TWOPAR | OPT_LIFE | OPT_CON),
+    OPT("--size", OPT_ID_SIZE, 1, OPT_CYCLES | OPT_TWOPAR | OPT_LIFE | OPT_CON),
+    OPT_NUM("--font-size", OPT_CYCLES | OPT_TWOPAR | OPT_LIFE | OPT_CON, page.font_pt, GIVEN(font_given), " pt"),
+    OPT("--journal", OPT_ID_JOURNAL, 0, OPT_CYCLES | OPT_TWOPAR | OPT_LIFE | OPT_CON),
+    OPT("--plot-layout", OPT_ID_PLOT_LAYOUT, 1, OPT_CYCLES | OPT_TWOPAR | OPT_LIFE | OPT_CON),
     OPT_NUM("--y0", OPT_SIM, y0_mm, GIVEN(y0_given), NULL),
     OPT_NUM("--psi0", OPT_SIM, psi0_mrad, GIVEN(psi0_given), NULL),
     OPT_NUM("--dy0", OPT_SIM, dy0, GIVEN(dy0_given), NULL),
@@ -459,6 +463,9 @@ static const struct cli_option_def cli_option_table[] = {
     OPT("--roll-free", OPT_ID_CON, 0, OPT_CON),
     OPT("--amplitudes", OPT_ID_CON, 1, OPT_CON),
     OPT("--method", OPT_ID_CON, 1, OPT_CON),
+    OPT("--series", OPT_ID_SERIES, 1, OPT_LIFE),
+    OPT_NUM("--operating-speed", OPT_LIFE, operating_speed, GIVEN(operating_speed_given), " m/s"),
+    OPT_NUM("--margin", OPT_LIFE, margin, GIVEN(margin_given), NULL),
 };
 #undef OPT
 #undef OPT_NUM
@@ -599,6 +606,9 @@ static int apply_option(const struct cli_option_def *def, const char *value,
         return parse_conicity_option(&o->con, def->name + 2, value);
     case OPT_ID_CON_OPTION:
         o->con_opts[o->ncon_opts++] = value;
+        return 0;
+    case OPT_ID_SERIES:
+        o->series[o->nseries++] = value;
         return 0;
     case OPT_ID_FORMAT:
         if (strcmp(value, "text") == 0) {
@@ -757,13 +767,15 @@ int main(int argc, char **argv)
     cmd = find_command(argv[1]);
     if (cmd == NULL) {
         fprintf(stderr, "hunting: unknown command \"%s\" (hopf, eig, cycles, simulate, "
-                        "hopf-curve, critical-line, map or conicity; see 'hunting --help')\n", argv[1]);
+                        "hopf-curve, critical-line, map, conicity or life; see 'hunting --help')\n", argv[1]);
         return CLI_EXIT_USAGE;
     }
     set_defaults(&o, cmd);
     o.sets = calloc((size_t)argc, sizeof *o.sets);
     o.con_opts = calloc((size_t)argc, sizeof *o.con_opts);
-    if (o.sets == NULL || o.con_opts == NULL) {
+    o.series = calloc((size_t)argc, sizeof *o.series);
+    if (o.sets == NULL || o.con_opts == NULL || o.series == NULL) {
+        free(o.series);
         free(o.sets);
         free(o.con_opts);
         fprintf(stderr, "hunting: out of memory\n");
@@ -777,15 +789,17 @@ int main(int argc, char **argv)
     if (rc != 0) {
         free(o.sets);
         free(o.con_opts);
+        free(o.series);
         return rc > 0 ? CLI_EXIT_OK : CLI_EXIT_USAGE;
     }
-    rc = o.command == CMD_CONICITY ? CLI_EXIT_OK : prepare_geometry(&o);
+    rc = o.command == CMD_CONICITY || o.command == CMD_LIFE ? CLI_EXIT_OK : prepare_geometry(&o);
     if (rc == CLI_EXIT_OK) {
         rc = cmd->run(&o);
     }
     hunting_geometry_free(o.geometry);
     free(o.sets);
     free(o.con_opts);
+    free(o.series);
 
     if (fflush(stdout) != 0 || ferror(stdout)) {
         fprintf(stderr, "hunting: error writing the output\n");
