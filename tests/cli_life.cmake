@@ -26,3 +26,23 @@ hunting_cli_add_test(life_margin_alone 2 STDERR "--margin needs --operating-spee
   ARGS life --series 0:lma-100k --margin 2)
 hunting_cli_add_test(life_unknown_preset 2 STDERR "unknown preset \"lma-1k\""
   ARGS life --series 0:lma-1k)
+# Pictures (hunting_cli_add_picture_test of tests/cli.cmake, globbed before
+# this file): the service-life chart, the conicity charts.
+if(COMMAND hunting_cli_add_picture_test)
+  hunting_cli_add_picture_test(life_plot_png life.png LAYOUT life_layout.csv MIN_LABELS 1
+    MIN_CURVES 2 ARGS life --series 0:constant:0.1 --series 100000:constant:0.2 --flange none
+    --operating-speed 60)
+  hunting_cli_add_picture_test(conicity_plot_svg conicity.svg
+    ARGS conicity --wheel s1002 --rail 60e1 --amplitudes 1:6:1)
+  hunting_cli_add_picture_test(conicity_lambda_plot_pdf conicity_lambda.pdf
+    ARGS conicity --preset lma-200k)
+endif()
+# The lam(y) table of a model source: constant:0.2 is 0.2 with slope 0.
+hunting_cli_add_test(conicity_lambda_constant 0
+  STDOUT "^y_mm,lambda,dlambda_dy_per_mm\n-1,0\\.2000000000000000[0-9],0\n0,0\\.2[0-9]*,0\n1,0\\.2[0-9]*,0\n$"
+  ARGS conicity --conicity constant:0.2 --amplitudes 1:1:1 --format csv)
+# lma-100k: lam(0) = 0.2710 (MODEL.md)
+hunting_cli_add_test(conicity_lambda_preset 0 STDOUT "\n +0\\.0000 +0\\.27095"
+  ARGS conicity --preset lma-100k --amplitudes 1:1:1)
+hunting_cli_add_test(conicity_lambda_and_profiles 2 STDERR "not both"
+  ARGS conicity --preset lma-100k --wheel s1002)

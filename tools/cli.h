@@ -140,6 +140,9 @@ int parse_whole(const char *option, const char *text, double lo, const char *lo_
 void print_presets(FILE *out);
 void conicity_description(const struct cli_options *o, char *buf, size_t size);
 /* Each of these returns an exit code (CLI_EXIT_*). */
+/* The model's conicity lam(y) of the source (a geometry's lam for delta-r:
+ * and profiles:, after prepare_geometry). */
+int model_conicity(const struct cli_options *o, hunting_conicity **con);
 int build_system(const struct cli_options *o, double speed, hunting_system **sys);
 int check_speed_range(const struct cli_options *o);
 int build_speed_system(const struct cli_options *o, hunting_system **sys);

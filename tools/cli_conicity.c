@@ -26,8 +26,9 @@ void print_conicity_help(FILE *out)
           "                        [--flange-back MM] [--inclination 1:N|TAN] [--r0 MM]\n"
           "                        [--roll-free]\n"
           "       hunting conicity --delta-r FILE\n"
+          "       hunting conicity --preset NAME | --conicity SOURCE [--conicity-option ...]\n"
           "       ... [--amplitudes FROM:TO:STEP] [--method klingel|regression|harmonic]\n"
-          "           [--format text|json|csv]\n"
+          "           [--format text|json|csv] [--plot FILE]\n"
           "\n"
           "Rigid contact geometry of a wheelset on straight track (y from -(TO+2) to TO+2 mm\n"
           "at 0.01 mm, at least +-15 mm) and the equivalent conicity tan gamma_e against the\n"
@@ -49,9 +50,15 @@ void print_conicity_help(FILE *out)
           "  --r0 MM                   rolling radius at the tape circle, both wheels (460)\n"
           "  --roll-free               no wheelset roll (each wheel on its lowest point)\n"
           "  --delta-r FILE            a Delta r table instead of profiles\n"
+          "  --preset NAME, --conicity SOURCE  instead: the table of the model's conicity\n"
+          "                            lam(y) and dlam/dy [1/mm] of any source (as for the\n"
+          "                            model commands; delta-r:, profiles: by the paper's\n"
+          "                            way) at y = -TO, -TO + STEP, ... TO of --amplitudes\n"
           "  --amplitudes FROM:TO:STEP amplitudes [mm] (default 0.5:10:0.5)\n"
           "  --method M                klingel (default), regression or harmonic\n"
-          "  --format text|json|csv    output format (default text)\n",
+          "  --format text|json|csv    output format (default text)\n"
+          "  --plot FILE               tan gamma_e against the amplitude and Delta r against\n"
+          "                            y (.svg, .png or .pdf; --size, --font-size, --journal)\n",
           out);
 }
 
@@ -480,10 +487,134 @@ static void print_csv(const struct con_result *r)
     }
 }
 
+/* The picture: tan gamma_e against the amplitude above Delta r against y. */
+static int conicity_plot(FILE *out, const struct cli_options *o, const struct con_result *r)
+{
+    static const struct cli_plot_style styles[2] = {{"#1f4e9c", 2.0, 0}, {"#c0392b", 1.5, 0}};
+    struct cli_plot_series s0 = {r->amp, r->tg, r->namp, NULL, 0};
+    struct cli_plot_series s1 = {r->y, r->dr, r->n, NULL, 1};
+    struct cli_plot_panel panels[2];
+    memset(panels, 0, sizeof panels);
+    panels[0].xlabel = "amplitude [mm]";
+    panels[0].ylabel = "tan gamma_e";
+    panels[0].series = &s0;
+    panels[0].nseries = 1;
+    panels[1].xlabel = "lateral displacement y [mm]";
+    panels[1].ylabel = "Delta r [mm]";
+    panels[1].series = &s1;
+    panels[1].nseries = 1;
+    char title[160], sub[160];
+    const struct cli_con_options *c = &o->con;
+    if (c->delta_r != NULL)
+        snprintf(title, sizeof title, "Equivalent conicity from %s", c->delta_r);
+    else
+        snprintf(title, sizeof title, "Equivalent conicity: wheel %s, rail %s", c->wheel[0],
+                 c->rail[0]);
+    snprintf(sub, sizeof sub, "method %s%s", con_method_names[c->method],
+             c->roll_free ? ", roll-free" : "");
+    struct cli_plot_chart chart = {title, sub, styles, 2, panels, 2, NULL, 0};
+    return cli_plot_chart(out, &o->page, &chart);
+}
+
+/* conicity --preset/--conicity SOURCE: the model's lam(y) and dlam/dy on
+ * y = -TO, -TO + STEP, ... TO of --amplitudes. */
+static int run_lambda_table(const struct cli_options *o)
+{
+    struct cli_options ro = *o;
+    hunting_conicity *con = NULL;
+    FILE *plot = NULL;
+    if (o->con.wheel[0] != NULL || o->con.rail[0] != NULL || o->con.delta_r != NULL) {
+        fprintf(stderr, "hunting conicity: give --preset/--conicity or profiles (--wheel, "
+                        "--rail) or --delta-r, not both\n");
+        return CLI_EXIT_USAGE;
+    }
+    int rc = open_plot(o, &plot);
+    if (rc == CLI_EXIT_OK) rc = prepare_geometry(&ro);
+    if (rc == CLI_EXIT_OK) rc = model_conicity(&ro, &con);
+    size_t n = (size_t)floor(2.0 * o->con.amp_to / o->con.amp_step + 1e-9) + 1;
+    double *buf = rc == CLI_EXIT_OK ? malloc(3 * n * sizeof(double)) : NULL;
+    if (rc == CLI_EXIT_OK && buf == NULL) {
+        fprintf(stderr, "hunting: out of memory\n");
+        rc = CLI_EXIT_NUMERIC;
+    }
+    double *y = buf, *lam = buf ? buf + n : NULL, *dl = buf ? buf + 2 * n : NULL;
+    for (size_t i = 0; i < n && rc == CLI_EXIT_OK; i++) {
+        double d[4];
+        y[i] = -o->con.amp_to + o->con.amp_step * (double)i;
+        int st = hunting_conicity_eval(con, 1e-3 * y[i], d);
+        if (st != HUNTING_OK) {
+            report_library_error("conicity", st);
+            rc = CLI_EXIT_NUMERIC;
+            break;
+        }
+        lam[i] = d[0];
+        dl[i] = 1e-3 * d[1]; /* per mm */
+    }
+    char desc[4096];
+    conicity_description(&ro, desc, sizeof desc);
+    if (rc == CLI_EXIT_OK) {
+        if (o->format == FMT_JSON) {
+            fputs("{\n  \"source\": ", stdout);
+            cli_json_string(stdout, desc);
+            fputs(",\n  \"lambda\": [", stdout);
+            for (size_t i = 0; i < n; i++) {
+                fputs(i ? ",\n    {" : "\n    {", stdout);
+                json_member("y_mm", y[i], 1);
+                json_member("lambda", lam[i], 0);
+                json_member("dlambda_dy_per_mm", dl[i], 0);
+                fputs("}", stdout);
+            }
+            fputs("\n  ]\n}\n", stdout);
+        } else if (o->format == FMT_CSV) {
+            fputs("y_mm,lambda,dlambda_dy_per_mm\n", stdout);
+            for (size_t i = 0; i < n; i++) {
+                cli_csv_number(stdout, y[i]);
+                fputc(',', stdout);
+                cli_csv_number(stdout, lam[i]);
+                fputc(',', stdout);
+                cli_csv_number(stdout, dl[i]);
+                fputc('\n', stdout);
+            }
+        } else {
+            printf("Conicity lam(y) of %s\n\n        y [mm]       lambda  dlambda/dy [1/mm]\n", desc);
+            for (size_t i = 0; i < n; i++) printf("  %12.4f  %11.6f  %17.6g\n", y[i], lam[i], dl[i]);
+        }
+    }
+    if (plot != NULL) {
+        int ok = rc == CLI_EXIT_OK, written = 0;
+        if (ok) {
+            static const struct cli_plot_style styles[2] = {{"#1f4e9c", 2.0, 0},
+                                                            {"#c0392b", 1.5, 0}};
+            struct cli_plot_series s0 = {y, lam, n, NULL, 0}, s1 = {y, dl, n, NULL, 1};
+            struct cli_plot_panel panels[2];
+            memset(panels, 0, sizeof panels);
+            panels[0].xlabel = "lateral displacement y [mm]";
+            panels[0].ylabel = "lambda";
+            panels[0].series = &s0;
+            panels[0].nseries = 1;
+            panels[1].xlabel = "lateral displacement y [mm]";
+            panels[1].ylabel = "d lambda / dy [1/mm]";
+            panels[1].series = &s1;
+            panels[1].nseries = 1;
+            struct cli_plot_chart chart = {"Conicity lambda(y)", desc, styles, 2, panels, 2, NULL, 0};
+            written = cli_plot_chart(plot, &o->page, &chart) == 0;
+        }
+        rc = close_plot(o, plot, ok, written, rc, NULL);
+    }
+    free(buf);
+    hunting_conicity_free(con);
+    hunting_geometry_free(ro.geometry);
+    return rc;
+}
+
 int run_conicity(const struct cli_options *o)
 {
     struct con_result r;
-    int rc = compute(o, &r);
+    FILE *plot = NULL;
+    if (o->con_given) return run_lambda_table(o);
+    int rc = open_plot(o, &plot);
+    if (rc != CLI_EXIT_OK) return rc;
+    rc = compute(o, &r);
     if (rc == CLI_EXIT_OK) {
         if (o->format == FMT_JSON)
             print_json(o, &r);
@@ -491,6 +622,11 @@ int run_conicity(const struct cli_options *o)
             print_csv(&r);
         else
             print_text(o, &r);
+    }
+    if (plot != NULL) {
+        int ok = rc == CLI_EXIT_OK;
+        int written = ok && conicity_plot(plot, o, &r) == 0;
+        rc = close_plot(o, plot, ok, written, rc, NULL);
     }
     free_result(&r);
     return rc;

@@ -321,7 +321,7 @@ void conicity_title(const struct cli_options *o, char *buf, size_t size)
     snprintf(buf, size, "%s", o->con_arg);
 }
 
-static int make_conicity(const struct cli_options *o, hunting_conicity **con)
+int model_conicity(const struct cli_options *o, hunting_conicity **con)
 {
     int st = HUNTING_OK;
 
@@ -351,12 +351,16 @@ static int make_conicity(const struct cli_options *o, hunting_conicity **con)
         st = hunting_conicity_load_gaussian(con, o->con_arg);
         break;
     case CON_DELTA_R:
-    case CON_PROFILES: /* the geometry of prepare_geometry (cli_conicity.c) */
+    case CON_PROFILES: { /* the geometry of prepare_geometry (cli_conicity.c) */
+        const hunting_conicity *lam = NULL;
         if (o->geometry == NULL) {
             fprintf(stderr, "hunting: %s: the geometry was not prepared\n", o->con_option);
             return CLI_EXIT_NUMERIC;
         }
-        return CLI_EXIT_OK;
+        hunting_geometry_conicity(o->geometry, &lam);
+        st = hunting_conicity_copy(con, lam);
+        break;
+    }
     }
     if (st != HUNTING_OK) {
         if (o->con_kind == CON_TABLE || o->con_kind == CON_GAUSSIAN) {
@@ -412,7 +416,7 @@ int build_system(const struct cli_options *o, double speed, hunting_system **sys
         }
     }
 
-    rc = make_conicity(o, &con);
+    rc = model_conicity(o, &con);
     if (rc != CLI_EXIT_OK) {
         goto done;
     }
