@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "testutil.h"
+#include "core/table.h"
 #include "hunting/hunting.h"
 
 /* Table 1 (MODEL.md). */
@@ -376,12 +377,67 @@ static void test_reprofile(void **state)
     assert_status(hunting_life_reprofile(4, NULL, v1, 40.0, &found, &km), HUNTING_ENULL);
 }
 
+/* The interval search (lib/core/table.c: an interpolation guess, then a
+ * growing bracket) returns what plain bisection returns: the unique lo with
+ * x[lo] <= y < x[lo + 1], 0 at and below x[0] and for NaN, n - 2 at and
+ * above x[n-1]; on uniform, graded and clustered tables, at the nodes and
+ * between them. */
+static size_t bisect(const double *x, size_t n, double y)
+{
+    size_t lo = 0, hi = n - 1;
+    if (!(y > x[0])) return 0;
+    if (y >= x[hi]) return n - 2;
+    while (hi - lo > 1) {
+        size_t mid = lo + (hi - lo) / 2;
+        if (x[mid] <= y)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    return lo;
+}
+
+static void test_interval_search(void **state)
+{
+    (void)state;
+    enum { N = 1000 };
+    double x[N];
+    unsigned seed = 12345u;
+    for (int kind = 0; kind < 4; kind++) {
+        size_t n = kind == 3 ? 2 : N;
+        for (size_t i = 0; i < n; i++) {
+            double t = (double)i / (double)(n - 1);
+            x[i] = kind == 0 ? 0.1 * (double)i                         /* uniform */
+                   : kind == 1 ? t * t * t                              /* graded */
+                               : kind == 2 ? 20.0 * sinh(8.0 * (t - 0.5)) /* clustered */
+                                           : (double)i;
+        }
+        for (size_t i = 0; i < n; i++) {
+            assert_int_equal(hx_interval(x, n, x[i]), bisect(x, n, x[i]));
+            double next = i + 1 < n ? x[i + 1] : x[i] + 1.0;
+            assert_int_equal(hx_interval(x, n, 0.5 * (x[i] + next)), bisect(x, n, 0.5 * (x[i] + next)));
+            assert_int_equal(hx_interval(x, n, nextafter(x[i], -INFINITY)),
+                             bisect(x, n, nextafter(x[i], -INFINITY)));
+        }
+        for (int k = 0; k < 20000; k++) {
+            seed = seed * 1664525u + 1013904223u;
+            double u = (double)(seed >> 8) / 16777216.0;
+            double y = x[0] - 1.0 + u * (x[n - 1] - x[0] + 2.0);
+            assert_int_equal(hx_interval(x, n, y), bisect(x, n, y));
+        }
+        assert_int_equal(hx_interval(x, n, NAN), 0);
+        assert_int_equal(hx_interval(x, n, INFINITY), n - 2);
+        assert_int_equal(hx_interval(x, n, -INFINITY), 0);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_cone_two_ways),       cmocka_unit_test(test_shifted_equilibrium),
         cmocka_unit_test(test_smoothing_step),      cmocka_unit_test(test_geometry_errors),
         cmocka_unit_test(test_s1002_two_ways),      cmocka_unit_test(test_reprofile),
+        cmocka_unit_test(test_interval_search),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
