@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "testutil.h"
+#include "cone_fixture.h"
 #include "core/table.h"
 #include "hunting/hunting.h"
 
@@ -25,38 +26,6 @@ static double vh(double kg, double lc, double ly)
     double A = M * C2 + JJ * C1, Bq = C1 * Kp + C2 * Ky, P = M * Kp + JJ * Ky;
     double Q = Ky * Kp + 4 * F11 * F22 * B * lc / R0;
     return sqrt(A * Bq * C1 * C2 / (A * A * Q + Bq * Bq * M * JJ - A * Bq * P));
-}
-
-/* A cone (slope gamma) on knife-edge rails at u = +-l with rolling radius
- * r0 (as tests/test_profiles.c: the tips at the tape circles). */
-static hunting_contact *cone_on_knives(double gamma, double l, double r0)
-{
-    enum { NW = 281, NR = 801 };
-    double yw[NW], zw[NW], yr[NR], zr[NR];
-    for (int i = 0; i < NW; i++) {
-        yw[i] = 0.5 * i;
-        zw[i] = -gamma * (yw[i] - 70.0);
-    }
-    const double eps = 0.01;
-    for (int i = 0; i < NR; i++) {
-        double t = (i - 400) / 400.0;
-        yr[i] = 20.0 * sinh(8.0 * t) / sinh(8.0);
-        zr[i] = -(sqrt(yr[i] * yr[i] + eps * eps) - eps);
-    }
-    hunting_profile *w, *r;
-    assert_ok(hunting_profile_create(&w, HUNTING_PROFILE_WHEEL, NW, yw, zw));
-    assert_ok(hunting_profile_create(&r, HUNTING_PROFILE_RAIL, NR, yr, zr));
-    hunting_contact *c;
-    assert_ok(hunting_contact_create(&c, w, NULL, r, NULL));
-    double pg = sqrt((14.0 + eps) * (14.0 + eps) - eps * eps);
-    assert_ok(hunting_contact_set(c, HUNTING_CONTACT_INCLINATION, 0.0));
-    assert_ok(hunting_contact_set(c, HUNTING_CONTACT_GAUGE_MM, 2.0 * (l - pg)));
-    assert_ok(hunting_contact_set(c, HUNTING_CONTACT_FLANGE_BACK_MM, 2.0 * (l - 70.0)));
-    assert_ok(hunting_contact_set(c, HUNTING_CONTACT_R0_LEFT_MM, r0));
-    assert_ok(hunting_contact_set(c, HUNTING_CONTACT_R0_RIGHT_MM, r0));
-    hunting_profile_free(w);
-    hunting_profile_free(r);
-    return c;
 }
 
 static double first_hopf(const hunting_system *s, double vmin, double vmax, double *x)
@@ -102,7 +71,7 @@ static void test_cone_two_ways(void **state)
     (void)state;
     const double gamma = 0.1, l = 746.5, r0 = 430.0;
     const double lam = gamma * l / (l - gamma * r0);
-    hunting_contact *c = cone_on_knives(gamma, l, r0);
+    hunting_contact *c = cone_on_knives(gamma, l, r0, 1);
     hunting_geometry *g;
     assert_ok(hunting_geometry_create_from_contact(&g, c, HUNTING_EQCON_KLINGEL, 12.0,
                                                    HUNTING_GEOMETRY_SMOOTHING_AUTO));

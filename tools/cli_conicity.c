@@ -487,22 +487,37 @@ static void print_csv(const struct con_result *r)
     }
 }
 
+/* A picture of two stacked curves: (x0, y0) over (x1, y1). */
+struct two_curves {
+    const double *x[2], *y[2];
+    size_t n[2];
+    const char *xlabel[2], *ylabel[2];
+};
+
+static int plot_two_curves(FILE *out, const struct cli_options *o, const char *title,
+                           const char *sub, const struct two_curves *c)
+{
+    static const struct cli_plot_style styles[2] = {{"#1f4e9c", 2.0, 0}, {"#c0392b", 1.5, 0}};
+    struct cli_plot_series s[2];
+    struct cli_plot_panel panels[2];
+    memset(panels, 0, sizeof panels);
+    for (int k = 0; k < 2; k++) {
+        s[k] = (struct cli_plot_series){c->x[k], c->y[k], c->n[k], NULL, k};
+        panels[k].xlabel = c->xlabel[k];
+        panels[k].ylabel = c->ylabel[k];
+        panels[k].series = &s[k];
+        panels[k].nseries = 1;
+    }
+    struct cli_plot_chart chart = {title, sub, styles, 2, panels, 2, NULL, 0};
+    return cli_plot_chart(out, &o->page, &chart);
+}
+
 /* The picture: tan gamma_e against the amplitude above Delta r against y. */
 static int conicity_plot(FILE *out, const struct cli_options *o, const struct con_result *r)
 {
-    static const struct cli_plot_style styles[2] = {{"#1f4e9c", 2.0, 0}, {"#c0392b", 1.5, 0}};
-    struct cli_plot_series s0 = {r->amp, r->tg, r->namp, NULL, 0};
-    struct cli_plot_series s1 = {r->y, r->dr, r->n, NULL, 1};
-    struct cli_plot_panel panels[2];
-    memset(panels, 0, sizeof panels);
-    panels[0].xlabel = "amplitude [mm]";
-    panels[0].ylabel = "tan gamma_e";
-    panels[0].series = &s0;
-    panels[0].nseries = 1;
-    panels[1].xlabel = "lateral displacement y [mm]";
-    panels[1].ylabel = "Delta r [mm]";
-    panels[1].series = &s1;
-    panels[1].nseries = 1;
+    struct two_curves tc = {{r->amp, r->y}, {r->tg, r->dr}, {r->namp, r->n},
+                            {"amplitude [mm]", "lateral displacement y [mm]"},
+                            {"tan gamma_e", "Delta r [mm]"}};
     char title[160], sub[160];
     const struct cli_con_options *c = &o->con;
     if (c->delta_r != NULL)
@@ -512,8 +527,7 @@ static int conicity_plot(FILE *out, const struct cli_options *o, const struct co
                  c->rail[0]);
     snprintf(sub, sizeof sub, "method %s%s", con_method_names[c->method],
              c->roll_free ? ", roll-free" : "");
-    struct cli_plot_chart chart = {title, sub, styles, 2, panels, 2, NULL, 0};
-    return cli_plot_chart(out, &o->page, &chart);
+    return plot_two_curves(out, o, title, sub, &tc);
 }
 
 /* conicity --preset/--conicity SOURCE: the model's lam(y) and dlam/dy on
@@ -583,21 +597,10 @@ static int run_lambda_table(const struct cli_options *o)
     if (plot != NULL) {
         int ok = rc == CLI_EXIT_OK, written = 0;
         if (ok) {
-            static const struct cli_plot_style styles[2] = {{"#1f4e9c", 2.0, 0},
-                                                            {"#c0392b", 1.5, 0}};
-            struct cli_plot_series s0 = {y, lam, n, NULL, 0}, s1 = {y, dl, n, NULL, 1};
-            struct cli_plot_panel panels[2];
-            memset(panels, 0, sizeof panels);
-            panels[0].xlabel = "lateral displacement y [mm]";
-            panels[0].ylabel = "lambda";
-            panels[0].series = &s0;
-            panels[0].nseries = 1;
-            panels[1].xlabel = "lateral displacement y [mm]";
-            panels[1].ylabel = "d lambda / dy [1/mm]";
-            panels[1].series = &s1;
-            panels[1].nseries = 1;
-            struct cli_plot_chart chart = {"Conicity lambda(y)", desc, styles, 2, panels, 2, NULL, 0};
-            written = cli_plot_chart(plot, &o->page, &chart) == 0;
+            struct two_curves tc = {{y, y}, {lam, dl}, {n, n},
+                                    {"lateral displacement y [mm]", "lateral displacement y [mm]"},
+                                    {"lambda", "d lambda / dy [1/mm]"}};
+            written = plot_two_curves(plot, o, "Conicity lambda(y)", desc, &tc) == 0;
         }
         rc = close_plot(o, plot, ok, written, rc, NULL);
     }

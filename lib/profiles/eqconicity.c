@@ -34,6 +34,7 @@
 #include "cont/cont.h"
 #include "core/status.h"
 #include "profiles/profiles.h"
+#include "hunting/geometry.h"
 
 struct hx_dr {
     /* table */
@@ -554,30 +555,15 @@ int hunting_conicity_create_from_delta_r(hunting_conicity **out, size_t n, const
 int hunting_conicity_create_from_contact(hunting_conicity **out, const hunting_contact *c,
                                          int method, double max_amplitude_mm)
 {
+    /* the geometry's lam(y) (lib/profiles/geometry.c: the same table and
+     * hunting_conicity_create_from_delta_r with step 0.25 mm) */
     HX_CHECK_NULL(out);
     *out = NULL;
-    HX_CHECK_NULL(c);
-    int rc = hx_check_finite(__func__, "max_amplitude_mm", max_amplitude_mm);
-    if (rc != HUNTING_OK) return rc;
-    if (!(max_amplitude_mm >= 0.5 && max_amplitude_mm <= 30.0))
-        return hx_fail(HUNTING_ERANGE, __func__, "max_amplitude_mm = %g must be in [0.5, 30]",
-                       max_amplitude_mm);
-    double ext = max_amplitude_mm + 2.0;
-    hunting_contact_table *t = NULL;
-    rc = hunting_contact_compute(c, -ext, ext, 0.01, &t);
-    if (rc != HUNTING_OK) return rc;
-    size_t n = hunting_contact_table_size(t);
-    double *y = malloc(2 * n * sizeof(double));
-    if (y == NULL) {
-        hunting_contact_table_free(t);
-        return hx_fail(HUNTING_ENOMEM, __func__, "cannot allocate %zu rows", n);
-    }
-    double *d = y + n;
-    rc = hunting_contact_table_column(t, HUNTING_CONTACT_Y_MM, n, y);
-    if (rc == HUNTING_OK) rc = hunting_contact_table_column(t, HUNTING_CONTACT_DELTA_R_MM, n, d);
-    hunting_contact_table_free(t);
-    if (rc == HUNTING_OK)
-        rc = hunting_conicity_create_from_delta_r(out, n, y, d, method, max_amplitude_mm, 0.25);
-    free(y);
+    hunting_geometry *g = NULL;
+    const hunting_conicity *lam = NULL;
+    int rc = hunting_geometry_create_from_contact(&g, c, method, max_amplitude_mm, 0.0);
+    if (rc == HUNTING_OK) rc = hunting_geometry_conicity(g, &lam);
+    if (rc == HUNTING_OK) rc = hunting_conicity_copy(out, lam);
+    hunting_geometry_free(g);
     return rc;
 }
