@@ -3,8 +3,8 @@
  * 1, 2, ..., 10 mm, per profile pair; then profile -> conicity -> V_H.
  * Figures are CPU time (clock()), the median of 5 runs.  Target (issue 11):
  * <= 5 ms per pair for geometry + conicity, <= 100 ms for the chain to V_H
- * and V_N (V_N is not timed here: see bench_cycles).  Also prints tan gamma_e
- * at 3 mm and the nonlinearity parameter of each pair. */
+ * and V_N, by the paper's and the direct way.  Also prints tan gamma_e at 3 mm
+ * and the nonlinearity parameter of each pair. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -114,6 +114,63 @@ int main(void)
     printf("\nchain S1002/60E1 1:40 -> lam(y) (+-13 mm, 0.25 mm) -> V_H: %.2f ms CPU, V_H = %.3f m/s"
            " (Table 1 vehicle, no flange law)\n",
            tch[RUNS / 2], vh);
+
+    /* the chain by either way (geometry.h): profiles -> geometry (+-17 mm,
+     * automatic smoothing) -> V_H (hunting_hopf_find) -> V_N (the cycles of
+     * the first Hopf point, the library's wheelset options) */
+    for (int way = 0; way < 2; way++) {
+        double tg[RUNS], th[RUNS], tv[RUNS], vn = NAN, eps = NAN, l1 = NAN;
+        int found = 0;
+        for (int k = 0; k < RUNS; k++) {
+            double t0 = cpu();
+            hunting_geometry *g;
+            if (check(hunting_geometry_create_from_contact(&g, c, HUNTING_EQCON_KLINGEL, 15.0,
+                                                           HUNTING_GEOMETRY_SMOOTHING_AUTO),
+                      "geometry"))
+                return 1;
+            double t1 = cpu();
+            hunting_vehicle *v;
+            hunting_flange *f;
+            hunting_system *s;
+            hunting_vehicle_create(&v);
+            hunting_flange_create_none(&f);
+            hunting_wheelset_create_geometry(&s, v, g, way, f, 40.0);
+            hunting_hopf_list *h;
+            if (check(hunting_hopf_find(s, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, 0, &h), "hopf"))
+                return 1;
+            double t2 = cpu();
+            hunting_cycle_options *co;
+            hunting_cycle_branch *b = NULL;
+            hunting_cycle_options_create(&co);
+            hunting_cycle_options_wheelset(co);
+            if (hunting_hopf_count(h) > 0) {
+                hunting_hopf_param(h, 0, &vh);
+                hunting_hopf_lyapunov(h, 0, &l1, NULL);
+                if (check(hunting_cycles_from_hopf(s, HUNTING_WHEELSET_V, h, 0, co, &b), "cycles") ==
+                    HUNTING_OK)
+                    hunting_cycle_nonlinear_critical(b, &found, &vn, NULL, NULL);
+            }
+            double t3 = cpu();
+            hunting_geometry_smoothing(g, &eps);
+            tg[k] = (t1 - t0) * 1e3;
+            th[k] = (t2 - t1) * 1e3;
+            tv[k] = (t3 - t2) * 1e3;
+            hunting_cycle_branch_free(b);
+            hunting_cycle_options_free(co);
+            hunting_hopf_list_free(h);
+            hunting_system_free(s);
+            hunting_flange_free(f);
+            hunting_vehicle_free(v);
+            hunting_geometry_free(g);
+        }
+        qsort(tg, RUNS, sizeof tg[0], cmp);
+        qsort(th, RUNS, sizeof th[0], cmp);
+        qsort(tv, RUNS, sizeof tv[0], cmp);
+        printf("%s way (smoothing %g mm): geometry %.2f ms + V_H %.2f ms + V_N %.2f ms CPU; "
+               "V_H = %.3f m/s, l1 = %.4g, V_N = %s%.3f m/s\n",
+               hunting_way_name(way), eps, tg[RUNS / 2], th[RUNS / 2], tv[RUNS / 2], vh, l1,
+               found ? "" : "(none) ", found ? vn : NAN);
+    }
     hunting_contact_free(c);
     hunting_profile_free(w);
     hunting_profile_free(r);
