@@ -309,41 +309,63 @@ static void test_s1002_two_ways(void **state)
     hunting_profile_free(r);
 }
 
-/* Re-profiling mileage against hand-made series with closed-form answers. */
+/* Re-profiling mileages against hand-made series with closed-form answers. */
+static double by_vh(size_t n, const double *m, const double *v, double thr, int *found)
+{
+    int f[2];
+    double km[2];
+    assert_ok(hunting_life_reprofile(n, m, v, NULL, thr, f, km));
+    assert_int_equal(f[HUNTING_LIFE_BY_NONLINEAR], 0);
+    assert_true(isnan(km[HUNTING_LIFE_BY_NONLINEAR]));
+    *found = f[HUNTING_LIFE_BY_HOPF];
+    return km[HUNTING_LIFE_BY_HOPF];
+}
+
 static void test_reprofile(void **state)
 {
     (void)state;
-    int found;
-    double km;
+    int found, f[2];
+    double km, k2[2];
     /* V(m) = 100 - 5e-4 m on four rows: falls below 40 at m = 120000 exactly */
     const double m1[4] = {0, 50000, 100000, 200000}, v1[4] = {100, 75, 50, 0};
-    assert_ok(hunting_life_reprofile(4, m1, v1, 40.0, &found, &km));
+    km = by_vh(4, m1, v1, 40.0, &found);
     assert_int_equal(found, 1);
     assert_close(km, 120000.0, 1e-15);
     /* not monotone: the first crossing, 50000 (40 - 50) / (38 - 50) */
     const double v2[4] = {50, 38, 45, 30};
-    assert_ok(hunting_life_reprofile(4, m1, v2, 40.0, &found, &km));
+    km = by_vh(4, m1, v2, 40.0, &found);
     assert_int_equal(found, 1);
     assert_close(km, 50000.0 * 10.0 / 12.0, 1e-15);
     /* above the threshold again after the first crossing: still the first */
     const double v3[4] = {50, 45, 35, 60};
-    assert_ok(hunting_life_reprofile(4, m1, v3, 40.0, &found, &km));
+    km = by_vh(4, m1, v3, 40.0, &found);
     assert_close(km, 50000.0 + 50000.0 * 5.0 / 10.0, 1e-15);
     /* equal is not below; the first row below: its own mileage */
     const double v4[4] = {40, 40, 41, 40};
-    assert_ok(hunting_life_reprofile(4, m1, v4, 40.0, &found, &km));
+    km = by_vh(4, m1, v4, 40.0, &found);
     assert_int_equal(found, 0);
     assert_true(isnan(km));
-    assert_ok(hunting_life_reprofile(4, m1, v2, 60.0, &found, &km));
+    km = by_vh(4, m1, v2, 60.0, &found);
     assert_int_equal(found, 1);
     assert_true(km == 0.0);
+    /* V_N with a row without a stable cycle below V_H (NaN): it counts with
+     * its V_H.  V_H = v1 crosses 40 at 120000; V_N = (NaN -> 100, 30, ...)
+     * crosses between 0 and 50000: 50000 (40 - 100) / (30 - 100) */
+    const double vn[4] = {NAN, 30, 45, NAN};
+    assert_ok(hunting_life_reprofile(4, m1, v1, vn, 40.0, f, k2));
+    assert_int_equal(f[HUNTING_LIFE_BY_HOPF], 1);
+    assert_int_equal(f[HUNTING_LIFE_BY_NONLINEAR], 1);
+    assert_close(k2[HUNTING_LIFE_BY_HOPF], 120000.0, 1e-15);
+    assert_close(k2[HUNTING_LIFE_BY_NONLINEAR], 50000.0 * 60.0 / 70.0, 1e-15);
     /* errors */
-    const double bad[4] = {0, 50000, 50000, 1e5}, vn[4] = {50, NAN, 45, 30};
-    assert_status(hunting_life_reprofile(4, bad, v1, 40.0, &found, &km), HUNTING_EUNSORTED);
-    assert_status(hunting_life_reprofile(4, m1, vn, 40.0, &found, &km), HUNTING_ENONFINITE);
-    assert_status(hunting_life_reprofile(0, m1, v1, 40.0, &found, &km), HUNTING_EEMPTY);
-    assert_status(hunting_life_reprofile(4, m1, v1, INFINITY, &found, &km), HUNTING_ENONFINITE);
-    assert_status(hunting_life_reprofile(4, NULL, v1, 40.0, &found, &km), HUNTING_ENULL);
+    const double bad[4] = {0, 50000, 50000, 1e5}, vnan[4] = {50, NAN, 45, 30};
+    const double vinf[4] = {50, INFINITY, 45, 30};
+    assert_status(hunting_life_reprofile(4, bad, v1, NULL, 40.0, f, k2), HUNTING_EUNSORTED);
+    assert_status(hunting_life_reprofile(4, m1, vnan, NULL, 40.0, f, k2), HUNTING_ENONFINITE);
+    assert_status(hunting_life_reprofile(4, m1, v1, vinf, 40.0, f, k2), HUNTING_ENONFINITE);
+    assert_status(hunting_life_reprofile(0, m1, v1, NULL, 40.0, f, k2), HUNTING_EEMPTY);
+    assert_status(hunting_life_reprofile(4, m1, v1, NULL, INFINITY, f, k2), HUNTING_ENONFINITE);
+    assert_status(hunting_life_reprofile(4, NULL, v1, NULL, 40.0, f, k2), HUNTING_ENULL);
 }
 
 /* The interval search (lib/core/table.c: an interpolation guess, then a

@@ -52,7 +52,6 @@ struct life_row {
     int way;          /* -1: no geometry */
     double smoothing; /* mm */
     const char *flange;
-    double vh_eff, vn_eff; /* the values the re-profiling rule uses */
 };
 
 /* MILEAGE_KM:SOURCE into row k: its analysis.  Returns an exit code. */
@@ -99,8 +98,6 @@ static int life_row(const struct cli_options *o, const char *spec, struct life_r
                 row->s.note);
         return CLI_EXIT_NUMERIC;
     }
-    row->vh_eff = row->s.have_hopf ? row->s.vh : o->vmax;
-    row->vn_eff = row->s.vn_found ? row->s.vn : row->vh_eff;
     return CLI_EXIT_OK;
 }
 
@@ -110,7 +107,7 @@ struct life_result {
     int have_threshold;
     double threshold;
     int found[2];
-    double km[2]; /* by V_H, by V_N */
+    double km[2]; /* enum hunting_life_by: by V_H, by V_N */
 };
 
 static int life_compute(const struct cli_options *o, struct life_result *r)
@@ -149,17 +146,16 @@ static int life_compute(const struct cli_options *o, struct life_result *r)
         return CLI_EXIT_NUMERIC;
     }
     for (size_t k = 0; k < r->n; k++) {
-        buf[k] = r->rows[k].km;
-        buf[r->n + k] = r->rows[k].vh_eff;
-        buf[2 * r->n + k] = r->rows[k].vn_eff;
+        const struct life_row *w = &r->rows[k];
+        buf[k] = w->km;
+        buf[r->n + k] = w->s.have_hopf ? w->s.vh : o->vmax; /* a lower bound */
+        buf[2 * r->n + k] = w->s.vn_found ? w->s.vn : NAN;  /* counts with its V_H */
     }
-    for (int j = 0; j < 2 && rc == CLI_EXIT_OK; j++) {
-        int st = hunting_life_reprofile(r->n, buf, buf + (size_t)(j + 1) * r->n, r->threshold,
-                                        &r->found[j], &r->km[j]);
-        if (st != HUNTING_OK) {
-            report_library_error("life: re-profiling mileage", st);
-            rc = CLI_EXIT_NUMERIC;
-        }
+    int st = hunting_life_reprofile(r->n, buf, buf + r->n, buf + 2 * r->n, r->threshold, r->found,
+                                    r->km);
+    if (st != HUNTING_OK) {
+        report_library_error("life: re-profiling mileage", st);
+        rc = CLI_EXIT_NUMERIC;
     }
     free(buf);
     return rc;

@@ -18,18 +18,30 @@
 
 HUNTING_BEGIN_DECLS
 
-/* The first mileage at which speed(mileage) < threshold, speed linear
- * between the n rows (mileage_km strictly increasing, speed finite): *found
- * = 1 and *km = mileage_km[0] when row 0 is already below; otherwise the
- * crossing in the first interval [i - 1, i] with speed[i - 1] >= threshold >
- * speed[i],
+/* Index of the re-profiling mileages of hunting_life_reprofile. */
+enum hunting_life_by {
+    HUNTING_LIFE_BY_HOPF = 0,     /* by V_H */
+    HUNTING_LIFE_BY_NONLINEAR = 1 /* by V_N */
+};
+
+/* The first mileage at which V_H, and the first at which V_N, falls below
+ * threshold (operating speed + margin, m/s), each speed linear between the n
+ * rows (mileage_km strictly increasing).  hopf_speed[i] must be finite (for
+ * a row without a Hopf point in the analysed range pass the range's end: a
+ * lower bound).  nonlinear_speed may be NULL (km[1] is then NaN, found[1] 0);
+ * a NaN entry is a row without a stable cycle below V_H, which counts with
+ * its V_H (hunting starts there).  For each speed: found = 1 and km =
+ * mileage_km[0] when row 0 is already below; otherwise the crossing in the
+ * first interval [i - 1, i] with v[i - 1] >= threshold > v[i],
  *   km = m[i-1] + (threshold - v[i-1]) (m[i] - m[i-1]) / (v[i] - v[i-1]);
- * *found = 0 (and *km = NaN) when no row falls below.  A speed equal to the
- * threshold is not below it.  Errors: HUNTING_ENULL, HUNTING_EEMPTY (n = 0),
- * HUNTING_ENONFINITE (a non-finite mileage, speed or threshold),
- * HUNTING_EUNSORTED (mileages not strictly increasing). */
-HUNTING_API int hunting_life_reprofile(size_t n, const double *mileage_km, const double *speed,
-                                       double threshold, int *found, double *km);
+ * found = 0 (km NaN) when no row falls below.  A speed equal to the
+ * threshold is not below it.  found[] and km[] are indexed by enum
+ * hunting_life_by.  Errors: HUNTING_ENULL, HUNTING_EEMPTY (n = 0),
+ * HUNTING_ENONFINITE (a non-finite mileage, V_H, V_N other than NaN, or
+ * threshold), HUNTING_EUNSORTED (mileages not strictly increasing). */
+HUNTING_API int hunting_life_reprofile(size_t n, const double *mileage_km,
+                                       const double *hopf_speed, const double *nonlinear_speed,
+                                       double threshold, int found[2], double km[2]);
 
 HUNTING_END_DECLS
 
