@@ -101,7 +101,7 @@ int main(void)
         hunting_flange_create_none(&f);
         hunting_wheelset_create(&s, v, con, f, 40.0);
         hunting_hopf_list *h;
-        if (check(hunting_hopf_find(s, HUNTING_WHEELSET_V, 5.0, 300.0, NULL, 0, &h), "hopf")) return 1;
+        if (check(hunting_hopf_find(s, HUNTING_WHEELSET_V, 5.0, 300.0, NULL, NULL, &h), "hopf")) return 1;
         if (hunting_hopf_count(h) > 0) hunting_hopf_param(h, 0, &vh);
         tch[k] = (cpu() - t0) * 1e3;
         hunting_hopf_list_free(h);
@@ -136,13 +136,13 @@ int main(void)
             hunting_flange_create_none(&f);
             hunting_wheelset_create_geometry(&s, v, g, way, f, 40.0);
             hunting_hopf_list *h;
-            if (check(hunting_hopf_find(s, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, 0, &h), "hopf"))
+            if (check(hunting_hopf_find(s, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, NULL, &h), "hopf"))
                 return 1;
             double t2 = cpu();
-            hunting_cycle_options *co;
+            hunting_options *co;
             hunting_cycle_branch *b = NULL;
-            hunting_cycle_options_create(&co);
-            hunting_cycle_options_wheelset(co);
+            hunting_options_create(&co, HUNTING_ANALYSIS_CYCLES);
+            hunting_options_wheelset(co);
             if (hunting_hopf_count(h) > 0) {
                 hunting_hopf_param(h, 0, &vh);
                 hunting_hopf_lyapunov(h, 0, &l1, NULL);
@@ -156,7 +156,7 @@ int main(void)
             th[k] = (t2 - t1) * 1e3;
             tv[k] = (t3 - t2) * 1e3;
             hunting_cycle_branch_free(b);
-            hunting_cycle_options_free(co);
+            hunting_options_free(co);
             hunting_hopf_list_free(h);
             hunting_system_free(s);
             hunting_flange_free(f);

@@ -31,7 +31,7 @@ static double vh(double kg, double lc, double ly)
 static double first_hopf(const hunting_system *s, double vmin, double vmax, double *x)
 {
     hunting_hopf_list *h;
-    assert_ok(hunting_hopf_find(s, HUNTING_WHEELSET_V, vmin, vmax, NULL, 0, &h));
+    assert_ok(hunting_hopf_find(s, HUNTING_WHEELSET_V, vmin, vmax, NULL, NULL, &h));
     assert_int_equal(hunting_hopf_count(h), 1);
     double v;
     assert_ok(hunting_hopf_param(h, 0, &v));
