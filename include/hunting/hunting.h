@@ -21,5 +21,7 @@
 #include "twopar.h"
 #include "profile.h"
 #include "contact.h"
+#include "geometry.h"
+#include "life.h"
 
 #endif
