@@ -20,3 +20,13 @@ foreach(gfile IN LISTS HUNTING_GOLDEN_FILES)
     set_tests_properties(golden_${gname} PROPERTIES TIMEOUT 60 LABELS golden)
   endforeach()
 endforeach()
+
+# The checker can fail: every case of selftest/wrong.json is wrong on purpose
+# (a V_H 1e-9 off, the wrong type, a missing point, a number that is not null).
+foreach(gname speed_off_by_1e-9 wrong_type missing_field not_null)
+  add_test(NAME golden_selftest_${gname}
+    COMMAND ${CMAKE_COMMAND} -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden/selftest/wrong.json
+            -DCASE=${gname} -P ${CMAKE_CURRENT_SOURCE_DIR}/golden/golden_check.cmake
+            -- $<TARGET_FILE:hunting_cli>)
+  set_tests_properties(golden_selftest_${gname} PROPERTIES WILL_FAIL TRUE TIMEOUT 60 LABELS golden)
+endforeach()

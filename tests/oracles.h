@@ -4,7 +4,41 @@
 #ifndef HUNTING_ORACLES_H
 #define HUNTING_ORACLES_H
 
+#include <math.h>
+
 #include "hunting/hunting.h"
+
+/* ---- the wheelset's linear critical speed: Routh-Hurwitz closed form ----------
+ * docs/model.md: with C1 = 2 f22, C2 = 2 f11 b^2, Ky' = K1y + W lam / b + kf,
+ * Kp' = K1x b1^2 - W b lam, A = m C2 + J C1, B = C1 Kp' + C2 Ky',
+ * P = m Kp' + J Ky', Q = Ky' Kp' + 4 f11 f22 b lam / r0:
+ * V_c^2 = A B C1 C2 / (A^2 Q + B^2 m J - A B P), omega^2 = B / A.  kf is an
+ * extra linear lateral stiffness (the flange law's Ft'(0)); lam the conicity
+ * at y = 0.  Returns 0 when the denominator is <= 0 (no Hopf point). */
+struct ws_params {
+    double m, J, r0, b, b1, K1x, K1y, f11, f22, W;
+};
+
+/* Table 1 of the paper (SI units). */
+static inline struct ws_params ws_table1(void)
+{
+    struct ws_params q = {1780, 967, 0.43, 0.7465, 1.0, 2e6, 2e6, 1.5e6, 1.5e6, 7e4};
+    return q;
+}
+
+static inline int ws_closed_form(const struct ws_params *q, double lam, double kf, double *vc,
+                                 double *om)
+{
+    double C1 = 2 * q->f22, C2 = 2 * q->f11 * q->b * q->b;
+    double Ky = q->K1y + q->W * lam / q->b + kf, Kp = q->K1x * q->b1 * q->b1 - q->W * q->b * lam;
+    double A = q->m * C2 + q->J * C1, B = C1 * Kp + C2 * Ky, P = q->m * Kp + q->J * Ky;
+    double Q = Ky * Kp + 4 * q->f11 * q->f22 * q->b * lam / q->r0;
+    double den = A * A * Q + B * B * q->m * q->J - A * B * P;
+    if (!(den > 0)) return 0;
+    *vc = sqrt(A * B * C1 * C2 / den);
+    *om = sqrt(B / A);
+    return 1;
+}
 
 /* ---- Stuart-Landau: w' = (mu + i w0) w + (a + i b) w |w|^2, w = x1 + i x2 ----
  * p = (mu, w0, a, b).  The cubic term is N(z) = (z.z) M z, M = [[a,-b],[b,a]],

@@ -9,25 +9,6 @@
 
 /* ---- the wheelset with constant conicity: Routh-Hurwitz closed form ---------- */
 
-struct ws_params {
-    double m, J, r0, b, b1, K1x, K1y, f11, f22, W;
-};
-
-/* V_c and omega_H of docs/model.md; kf is an extra linear lateral stiffness (the
- * flange law's Ft'(0)).  Returns 0 when the denominator is <= 0. */
-static int closed_form(const struct ws_params *q, double lam, double kf, double *vc, double *om)
-{
-    double C1 = 2 * q->f22, C2 = 2 * q->f11 * q->b * q->b;
-    double Ky = q->K1y + q->W * lam / q->b + kf, Kp = q->K1x * q->b1 * q->b1 - q->W * q->b * lam;
-    double A = q->m * C2 + q->J * C1, B = C1 * Kp + C2 * Ky, P = q->m * Kp + q->J * Ky;
-    double Q = Ky * Kp + 4 * q->f11 * q->f22 * q->b * lam / q->r0;
-    double den = A * A * Q + B * B * q->m * q->J - A * B * P;
-    if (!(den > 0)) return 0;
-    *vc = sqrt(A * B * C1 * C2 / den);
-    *om = sqrt(B / A);
-    return 1;
-}
-
 static hunting_system *make_wheelset(const struct ws_params *q, hunting_conicity *c, hunting_flange *f)
 {
     hunting_vehicle *v;
@@ -40,12 +21,10 @@ static hunting_system *make_wheelset(const struct ws_params *q, hunting_conicity
     return s;
 }
 
-static const struct ws_params table1 = {1780, 967, 0.43, 0.7465, 1.0, 2e6, 2e6, 1.5e6, 1.5e6, 7e4};
-
 static void test_closed_form_constant_conicity(void **state)
 {
     (void)state;
-    struct ws_params sets[4] = {table1, table1, table1, table1};
+    struct ws_params sets[4] = {ws_table1(), ws_table1(), ws_table1(), ws_table1()};
     sets[1].K1x = 5e6;
     sets[1].K1y = 1e6;
     sets[2].f11 = 8e6;
@@ -63,7 +42,7 @@ static void test_closed_form_constant_conicity(void **state)
         for (int l = 0; l < 4; l++)
             for (int fl = 0; fl < 2; fl++) {
                 double kf = fl ? 2 * HUNTING_FLANGE_EXP_P1 * HUNTING_FLANGE_EXP_Q1 : 0.0, vc, om;
-                if (!closed_form(&sets[k], lams[l], kf, &vc, &om)) continue;
+                if (!ws_closed_form(&sets[k], lams[l], kf, &vc, &om)) continue;
                 if (vc < 1 || vc > 1000) continue;
                 hunting_conicity *c;
                 assert_ok(hunting_conicity_create_constant(&c, lams[l]));
@@ -91,12 +70,13 @@ static void test_model_md_values(void **state)
     /* docs/model.md: lam = 0.05 -> 140.9088, 0.1 -> 81.9576, 0.2 -> 53.7691, 0.3 -> 42.9186 m/s */
     (void)state;
     const double lams[] = {0.05, 0.1, 0.2, 0.3}, vcs[] = {140.9088, 81.9576, 53.7691, 42.9186};
+    const struct ws_params t1 = ws_table1();
     hunting_flange *f;
     assert_ok(hunting_flange_create_none(&f));
     for (int l = 0; l < 4; l++) {
         hunting_conicity *c;
         assert_ok(hunting_conicity_create_constant(&c, lams[l]));
-        hunting_system *s = make_wheelset(&table1, c, f);
+        hunting_system *s = make_wheelset(&t1, c, f);
         hunting_hopf_list *h;
         assert_ok(hunting_hopf_find(s, HUNTING_WHEELSET_V, 5.0, 300.0, NULL, 0, &h));
         assert_int_equal(hunting_hopf_count(h), 1);

@@ -520,11 +520,34 @@ static void test_map_threads(void **state)
                           300.0, NULL, 1e6, 5e6, N2, 0.5e6, 3e6, N3, 2, v2, l2));
     assert_memory_equal(v1, v2, sizeof v1);
     assert_memory_equal(l1, l2, sizeof l1);
-    /* spot check against one-parameter solves */
-    double v, l;
-    one_param(s, HUNTING_WHEELSET_K1X, 1e6 + 4 * 0.5e6, HUNTING_WHEELSET_F11, 0.5e6 + 3 * (2.5e6 / 6), &v, &l);
-    assert_true(v == v1[4 + N2 * 3]);
-    assert_true(l == l1[4 + N2 * 3]);
+    /* Every cell against oracles independent of the map (0.3.0 compared the
+     * map with the one-parameter solve it calls, i.e. with itself): V_H from
+     * the Routh-Hurwitz closed form at lam(0) of the lma-200k fit (the sum
+     * of a exp(-(c/s)^2) over its terms, paper eq. 4) with Ft'(0) = 2 p1 q1;
+     * cells where the closed form has no Hopf point below 300 m/s are NaN. */
+    const double lam0 = 0.545 * exp(-pow(-11.77 / 0.4844, 2)) + 0.5451 * exp(-pow(11.77 / 0.4839, 2)) +
+                        0.34 * exp(-pow(34.93 / 3417.0, 2));
+    const double kf = 2 * HUNTING_FLANGE_EXP_P1 * HUNTING_FLANGE_EXP_Q1;
+    int nhopf = 0;
+    for (size_t j = 0; j < N3; j++)
+        for (size_t i = 0; i < N2; i++) {
+            struct ws_params q = ws_table1();
+            q.K1x = 1e6 + (double)i * (4e6 / (N2 - 1));
+            q.f11 = 0.5e6 + (double)j * (2.5e6 / (N3 - 1));
+            double vc, om;
+            size_t k = i + N2 * j;
+            if (ws_closed_form(&q, lam0, kf, &vc, &om) && vc <= 300.0) {
+                assert_close(v1[k], vc, 1e-10);
+                nhopf++;
+            } else {
+                assert_true(isnan(v1[k]) && isnan(l1[k]));
+            }
+        }
+    assert_true(nhopf > 0);
+    /* l1 at two cells from the mpmath oracle of Kuznetsov's formula
+     * (tests/golden/oracle/make_map_golden.py; tests/golden/map.json) */
+    assert_close(l1[4 + N2 * 3], -1.0324409871494455e-5, 1e-8); /* K1x 3e6, f11 1.75e6 */
+    assert_close(l1[4 + N2 * 0], 8.2904246800040303e-6, 1e-8);  /* K1x 3e6, f11 0.5e6: l1 > 0 */
     /* bad input */
     assert_status(hunting_map(s, 0, 6, 6, 5.0, 300.0, NULL, 1, 2, 2, 1, 2, 2, 1, v1, l1), HUNTING_EINVAL);
     assert_status(hunting_map(s, 0, 6, 8, 5.0, 300.0, NULL, 1, 2, 0, 1, 2, 2, 1, v1, l1), HUNTING_EEMPTY);

@@ -11,8 +11,10 @@ import sys
 def resolve(doc, path):
     for part in path.split("/"):
         if part.startswith("[") and part.endswith("]"):
-            k, v = part[1:-1].split("=", 1)
-            doc = next(e for e in doc if k in e and float(e[k]) == float(v))
+            conds = [c.split("=", 1) for c in part[1:-1].split(",")]
+            doc = next(e for e in doc
+                       if all(k in e and e[k] is not None and float(e[k]) == float(v)
+                              for k, v in conds))
         elif isinstance(doc, list):
             doc = doc[int(part)]
         else:

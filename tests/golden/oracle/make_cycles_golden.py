@@ -1,0 +1,160 @@
+#!/usr/bin/python3
+"""Writes tests/golden/cycles.json: the period-1 hunting-cycle branch of each
+preset by the shooting oracle (cycles_oracle.py), its folds (LPC) and period
+doublings (PD), the stability between them, and V_N.  Offline:
+    cd tests/golden/oracle && /usr/bin/python3 make_cycles_golden.py [PRESET...]
+(a few minutes per preset; it prints the branch it scans)."""
+import json
+import os
+import sys
+
+import mpmath as mp
+import numpy as np
+from scipy.optimize import brentq
+
+import cycles_oracle
+from cycles_oracle import Shooting
+from hopf_oracle import Model, hopf_point
+from golden_json import check_value, check_equals, check_length, write
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+OUT = os.path.dirname(HERE)
+
+# A priori tolerances (README.md).
+TOL_SPECIAL = 1e-6   # speed and period of a fold / period doubling, V_N
+TOL_AMP = 1e-4       # max|y| at a special point
+
+VMAX = 200.0
+
+
+def amplitudes():
+    a = list(np.arange(0.25, 10.0, 0.25)) + list(np.arange(10.0, 14.5, 0.05))
+    return [x * 1e-3 for x in a]
+
+
+def scan(preset):
+    m = Model(preset)
+    r = hopf_point(m, Model.params(), 5, 200)
+    sh = Shooting(preset)
+    ev, er = mp.eig(m.A(r["speed"], Model.params()))
+    k = min(range(4), key=lambda i: abs(ev[i] - 1j * r["omega"]))
+    q = np.array([complex(er[i, k]) for i in range(4)])
+    q = q / q[0]
+    A = 0.05e-3
+    orb = sh.solve(A, [A * q[2].real, A * q[3].real, 2 * np.pi / float(r["omega"]),
+                       float(r["speed"])])
+    pts = [orb]
+    for A in amplitudes():
+        orb = sh.solve(A, orb["u"] + orb["dudA"] * (A - orb["A"]))
+        pts.append(orb)
+        print("%s A %7.3f mm v %14.9f T %.8f dv/dA %+.3e det(M+I) %+.3e stable %d"
+              % (preset, A * 1e3, orb["v"], orb["T"], orb["dvdA"], orb["detMI"], sh.stable(orb)),
+              flush=True)
+        if orb["v"] > VMAX:
+            break
+    return sh, r, pts
+
+
+def locate(sh, pts, key):
+    """Roots of orb[key] between consecutive scan points, by Brent in A."""
+    out = []
+    for a, b in zip(pts, pts[1:]):
+        if np.sign(a[key]) == np.sign(b[key]):
+            continue
+        cache = {}
+
+        def g(A):
+            near = a if abs(A - a["A"]) < abs(A - b["A"]) else b
+            o = sh.solve(A, near["u"] + near["dudA"] * (A - near["A"]))
+            cache[A] = o
+            return o[key]
+        A = brentq(g, a["A"], b["A"], xtol=1e-15, rtol=1e-14)
+        o = cache.get(A) or sh.solve(A, a["u"] + a["dudA"] * (A - a["A"]))
+        # integration error estimate: the same orbit with rtol 1e-10
+        cycles_oracle.RTOL = 1e-10
+        o10 = sh.solve(A, o["u"])
+        cycles_oracle.RTOL = 1e-12
+        o["v_err"] = abs(o10["v"] - o["v"])
+        out.append(o)
+    return out
+
+
+def main(presets):
+    path = os.path.join(OUT, "cycles.json")
+    cases = []
+    if os.path.exists(path):
+        cases = [c for c in json.load(open(path))["cases"]
+                 if c["name"].replace("cycles_", "") not in presets]
+    for pr in presets:
+        sh, hp, pts = scan(pr)
+        lpc = locate(sh, pts, "dvdA")
+        pd = locate(sh, pts, "detMI")
+        spec = sorted([("LPC", o) for o in lpc] + [("PD", o) for o in pd], key=lambda t: t[1]["A"])
+        cmd = ["cycles", "--preset", pr, "--format", "json"]
+        ch = []
+        ch.append(check_length(cmd, "folds", len(lpc), "shooting oracle: sign changes of dv/dA "
+                               "along the period-1 branch scanned in A (0.25 mm steps to 10 mm, "
+                               "0.05 mm beyond) up to v = %g m/s" % VMAX))
+        o_sh = ("shooting oracle (DOP853 rtol 1e-12 with variational equations, Newton on "
+                "(psi0, psi0', T, v) at y0 = A, y0' = 0), %s located by Brent's method in A; "
+                "integration error of v at that A (rtol 1e-10 vs 1e-12): %.1e m/s")
+        for i, o in enumerate(lpc):
+            oo = o_sh % ("fold: dv/dA = 0", o["v_err"])
+            ch.append(check_value(cmd, "folds/%d/speed" % i, o["v"], oo, rel=TOL_SPECIAL))
+            ch.append(check_value(cmd, "folds/%d/period" % i, o["T"], oo, rel=TOL_SPECIAL))
+            ch.append(check_value(cmd, "folds/%d/amplitude_mm" % i, sh.max_abs_y(o) * 1e3,
+                                  oo + "; max|y| over the orbit (dense output, 20001 samples)",
+                                  rel=TOL_AMP))
+        for i, (t, o) in enumerate(spec):
+            oo = o_sh % ("fold: dv/dA = 0" if t == "LPC" else "period doubling: det(M + I) = 0",
+                         o["v_err"])
+            ch.append(check_equals(cmd, "special/%d/type" % i, t, oo))
+            ch.append(check_value(cmd, "special/%d/speed" % i, o["v"], oo, rel=TOL_SPECIAL))
+            ch.append(check_value(cmd, "special/%d/period" % i, o["T"], oo, rel=TOL_SPECIAL))
+        # stability between special points, from the scan's multipliers
+        edges = [("HOPF", hp["speed"], 0.0)] + [(t, o["v"], o["A"]) for t, o in spec]
+        windows = []
+        for j, (t, vv, A0) in enumerate(edges):
+            A1 = edges[j + 1][2] if j + 1 < len(edges) else 1.0
+            inside = [p for p in pts if A0 < p["A"] < A1]
+            st = {sh.stable(p) for p in inside}
+            if len(st) != 1:
+                raise RuntimeError("%s: stability changes between special points %d and %d: "
+                                   "a Neimark-Sacker point or a missed special point" % (pr, j, j + 1))
+            if st == {True}:
+                windows.append((vv, edges[j + 1][1] if j + 1 < len(edges) else VMAX,
+                                t, edges[j + 1][0] if j + 1 < len(edges) else "range"))
+        print(pr, "stable windows", windows)
+        # V_N: the lowest speed of a stable period-1 cycle
+        vn = min(min(w[0], w[1]) for w in windows)
+        ow = min(windows, key=lambda w: min(w[0], w[1]))
+        edge = ow[2] if ow[0] <= ow[1] else ow[3]
+        ch.append(check_value(cmd, "nonlinear_critical_speed", vn,
+                              "shooting oracle: the lowest speed of the stable windows of the "
+                              "period-1 branch (multipliers of the scanned orbits between the "
+                              "located special points); that edge is a %s" % edge,
+                              rel=TOL_SPECIAL))
+        ch.append(check_equals(cmd, "nonlinear_critical_at_fold", "ON" if edge == "LPC" else "OFF",
+                               "the V_N edge found by the oracle is a %s" % edge))
+        for i, w in enumerate(windows):
+            lo, hi = min(w[0], w[1]), max(w[0], w[1])
+            sel = "stable_windows/%d/" % i
+            ch.append(check_value(cmd, sel + "from", lo, "shooting oracle: stable window "
+                                  "%s -> %s of the period-1 branch" % (w[2], w[3]),
+                                  rel=TOL_SPECIAL))
+            if w[3] != "range":
+                ch.append(check_value(cmd, sel + "to", hi, "shooting oracle: stable window "
+                                      "%s -> %s" % (w[2], w[3]), rel=TOL_SPECIAL))
+        cases.append({"name": "cycles_" + pr, "command": cmd, "checks": ch,
+                      "note": "period-1 branch only: the oracle does not follow the period-2 "
+                              "branches born at the PD points"})
+        for t, o in spec:
+            print("%s %s v %.12f T %.12f A %.6f mm max|y| %.6f mm v_err %.1e"
+                  % (pr, t, o["v"], o["T"], o["A"] * 1e3, sh.max_abs_y(o) * 1e3, o["v_err"]))
+        write(path, "hunting cycles: folds, period doublings, stable windows and V_N of the "
+              "period-1 branch", "tests/golden/oracle/make_cycles_golden.py (scipy DOP853 "
+              "shooting)", sorted(cases, key=lambda c: c["name"]))
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:] or ["lma-100k", "lma-200k", "lma-50k"])
