@@ -22,9 +22,11 @@ hunting_cli_add_test(hopf_help 0 STDOUT "--vmin.*--vmax.*lma-100k" ARGS hopf --h
 hunting_cli_add_test(eig_help 0 STDOUT "--speed" ARGS eig --help)
 
 # The headline: the 100,000 km wheel loses straight-running stability at
-# V_H = 45.38 m/s (paper: 45.37), omega near 39.87 rad/s.
+# V_H = 45.38 m/s (paper: 45.37), omega near 39.87 rad/s, supercritically
+# (l1 = -3.8157e-05 by the mpmath oracle, tests/golden/hopf.json, which
+# checks every field to its tolerance: golden_hopf_lma-100k).
 hunting_cli_add_test(hopf_json 0
-  STDOUT "\"hopf\": .\n +.\"speed\": 45\\.3[78].*\"omega\": 39\\.8.*\"type\": \"(sub|super)critical\""
+  STDOUT "\"hopf\": .\n +.\"speed\": 45\\.37626627[0-9]*, \"omega\": 39\\.8737260938[0-9]*, .*\"l1\": -3\\.815742077[0-9]*e-05, .*\"type\": \"supercritical\""
   ARGS hopf --preset lma-100k --format json)
 hunting_cli_add_test(hopf_default_text 0
   STDOUT "V_H \\[m/s\\].* 45\\.3[78]"

@@ -71,8 +71,9 @@ class Shooting:
                                   self.f(xT, u[3]), S])
             du = np.linalg.solve(Jn, -R)
             u = u + du
+            # converged to 1e-13, or to the integration's noise at a looser rtol
             if np.max(np.abs(du / np.array([max(abs(u[0]), 1e-6), max(abs(u[1]), 1e-4),
-                                             u[2], u[3]]))) < 1e-13:
+                                             u[2], u[3]]))) < max(1e-13, 100 * RTOL):
                 break
         else:
             raise RuntimeError("shooting Newton did not converge at A = %g" % A)

@@ -6,6 +6,7 @@ doublings (PD), the stability between them, and V_N.  Offline:
 (a few minutes per preset; it prints the branch it scans)."""
 import json
 import os
+import pickle
 import sys
 
 import mpmath as mp
@@ -27,15 +28,15 @@ TOL_AMP = 1e-4       # max|y| at a special point
 VMAX = 200.0
 
 
-def amplitudes():
-    a = list(np.arange(0.25, 10.0, 0.25)) + list(np.arange(10.0, 14.5, 0.05))
-    return [x * 1e-3 for x in a]
-
-
 def scan(preset):
+    cache = "/tmp/golden_scan_%s.pkl" % preset
+    sh = Shooting(preset)
+    if os.path.exists(cache):
+        with open(cache, "rb") as f:
+            r, pts = pickle.load(f)
+        return sh, r, pts
     m = Model(preset)
     r = hopf_point(m, Model.params(), 5, 200)
-    sh = Shooting(preset)
     ev, er = mp.eig(m.A(r["speed"], Model.params()))
     k = min(range(4), key=lambda i: abs(ev[i] - 1j * r["omega"]))
     q = np.array([complex(er[i, k]) for i in range(4)])
@@ -44,14 +45,29 @@ def scan(preset):
     orb = sh.solve(A, [A * q[2].real, A * q[3].real, 2 * np.pi / float(r["omega"]),
                        float(r["speed"])])
     pts = [orb]
-    for A in amplitudes():
-        orb = sh.solve(A, orb["u"] + orb["dudA"] * (A - orb["A"]))
+    A = orb["A"]
+    while A < 14.5e-3 and orb["v"] <= VMAX:
+        h = 0.25e-3 if A < 10e-3 else 0.05e-3
+        dvmax = max(2.0, 0.04 * orb["v"])                 # |dv| <= 2 m/s or 4 % a step
+        h = min(h, dvmax / max(abs(orb["dvdA"]), 1e-300))
+        while True:
+            try:
+                new = sh.solve(A + h, orb["u"] + orb["dudA"] * h)
+                if abs(new["v"] - orb["v"]) > 2.5 * dvmax:
+                    raise RuntimeError("step too long")
+                break
+            except (RuntimeError, OverflowError, np.linalg.LinAlgError):
+                h /= 2
+                if h < 1e-9:
+                    raise
+        orb = new
+        A = orb["A"]
         pts.append(orb)
-        print("%s A %7.3f mm v %14.9f T %.8f dv/dA %+.3e det(M+I) %+.3e stable %d"
+        print("%s A %8.4f mm v %14.9f T %.8f dv/dA %+.3e det(M+I) %+.3e stable %d"
               % (preset, A * 1e3, orb["v"], orb["T"], orb["dvdA"], orb["detMI"], sh.stable(orb)),
               flush=True)
-        if orb["v"] > VMAX:
-            break
+    with open(cache, "wb") as f:
+        pickle.dump((r, [{k: o[k] for k in o if k != "sol"} for o in pts]), f)
     return sh, r, pts
 
 
@@ -72,20 +88,19 @@ def locate(sh, pts, key):
         o = cache.get(A) or sh.solve(A, a["u"] + a["dudA"] * (A - a["A"]))
         # integration error estimate: the same orbit with rtol 1e-10
         cycles_oracle.RTOL = 1e-10
-        o10 = sh.solve(A, o["u"])
+        try:
+            o["v_err"] = abs(sh.solve(A, o["u"])["v"] - o["v"])
+        except RuntimeError:
+            o["v_err"] = float("nan")
         cycles_oracle.RTOL = 1e-12
-        o["v_err"] = abs(o10["v"] - o["v"])
         out.append(o)
     return out
 
 
 def main(presets):
-    path = os.path.join(OUT, "cycles.json")
-    cases = []
-    if os.path.exists(path):
-        cases = [c for c in json.load(open(path))["cases"]
-                 if c["name"].replace("cycles_", "") not in presets]
     for pr in presets:
+        path = os.path.join(OUT, "cycles_%s.json" % pr)
+        cases = []
         sh, hp, pts = scan(pr)
         lpc = locate(sh, pts, "dvdA")
         pd = locate(sh, pts, "detMI")
@@ -93,8 +108,8 @@ def main(presets):
         cmd = ["cycles", "--preset", pr, "--format", "json"]
         ch = []
         ch.append(check_length(cmd, "folds", len(lpc), "shooting oracle: sign changes of dv/dA "
-                               "along the period-1 branch scanned in A (0.25 mm steps to 10 mm, "
-                               "0.05 mm beyond) up to v = %g m/s" % VMAX))
+                               "along the period-1 branch scanned in A (steps of at most 0.25 mm to 10 mm, "
+                               "0.05 mm beyond and 2 m/s in v) up to v = %g m/s" % VMAX))
         o_sh = ("shooting oracle (DOP853 rtol 1e-12 with variational equations, Newton on "
                 "(psi0, psi0', T, v) at y0 = A, y0' = 0), %s located by Brent's method in A; "
                 "integration error of v at that A (rtol 1e-10 vs 1e-12): %.1e m/s")
@@ -117,6 +132,10 @@ def main(presets):
         for j, (t, vv, A0) in enumerate(edges):
             A1 = edges[j + 1][2] if j + 1 < len(edges) else 1.0
             inside = [p for p in pts if A0 < p["A"] < A1]
+            if not inside:   # two special points closer than a scan step: solve between
+                near = min(pts, key=lambda p: abs(p["A"] - 0.5 * (A0 + A1)))
+                Am = 0.5 * (A0 + A1)
+                inside = [sh.solve(Am, near["u"] + near["dudA"] * (Am - near["A"]))]
             st = {sh.stable(p) for p in inside}
             if len(st) != 1:
                 raise RuntimeError("%s: stability changes between special points %d and %d: "
@@ -153,7 +172,7 @@ def main(presets):
                   % (pr, t, o["v"], o["T"], o["A"] * 1e3, sh.max_abs_y(o) * 1e3, o["v_err"]))
         write(path, "hunting cycles: folds, period doublings, stable windows and V_N of the "
               "period-1 branch", "tests/golden/oracle/make_cycles_golden.py (scipy DOP853 "
-              "shooting)", sorted(cases, key=lambda c: c["name"]))
+              "shooting)", cases)
 
 
 if __name__ == "__main__":
