@@ -56,12 +56,16 @@ hunting_cli_add_test(eig_csv 0 STDOUT "^re,im\n" ARGS eig --speed 40 --format cs
 
 # cycles: the limit-cycle branch from the first Hopf point.  Exit 1 would
 # mean the continuation failed part way; the 100k preset must go through.
+# The numbers are the shooting oracle's (tests/golden/cycles_lma-100k.json,
+# where golden_cycles_lma-100k checks them to their tolerances): stable
+# cycles at the (supercritical) Hopf point, V_N = 43.08201 m/s at the lower
+# fold, the branch leaves the speed range (200 m/s) at 12.8 mm < 15 mm.
 hunting_cli_add_test(cycles_help 0 STDOUT "--max-amplitude.*--plot" ARGS cycles --help)
 hunting_cli_add_test(cycles_json 0
-  STDOUT "\"hopf\": .\n +.\"speed\": 45\\.3[78].*\"branch\": .\n +.\"speed\": 45\\.3[78][0-9]*, \"amplitude_mm\": 0,.*\"stable\": (true|false), \"multipliers\": .{\"re\": .*\"folds\": .*\"special\": .*\"nonlinear_critical_speed\": (null|[0-9.e+-]+),\n  \"nonlinear_critical_at_fold\": (true|false),\n  \"nonlinear_critical_note\": \".+\",\n  \"stop_reason\": \"(amplitude|parameter|points|period)\""
+  STDOUT "\"hopf\": .\n +.\"speed\": 45\\.3[78].*\"branch\": .\n +.\"speed\": 45\\.3[78][0-9]*, \"amplitude_mm\": 0,.*\"stable\": true, \"multipliers\": .{\"re\": .*\"folds\": .\n +.\"speed\": 46\\.83199[0-9]*, .*\"speed\": 43\\.08201[0-9]*, .*\"special\": .*\"nonlinear_critical_speed\": 43\\.08201[0-9]*,\n  \"nonlinear_critical_at_fold\": true,\n  \"nonlinear_critical_note\": \".+\",\n  \"stop_reason\": \"parameter\""
   ARGS cycles --preset lma-100k --format json)
 hunting_cli_add_test(cycles_text 0
-  STDOUT "v .m/s.   A_y .mm.  A_psi .mrad.     T .s.  stable.*\n   0    45\\.3[78][0-9]*     0\\.0000.*\nV_H = 45\\.3[78].*\nl1 = .*\nV_N.*\nfolds: [0-9]+.*\nstop: parameter"
+  STDOUT "v .m/s.   A_y .mm.  A_psi .mrad.     T .s.  stable.*\n   0    45\\.3[78][0-9]*     0\\.0000.*\nV_H = 45\\.3[78].*\nl1 = .*\nV_N = 43\\.0820 m/s: the fold.*\nfolds: 2 \\(46\\.8320 m/s at 11\\.02 mm, 43\\.0820 m/s at 11\\.73 mm\\).*\nstop: parameter"
   ARGS cycles --vmax 60)
 hunting_cli_add_test(cycles_csv 0
   STDOUT "^speed,amplitude_mm,psi_amplitude_mrad,period,stable,mu1_re,mu1_im,mu2_re,mu2_im,mu3_re,mu3_im,mu4_re,mu4_im\n45\\.3[78][0-9]*,0,0,0\\.15[0-9]*,[01],"

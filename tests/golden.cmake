@@ -30,3 +30,26 @@ foreach(gname speed_off_by_1e-9 wrong_type missing_field not_null)
             -- $<TARGET_FILE:hunting_cli>)
   set_tests_properties(golden_selftest_${gname} PROPERTIES WILL_FAIL TRUE TIMEOUT 60 LABELS golden)
 endforeach()
+
+# examples/table2: its rows must show the oracle values of hopf.json and
+# cycles_P.json, formatted with table2's own printf formats
+# (tests/golden/oracle/make_table2_golden.py writes the expected rows).
+if(TARGET example_table2 AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/golden/table2/expected.json)
+  file(READ ${CMAKE_CURRENT_SOURCE_DIR}/golden/table2/expected.json t2json)
+  string(JSON t2n LENGTH "${t2json}" stdout_regex_in_order)
+  math(EXPR t2last "${t2n} - 1")
+  set(t2regex "")
+  foreach(i RANGE ${t2last})
+    string(JSON r GET "${t2json}" stdout_regex_in_order ${i})
+    if(i EQUAL 0)
+      set(t2regex "${r}")
+    else()
+      string(APPEND t2regex ".*${r}")
+    endif()
+  endforeach()
+  add_test(NAME golden_table2
+    COMMAND ${CMAKE_COMMAND} -DEXPECT=0 "-DSTDOUT_REGEX=${t2regex}" "-DSTDERR_REGEX="
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_exit.cmake
+            -- $<TARGET_FILE:example_table2>)
+  set_tests_properties(golden_table2 PROPERTIES TIMEOUT 60 LABELS golden)
+endif()
