@@ -25,7 +25,11 @@ OUT = os.path.dirname(HERE)
 TOL_SPECIAL = 1e-6   # speed and period of a fold / period doubling, V_N
 TOL_AMP = 1e-4       # max|y| at a special point
 
-VMAX = 200.0
+VMAX = 200.0   # the CLI's default --vmax
+# lma-50k: above 13.3 mm (v = 54.6 m/s, after its second PD) the shooting
+# Newton stalls (the orbit nears the 0.037 mm wide Gaussian term at -13.52 mm),
+# so the oracle's scan of that branch ends at A = 13.3 mm.
+SCAN_AMAX = {"lma-50k": 13.3e-3}
 
 
 def scan(preset):
@@ -46,7 +50,7 @@ def scan(preset):
                        float(r["speed"])])
     pts = [orb]
     A = orb["A"]
-    while A < 14.5e-3 and orb["v"] <= VMAX:
+    while A < SCAN_AMAX.get(preset, 14.5e-3) and orb["v"] <= VMAX:
         h = 0.25e-3 if A < 10e-3 else 0.05e-3
         dvmax = max(2.0, 0.04 * orb["v"])                 # |dv| <= 2 m/s or 4 % a step
         h = min(h, dvmax / max(abs(orb["dvdA"]), 1e-300))
@@ -107,9 +111,13 @@ def main(presets):
         spec = sorted([("LPC", o) for o in lpc] + [("PD", o) for o in pd], key=lambda t: t[1]["A"])
         cmd = ["cycles", "--preset", pr, "--format", "json"]
         ch = []
-        ch.append(check_length(cmd, "folds", len(lpc), "shooting oracle: sign changes of dv/dA "
-                               "along the period-1 branch scanned in A (steps of at most 0.25 mm to 10 mm, "
+        if pr not in SCAN_AMAX:
+            ch.append(check_length(cmd, "folds", len(lpc), "shooting oracle: sign changes of dv/dA "
+                                   "along the period-1 branch scanned in A (steps of at most 0.25 mm to 10 mm, "
                                "0.05 mm beyond and 2 m/s in v) up to v = %g m/s" % VMAX))
+        else:
+            print(pr, "scan ended at A = %g mm, v = %g m/s: the number of folds is not checked"
+                  % (pts[-1]["A"] * 1e3, pts[-1]["v"]))
         o_sh = ("shooting oracle (DOP853 rtol 1e-12 with variational equations, Newton on "
                 "(psi0, psi0', T, v) at y0 = A, y0' = 0), %s located by Brent's method in A; "
                 "integration error of v at that A (rtol 1e-10 vs 1e-12): %.1e m/s")
