@@ -30,7 +30,7 @@ def rx(text):
 
 def main():
     hopf = json.load(open(os.path.join(OUT, "hopf.json")))["cases"]
-    regexes = []
+    regexes, details = [], []
     for pr, (mileage, vh_p, l1_p, type_p, vn_p) in PAPER.items():
         cyc = json.load(open(os.path.join(OUT, "cycles_%s.json" % pr)))["cases"]
         h = lambda k: field(hopf, "hopf_" + pr, "hopf/0/" + k)
@@ -44,7 +44,8 @@ def main():
             mileage, vh, vh_p, 100 * (vh - vh_p) / vh_p, om, l1, c1, typ, ay, vn_text,
             "yes" if vn < vh else "no")
         regexes.append(rx(row))
-        regexes.append(rx("  - %s: V_N = %.3f m/s (" % (mileage, vn)))
+        details.append(rx("  - %s: V_N = %.3f m/s (" % (mileage, vn)))
+    regexes += details   # table2 prints the three rows, then the notes
     json.dump({"description": "rows of examples/table2 formatted from the oracle values of "
                "tests/golden/hopf.json and cycles_P.json (table2's printf formats)",
                "generated_by": "tests/golden/oracle/make_table2_golden.py",
