@@ -83,7 +83,8 @@ static void test_wheelset_against_simulation(void **state)
 }
 
 /* V_N (a fold below V_H for the 100k wheels) does not move when the mesh is
- * refined: 40 intervals against 80. */
+ * refined: 40 intervals against 80; both at the independent shooting
+ * oracle's fold 43.082011578 m/s (tests/golden/cycles_lma-100k.json). */
 static void test_vn_refinement(void **state)
 {
     (void)state;
@@ -95,6 +96,8 @@ static void test_vn_refinement(void **state)
     assert_ok(hunting_cycle_nonlinear_critical(b1, &f1, &v1, NULL, &a1));
     assert_ok(hunting_cycle_nonlinear_critical(b2, &f2, &v2, NULL, &a2));
     print_message("V_N = %.10f (NTST 40), %.10f (NTST 80)\n", v1, v2);
+    assert_near(v1, 43.082011578, 1e-6);
+    assert_near(v2, 43.082011578, 1e-6);
     assert_int_equal(f1, 1);
     assert_int_equal(f2, 1);
     assert_int_equal(a1, 1);
@@ -108,9 +111,10 @@ static void test_vn_refinement(void **state)
 /* 50k wheels: the branch from V_H = 86.9 folds at 109.9, comes down to a
  * fold at 33.8816 where the cycles become stable, and loses stability again
  * at a period doubling 33.8970: a stable window of 0.015 m/s between two
- * branch points, which is V_N.  Reference values from the 0.2.0 multiple
- * shooting (an independent method: explicit integration, 8-16 segments):
- * LPC 33.8816, PD 33.8970 and 52.4403.  The window's edges are the located
+ * branch points, which is V_N.  Reference values from the independent
+ * shooting oracle (tests/golden/oracle/cycles_oracle.py: DOP853 at rtol
+ * 1e-12, Newton, Brent; tests/golden/cycles_lma-50k.json):
+ * LPC 33.881596770, PD 33.897046834 and 52.440308876.  The window's edges are the located
  * special points (0.2.0 read V_N from sampled points and reported 52.44),
  * and V_N does not move when the mesh is refined. */
 static void test_50k_stable_window(void **state)
@@ -131,7 +135,7 @@ static void test_50k_stable_window(void **state)
         assert_ok(hunting_cycle_window(b, win, &from, &to, &f_type, &t_type));
         assert_int_equal(f_type, HUNTING_CYCLE_LPC);
         assert_int_equal(t_type, HUNTING_CYCLE_PD);
-        assert_near(to, 33.8970, 1e-4);
+        assert_near(to, 33.897046834, 1e-6); /* the shooting oracle's PD */
         /* where the window's edges lie along the branch */
         size_t after_lpc = 0, after_pd = 1;
         for (size_t j = 0; j < hunting_cycle_special_count(b); j++) {
@@ -148,7 +152,7 @@ static void test_50k_stable_window(void **state)
         assert_ok(hunting_cycle_nonlinear_critical(b, &found, &vn[lev], NULL, &at_fold));
         assert_int_equal(found, 1);
         assert_int_equal(at_fold, 1);
-        assert_near(vn[lev], 33.8816, 1e-4);
+        assert_near(vn[lev], 33.881596770, 1e-6); /* the shooting oracle's fold */
         print_message("NTST %d: V_N = %.10f, window [%.10f, %.10f]\n", lev ? 80 : 40, vn[lev], from, to);
         hunting_cycle_branch_free(b);
     }
@@ -305,14 +309,15 @@ static void test_50k_period_two(void **state)
     assert_close(smax, mx, 1e-4);
     assert_close(smin, mn, 1e-4);
     hunting_trajectory_free(tr);
-    /* V_N over every branch: the primary's fold 33.8816 stays the lowest */
+    /* V_N over every branch: the primary's fold (shooting oracle 33.881596770)
+     * stays the lowest */
     int found, at_fold;
     size_t br;
     double vn;
     assert_ok(hunting_cycle_nonlinear_critical_all(b, &found, &vn, NULL, &at_fold, &br));
     assert_int_equal(found, 1);
     assert_int_equal(br, 0);
-    assert_near(vn, 33.8816, 1e-4);
+    assert_near(vn, 33.881596770, 1e-6);
     hunting_cycle_branch_free(b);
     hunting_system_free(s);
 }
