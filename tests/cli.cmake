@@ -65,7 +65,7 @@ hunting_cli_add_test(cycles_json 0
   STDOUT "\"hopf\": .\n +.\"speed\": 45\\.3[78].*\"branch\": .\n +.\"speed\": 45\\.3[78][0-9]*, \"amplitude_mm\": 0,.*\"stable\": true, \"multipliers\": .{\"re\": .*\"folds\": .\n +.\"speed\": 46\\.83199[0-9]*, .*\"speed\": 43\\.08201[0-9]*, .*\"special\": .*\"nonlinear_critical_speed\": 43\\.08201[0-9]*,\n  \"nonlinear_critical_at_fold\": true,\n  \"nonlinear_critical_note\": \".+\",\n  \"stop_reason\": \"parameter\""
   ARGS cycles --preset lma-100k --format json)
 hunting_cli_add_test(cycles_text 0
-  STDOUT "v .m/s.   A_y .mm.  A_psi .mrad.     T .s.  stable.*\n   0    45\\.3[78][0-9]*     0\\.0000.*\nV_H = 45\\.3[78].*\nl1 = .*\nV_N = 43\\.0820 m/s: the fold.*\nfolds: 2 \\(46\\.8320 m/s at 11\\.02 mm, 43\\.0820 m/s at 11\\.73 mm\\).*\nstop: parameter"
+  STDOUT "v .m/s.   A_y .mm.  A_psi .mrad.     T .s.  stable.*\n   0    45\\.3[78][0-9]*     0\\.0000.*\nV_H = 45\\.3[78].*\nl1 = .*\nV_N = 43\\.0820 m/s \\(fold\\): the fold.*\nfolds: 2 \\(46\\.8320 m/s at 11\\.02 mm, 43\\.0820 m/s at 11\\.73 mm\\).*\nstop: parameter"
   ARGS cycles --vmax 60)
 hunting_cli_add_test(cycles_csv 0
   STDOUT "^speed,amplitude_mm,psi_amplitude_mrad,period,stable,mu1_re,mu1_im,mu2_re,mu2_im,mu3_re,mu3_im,mu4_re,mu4_im\n45\\.3[78][0-9]*,0,0,0\\.15[0-9]*,[01],"
