@@ -14,6 +14,10 @@
 
 #include <stdio.h>
 
+/* The wheelset's state dimension (hunting_wheelset_state_count()), for the
+ * arrays below; checked against the built system. */
+#define NX 4
+
 /* Every libhunting function returns a status: 0 (HUNTING_OK) or a negative
  * code.  hunting_last_error() tells which argument or value was the problem. */
 static int check(int status, const char *what)
@@ -51,13 +55,17 @@ int main(void)
               "hunting_wheelset_create")) {
         goto done;
     }
+    if (hunting_system_dim(sys) != NX) {
+        fprintf(stderr, "unexpected state dimension %zu\n", hunting_system_dim(sys));
+        goto done;
+    }
 
     printf("Eigenvalues of straight running, 100,000 km wheel profile\n\n");
     printf("  v [m/s]   eigenvalues re +- i im [1/s]                                  verdict\n");
     for (k = 0; k < sizeof speeds / sizeof speeds[0]; k++) {
         /* The straight-running state: all four components zero. */
-        const double x[HUNTING_WHEELSET_DIM] = {0.0, 0.0, 0.0, 0.0};
-        double re[HUNTING_WHEELSET_DIM], im[HUNTING_WHEELSET_DIM];
+        const double x[NX] = {0.0, 0.0, 0.0, 0.0};
+        double re[NX], im[NX];
         int unstable = 0;
 
         /* 3. The speed is parameter HUNTING_WHEELSET_V of the system. */
@@ -69,7 +77,7 @@ int main(void)
         /* 4. Eigenvalues come sorted by decreasing real part; a complex pair
          *    is listed with its positive imaginary part first. */
         printf("  %6.1f  ", speeds[k]);
-        for (i = 0; i < HUNTING_WHEELSET_DIM; i++) {
+        for (i = 0; i < NX; i++) {
             printf(" %9.3f%+9.3fi", re[i], im[i]);
             if (re[i] > 0.0) {
                 unstable = 1;

@@ -27,6 +27,10 @@
 #include <stdio.h>
 #include <string.h>
 
+/* The wheelset's state dimension (hunting_wheelset_state_count()), for the
+ * arrays below; checked against the built system. */
+#define NX 4
+
 #define TRY(call)                                                                           \
     do {                                                                                    \
         int st_ = (call);                                                                   \
@@ -57,7 +61,7 @@ static int run(hunting_system *sys, double v, double *x, double T, int periods, 
         return st;
     }
     for (k = 0; k <= 4000 && st == HUNTING_OK; k++) { /* dense output */
-        double xs[HUNTING_WHEELSET_DIM];
+        double xs[NX];
         st = hunting_trajectory_eval(tr, t1 - 4.0 * T * (1.0 - k / 4000.0), xs);
         *amp = fmax(*amp, fabs(xs[HUNTING_WHEELSET_Y]));
     }
@@ -75,10 +79,10 @@ static int run(hunting_system *sys, double v, double *x, double T, int periods, 
 static int run_until(hunting_system *sys, double v, const double *x0, double T, double start,
                      double *amp, int *periods, const char **outcome)
 {
-    double x[HUNTING_WHEELSET_DIM], prev = -1.0, change = 0.0;
+    double x[NX], prev = -1.0, change = 0.0;
     int k, st;
 
-    for (k = 0; k < HUNTING_WHEELSET_DIM; k++) {
+    for (k = 0; k < NX; k++) {
         x[k] = x0[k];
     }
     *outcome = "still changing";
@@ -114,8 +118,8 @@ static int cycle_at(const hunting_system *sys, const hunting_cycle_branch *br, d
 
     *found = 0;
     for (i = 0; i + 1 < n; i++) {
-        double pa, pb, xc[HUNTING_WHEELSET_DIM], Tc, lo[HUNTING_WHEELSET_DIM],
-            hi[HUNTING_WHEELSET_DIM], a;
+        double pa, pb, xc[NX], Tc, lo[NX],
+            hi[NX], a;
         int sc, st;
         if ((st = hunting_cycle_point(br, i, &pa, NULL, NULL)) != HUNTING_OK ||
             (st = hunting_cycle_point(br, i + 1, &pb, NULL, NULL)) != HUNTING_OK) {
@@ -131,7 +135,7 @@ static int cycle_at(const hunting_system *sys, const hunting_cycle_branch *br, d
         }
         a = fmax(fabs(lo[HUNTING_WHEELSET_Y]), fabs(hi[HUNTING_WHEELSET_Y]));
         if (!*found || a > *amp) {
-            for (st = 0; st < HUNTING_WHEELSET_DIM; st++) {
+            for (st = 0; st < NX; st++) {
                 x[st] = xc[st];
             }
             *T = Tc;
@@ -154,7 +158,7 @@ int main(int argc, char **argv)
     hunting_cycle_options *opt = NULL;
     hunting_cycle_branch *br = NULL;
     double v_h, v_n = 0.0, lo[MAX_WINDOWS], hi[MAX_WINDOWS];
-    double x_big[HUNTING_WHEELSET_DIM], T_big = 0.0, a_big = 0.0;
+    double x_big[NX], T_big = 0.0, a_big = 0.0;
     size_t j, nw = 0;
     int found = 0, have_big = 0, rc = 1;
 
@@ -170,6 +174,10 @@ int main(int argc, char **argv)
     TRY(hunting_conicity_create_preset(&con, preset));
     TRY(hunting_flange_create_by_name(&fl, "exponential"));
     TRY(hunting_wheelset_create(&sys, veh, con, fl, 5.0));
+    if (hunting_system_dim(sys) != NX) {
+        fprintf(stderr, "unexpected state dimension %zu\n", hunting_system_dim(sys));
+        goto done;
+    }
     TRY(hunting_hopf_find(sys, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, 0, &hopf));
     if (hunting_hopf_count(hopf) == 0) {
         printf("%s: no Hopf point in [5, 200] m/s\n", preset);
@@ -222,8 +230,8 @@ int main(int argc, char **argv)
 
     /* 3. In each window: sustained from the cycle, decay from 0.5 mm. */
     for (j = 0; j < nw; j++) {
-        double v = 0.5 * (lo[j] + hi[j]), x[HUNTING_WHEELSET_DIM], x1[HUNTING_WHEELSET_DIM];
-        double x_rest[HUNTING_WHEELSET_DIM] = {DISTURBANCE, 0.0, 0.0, 0.0}, T, a0, a1;
+        double v = 0.5 * (lo[j] + hi[j]), x[NX], x1[NX];
+        double x_rest[NX] = {DISTURBANCE, 0.0, 0.0, 0.0}, T, a0, a1;
         const char *outcome;
         int stable, got, np, k;
         TRY(cycle_at(sys, br, v, 1, x, &T, &a0, &stable, &got));
@@ -231,7 +239,7 @@ int main(int argc, char **argv)
             printf("  %7.3f  (no stable cycle resolved at this speed)\n", v);
             continue;
         }
-        for (k = 0; k < HUNTING_WHEELSET_DIM; k++) {
+        for (k = 0; k < NX; k++) {
             x1[k] = x[k];
         }
         TRY(run(sys, v, x1, T, PERIODS, &a1));
@@ -245,7 +253,7 @@ int main(int argc, char **argv)
             have_big = 1;
             a_big = a0;
             T_big = T;
-            for (k = 0; k < HUNTING_WHEELSET_DIM; k++) {
+            for (k = 0; k < NX; k++) {
                 x_big[k] = x[k];
             }
         }

@@ -41,7 +41,8 @@ int main(int argc, char **argv)
     hunting_flange *fl = NULL;
     hunting_system *sys = NULL;
     hunting_hopf_list *hopf = NULL;
-    double v_h, omega, l1, c1_real, dmu, a_y, side;
+    double v_h, omega, l1, c1_real, dmu, a_y;
+    int side;
     int type, rc = 1;
     const char *type_name;
 

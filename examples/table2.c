@@ -58,7 +58,8 @@ static int analyse(const struct paper_row *row, struct vn_result *vn)
     hunting_hopf_list *hopf = NULL;
     hunting_cycle_options *opt = NULL;
     hunting_cycle_branch *br = NULL;
-    double v_h = 0, omega = 0, l1 = 0, c1 = 0, a_y = 0, side = 0;
+    double v_h = 0, omega = 0, l1 = 0, c1 = 0, a_y = 0;
+    int side = 0;
     size_t i, j, n, unstable = 1;
     int type = 0, rc = 1;
     const char *type_name;

@@ -7,6 +7,7 @@ set(HUNTING_SOURCES
   core/table.c
   core/alloc.c
   core/textread.c
+  core/userdata.c
   cont/newton.c
   cont/cont.c
   systems/system.c
@@ -14,6 +15,7 @@ set(HUNTING_SOURCES
   models/vehicle.c
   models/conicity.c
   models/flange.c
+  models/lawcb.c
   models/wheelset.c
   profiles/profile.c
   profiles/contact.c

@@ -9,6 +9,14 @@
 #include "models/models.h"
 #include "testutil.h"
 
+/* The kind of c through the 1.0 accessor (status and value apart). */
+static int conicity_kind_of(const hunting_conicity *c)
+{
+    int kind = -1;
+    assert_ok(hunting_conicity_kind(c, &kind));
+    return kind;
+}
+
 #define DATA(name) HUNTING_TEST_DATA_DIR "/" name
 
 static void ev(const hunting_conicity *c, double y, double d[4])
@@ -76,7 +84,7 @@ static void test_presets_lam0(void **state)
     for (size_t i = 0; i < 3; i++) {
         hunting_conicity *c = NULL;
         assert_ok(hunting_conicity_create_preset(&c, hunting_conicity_preset_name(i)));
-        assert_int_equal(hunting_conicity_kind(c), HUNTING_CONICITY_GAUSSIAN);
+        assert_int_equal(conicity_kind_of(c), HUNTING_CONICITY_GAUSSIAN);
         double l0 = lam(c, 0.0, 0);
         assert_close(l0, exact[i], 1e-12);
         assert_near(l0, printed[i], 5e-5);
@@ -152,7 +160,7 @@ static void test_constant(void **state)
     (void)state;
     hunting_conicity *c = NULL;
     assert_ok(hunting_conicity_create_constant(&c, 0.15));
-    assert_int_equal(hunting_conicity_kind(c), HUNTING_CONICITY_CONSTANT);
+    assert_int_equal(conicity_kind_of(c), HUNTING_CONICITY_CONSTANT);
     const double ys[5] = {-1.0, -0.01, 0.0, 0.004, 2.0};
     double sc[4] = {1, 1, 1, 1};
     for (int i = 0; i < 5; i++) {
@@ -188,7 +196,7 @@ static void test_spline_sin(void **state)
 {
     (void)state;
     hunting_conicity *c = sin_spline();
-    assert_int_equal(hunting_conicity_kind(c), HUNTING_CONICITY_SPLINE);
+    assert_int_equal(conicity_kind_of(c), HUNTING_CONICITY_SPLINE);
     /* Interior (|y| <= 10 mm, 20 nodes from the natural ends): the spline
      * error is O(h^4), O(h^3), O(h^2), O(h) for lam, lam', lam'', lam''' with
      * k h = 0.05 (measured: 1.6e-8, 1.0e-6, 2.1e-4, 0.025 = k h / 2, the
@@ -384,7 +392,7 @@ static void test_load_table_good(void **state)
     assert_true(file_has_cr(path)); /* the CRLF case is really exercised */
     hunting_conicity *f = NULL, *a = NULL;
     assert_ok(hunting_conicity_load_table(&f, path, HUNTING_EXTRAPOLATE_LINEAR));
-    assert_int_equal(hunting_conicity_kind(f), HUNTING_CONICITY_SPLINE);
+    assert_int_equal(conicity_kind_of(f), HUNTING_CONICITY_SPLINE);
     assert_ok(hunting_conicity_create_spline(&a, NIRR, xirr, virr, HUNTING_EXTRAPOLATE_LINEAR));
     assert_same_model(f, a);
     hunting_conicity_free(f);
@@ -433,7 +441,7 @@ static void test_load_gaussian_good(void **state)
     assert_true(file_has_cr(path));
     hunting_conicity *f = NULL, *p = NULL;
     assert_ok(hunting_conicity_load_gaussian(&f, path));
-    assert_int_equal(hunting_conicity_kind(f), HUNTING_CONICITY_GAUSSIAN);
+    assert_int_equal(conicity_kind_of(f), HUNTING_CONICITY_GAUSSIAN);
     assert_ok(hunting_conicity_create_preset(&p, "lma-100k"));
     assert_same_model(f, p);
     hunting_conicity_free(f);
@@ -581,7 +589,13 @@ static void test_create_errors(void **state)
     c = (hunting_conicity *)&c;
     assert_status(hunting_conicity_copy(&c, NULL), HUNTING_ENULL);
     assert_null(c);
-    assert_int_equal(hunting_conicity_kind(NULL), HUNTING_EINVAL);
+    int kind = -1;
+    assert_status(hunting_conicity_kind(NULL, &kind), HUNTING_ENULL);
+    assert_int_equal(kind, -1);
+    assert_ok(hunting_conicity_create_constant(&c, 0.1));
+    assert_status(hunting_conicity_kind(c, NULL), HUNTING_ENULL);
+    hunting_conicity_free(c);
+    c = NULL;
     hunting_conicity_free(NULL);
 
     /* eval */
@@ -609,7 +623,7 @@ static void test_copy_independent(void **state)
         hunting_conicity *cp = NULL;
         assert_ok(hunting_conicity_copy(&cp, orig[m]));
         assert_ptr_not_equal(cp, orig[m]);
-        assert_int_equal(hunting_conicity_kind(cp), hunting_conicity_kind(orig[m]));
+        assert_int_equal(conicity_kind_of(cp), conicity_kind_of(orig[m]));
         hunting_conicity_free(orig[m]); /* the copy must not share storage */
         for (int i = 0; i <= 40; i++) {
             double d[4];

@@ -6,6 +6,14 @@
 #include "models/models.h"
 #include "testutil.h"
 
+/* The kind of f through the 1.0 accessor (status and value apart). */
+static int flange_kind_of(const hunting_flange *f)
+{
+    int kind = -1;
+    assert_ok(hunting_flange_kind(f, &kind));
+    return kind;
+}
+
 static double ft(const hunting_flange *f, double y, int k)
 {
     double d[4];
@@ -230,13 +238,13 @@ static void test_names_and_defaults(void **state)
     for (int l = 0; l < 4; l++) {
         hunting_flange *f = NULL, *g = NULL;
         assert_ok(hunting_flange_create_by_name(&f, laws[l]));
-        assert_int_equal(hunting_flange_kind(f), kinds[l]);
+        assert_int_equal(flange_kind_of(f), kinds[l]);
         assert_string_equal(hunting_flange_name(f), laws[l]);
         assert_ok(hunting_flange_copy(&g, f));
         assert_ptr_not_equal(f, g);
         double before = ft(f, 0.011, 0);
         hunting_flange_free(f);
-        assert_int_equal(hunting_flange_kind(g), kinds[l]);
+        assert_int_equal(flange_kind_of(g), kinds[l]);
         assert_string_equal(hunting_flange_name(g), laws[l]);
         assert_true(ft(g, 0.011, 0) == before);
         hunting_flange_free(g);
@@ -308,7 +316,12 @@ static void test_bad_inputs(void **state)
     assert_status(hunting_flange_eval(f, INFINITY, d), HUNTING_ENONFINITE);
     assert_true(d[0] == 7.0);
     hunting_flange_free(f);
-    assert_int_equal(hunting_flange_kind(NULL), HUNTING_EINVAL);
+    int kind = -1;
+    assert_status(hunting_flange_kind(NULL, &kind), HUNTING_ENULL);
+    assert_int_equal(kind, -1);
+    assert_ok(hunting_flange_create_none(&f));
+    assert_status(hunting_flange_kind(f, NULL), HUNTING_ENULL);
+    hunting_flange_free(f);
     assert_null(hunting_flange_name(NULL));
     hunting_flange_free(NULL);
 }

@@ -34,7 +34,7 @@ static hunting_system *make_wheelset(const struct ws_params *q, hunting_conicity
     hunting_system *s;
     assert_ok(hunting_vehicle_create(&v));
     const double vals[] = {q->m, q->J, q->r0, q->b, q->b1, q->K1x, q->K1y, q->f11, q->f22, q->W};
-    for (int k = 0; k < HUNTING_VEHICLE_NPARAMS; k++) assert_ok(hunting_vehicle_set(v, k, vals[k]));
+    for (int k = 0; k < (int)hunting_vehicle_param_count(); k++) assert_ok(hunting_vehicle_set(v, k, vals[k]));
     assert_ok(hunting_wheelset_create(&s, v, c, f, 10.0));
     hunting_vehicle_free(v);
     return s;
@@ -301,13 +301,14 @@ static void test_amplitude_prediction(void **state)
         hunting_hopf_list *h;
         assert_ok(hunting_hopf_find(s, 0, -1.0, 1.0, NULL, 0, &h));
         assert_int_equal(hunting_hopf_count(h), 1);
-        double coeff, side, dmu;
+        double coeff, dmu;
+        int side;
         assert_ok(hunting_hopf_transversality(h, 0, &dmu));
         assert_close(dmu, 1.0, 1e-8);
         /* |w|^2 = -mu / a: x1 oscillates with amplitude sqrt(|mu| / |a|) */
         assert_ok(hunting_hopf_amplitude(h, 0, 0, &coeff, &side));
         assert_close(coeff, 1.0 / sqrt(fabs(pv[2])), 1e-8);
-        assert_true(side == (pv[2] < 0 ? 1.0 : -1.0));
+        assert_int_equal(side, pv[2] < 0 ? 1 : -1);
         hunting_hopf_list_free(h);
         hunting_system_free(s);
     }
@@ -441,7 +442,8 @@ static void test_non_normal_3d_and_degenerate(void **state)
     hunting_hopf_list *h;
     assert_ok(hunting_hopf_find(s, 0, -1.0, 0.77, NULL, 0, &h));
     assert_int_equal(hunting_hopf_count(h), 1);
-    double p, w, coeff, side;
+    double p, w, coeff;
+    int side;
     int type;
     assert_ok(hunting_hopf_param(h, 0, &p));
     assert_ok(hunting_hopf_omega(h, 0, &w));
@@ -450,7 +452,7 @@ static void test_non_normal_3d_and_degenerate(void **state)
     assert_close(w, 2.0, 1e-10);
     assert_int_equal(type, HUNTING_HOPF_DEGENERATE);
     assert_ok(hunting_hopf_amplitude(h, 0, 0, &coeff, &side));
-    assert_true(coeff == 0.0 && side == 0.0);
+    assert_true(coeff == 0.0 && side == 0);
     /* eigenvector relation A q = i omega q, <q, q> = 1, <p, q> = 1 */
     double qr[3], qi[3], pr[3], pi[3], x0[3] = {0, 0, 0}, A[9];
     assert_ok(hunting_hopf_eigenvectors(h, 0, qr, qi, pr, pi));

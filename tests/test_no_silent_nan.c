@@ -156,7 +156,8 @@ static int a_eigenvalue_sweep(const hunting_system *s)
 static void chk_hopf_list(const hunting_hopf_list *h)
 {
     for (size_t i = 0; i < hunting_hopf_count(h); i++) {
-        double p, om, l1, c1, x[2], qr[2], qi[2], pr[2], pi[2], dmu, coeff, side;
+        double p, om, l1, c1, x[2], qr[2], qi[2], pr[2], pi[2], dmu, coeff;
+        int side;
         int type;
         size_t unst;
         assert_ok(hunting_hopf_param(h, i, &p));
@@ -170,7 +171,8 @@ static void chk_hopf_list(const hunting_hopf_list *h)
         chk1(p), chk1(om), chk1(l1), chk1(c1), chk(2, x), chk(2, qr), chk(2, qi), chk(2, pr);
         chk(2, pi), chk1(dmu);
         for (size_t k = 0; k < 2; k++)
-            if (hunting_hopf_amplitude(h, i, k, &coeff, &side) == HUNTING_OK) chk1(coeff), chk1(side);
+            if (hunting_hopf_amplitude(h, i, k, &coeff, &side) == HUNTING_OK)
+                chk1(coeff), assert_true(side >= -1 && side <= 1);
     }
 }
 

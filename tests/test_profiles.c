@@ -441,8 +441,13 @@ static void test_builtin_geometry(void **state)
      * a drawing dimension of 60E1: the flank at 14 mm depth lies beyond 35 mm */
     assert_ok(hunting_profile_eval(r, 35.5, &z, &s));
     assert_true(z < -10.0 && z > -20.0);
-    assert_int_equal(hunting_profile_kind(w), HUNTING_PROFILE_WHEEL);
-    assert_int_equal(hunting_profile_kind(r), HUNTING_PROFILE_RAIL);
+    int kind = -1;
+    assert_ok(hunting_profile_kind(w, &kind));
+    assert_int_equal(kind, HUNTING_PROFILE_WHEEL);
+    assert_ok(hunting_profile_kind(r, &kind));
+    assert_int_equal(kind, HUNTING_PROFILE_RAIL);
+    assert_status(hunting_profile_kind(NULL, &kind), HUNTING_ENULL);
+    assert_status(hunting_profile_kind(r, NULL), HUNTING_ENULL);
     assert_int_equal(hunting_profile_builtin_count(), 2);
     assert_string_equal(hunting_profile_builtin_name(0), "s1002");
     assert_null(hunting_profile_builtin_name(2));

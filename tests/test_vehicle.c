@@ -7,13 +7,16 @@
 #include "models/models.h"
 #include "testutil.h"
 
+/* The number of parameters vehicle.h documents (hunting_vehicle_param_count). */
+#define NVP 10
+
 /* Table 1 of the paper, written out independently of the library. */
-static const double table1[HUNTING_VEHICLE_NPARAMS] = {
+static const double table1[NVP] = {
     1780.0, 967.0, 0.43, 0.7465, 1.0, 2e6, 2e6, 1.5e6, 1.5e6, 7e4};
-static const char *const names[HUNTING_VEHICLE_NPARAMS] = {
+static const char *const names[NVP] = {
     "m", "J", "r0", "b", "b1", "K1x", "K1y", "f11", "f22", "W"};
 /* 1: must be > 0; 0: must be >= 0 (vehicle.h). */
-static const int strictly_positive[HUNTING_VEHICLE_NPARAMS] = {1, 1, 1, 1, 0, 0, 0, 1, 1, 0};
+static const int strictly_positive[NVP] = {1, 1, 1, 1, 0, 0, 0, 1, 1, 0};
 
 static void test_defaults(void **state)
 {
@@ -22,7 +25,7 @@ static void test_defaults(void **state)
     assert_ok(hunting_vehicle_create(&v));
     assert_non_null(v);
     const double *vals = hx_vehicle_values(v);
-    for (int i = 0; i < HUNTING_VEHICLE_NPARAMS; i++) {
+    for (int i = 0; i < NVP; i++) {
         double x = -1.0, def = -1.0;
         assert_ok(hunting_vehicle_get(v, i, &x));
         assert_true(x == table1[i]);
@@ -40,7 +43,7 @@ static void test_set_get_roundtrip(void **state)
     (void)state;
     hunting_vehicle *v = NULL;
     assert_ok(hunting_vehicle_create(&v));
-    for (int i = 0; i < HUNTING_VEHICLE_NPARAMS; i++) {
+    for (int i = 0; i < NVP; i++) {
         double x = 0.0, want = 1.5 * table1[i] + 0.125;
         assert_ok(hunting_vehicle_set(v, i, want));
         assert_ok(hunting_vehicle_get_by_name(v, names[i], &x));
@@ -51,7 +54,7 @@ static void test_set_get_roundtrip(void **state)
         assert_true(x == want);
         assert_true(hx_vehicle_values(v)[i] == want);
         /* the other parameters are untouched */
-        for (int j = i + 1; j < HUNTING_VEHICLE_NPARAMS; j++) {
+        for (int j = i + 1; j < NVP; j++) {
             assert_ok(hunting_vehicle_get(v, j, &x));
             assert_true(x == table1[j]);
         }
@@ -72,7 +75,7 @@ static void test_rejects_bad_values(void **state)
     hunting_vehicle *v = NULL;
     assert_ok(hunting_vehicle_create(&v));
     const double nonfinite[3] = {NAN, INFINITY, -INFINITY};
-    for (int i = 0; i < HUNTING_VEHICLE_NPARAMS; i++) {
+    for (int i = 0; i < NVP; i++) {
         double old = table1[i];
         for (int k = 0; k < 3; k++) {
             assert_status(hunting_vehicle_set(v, i, nonfinite[k]), HUNTING_ENONFINITE);
@@ -113,7 +116,7 @@ static void test_rejects_bad_values(void **state)
 static void test_bounds(void **state)
 {
     (void)state;
-    for (int i = 0; i < HUNTING_VEHICLE_NPARAMS; i++) {
+    for (int i = 0; i < NVP; i++) {
         double lo = -1.0, hi = -1.0;
         int excl = -1;
         assert_ok(hunting_vehicle_param_bounds(i, &lo, &excl, &hi));
@@ -131,7 +134,7 @@ static void test_bad_enum(void **state)
     hunting_vehicle *v = NULL;
     assert_ok(hunting_vehicle_create(&v));
     double x = 0.0, lo;
-    const int bad[3] = {-1, HUNTING_VEHICLE_NPARAMS, 1000};
+    const int bad[3] = {-1, NVP, 1000};
     for (int k = 0; k < 3; k++) {
         assert_status(hunting_vehicle_set(v, bad[k], 1.0), HUNTING_EINVAL);
         assert_status(hunting_vehicle_get(v, bad[k], &x), HUNTING_EINVAL);
@@ -140,7 +143,7 @@ static void test_bad_enum(void **state)
         assert_status(hx_vehicle_check("test", bad[k], 1.0), HUNTING_EINVAL);
         assert_null(hunting_vehicle_param_name(bad[k]));
     }
-    for (int i = 0; i < HUNTING_VEHICLE_NPARAMS; i++) expect_unchanged(v, i, table1[i]);
+    for (int i = 0; i < NVP; i++) expect_unchanged(v, i, table1[i]);
     hunting_vehicle_free(v);
 }
 
@@ -158,7 +161,7 @@ static void test_unknown_name(void **state)
         assert_status(hunting_vehicle_param_from_name(bad[k], &p), HUNTING_EUNKNOWN);
         assert_int_equal(p, -7);
     }
-    for (int i = 0; i < HUNTING_VEHICLE_NPARAMS; i++) expect_unchanged(v, i, table1[i]);
+    for (int i = 0; i < NVP; i++) expect_unchanged(v, i, table1[i]);
     hunting_vehicle_free(v);
 }
 
@@ -204,14 +207,14 @@ static void test_copy_independent(void **state)
     assert_ok(hunting_vehicle_set(b, HUNTING_VEHICLE_M, 2000.0));
     expect_unchanged(a, HUNTING_VEHICLE_M, table1[0]);
     hunting_vehicle_free(a);
-    for (int i = 2; i < HUNTING_VEHICLE_NPARAMS; i++) expect_unchanged(b, i, table1[i]);
+    for (int i = 2; i < NVP; i++) expect_unchanged(b, i, table1[i]);
     hunting_vehicle_free(b);
 }
 
 static void test_names_roundtrip(void **state)
 {
     (void)state;
-    for (int i = 0; i < HUNTING_VEHICLE_NPARAMS; i++) {
+    for (int i = 0; i < NVP; i++) {
         const char *nm = hunting_vehicle_param_name(i);
         assert_non_null(nm);
         assert_string_equal(nm, names[i]);

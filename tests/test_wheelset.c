@@ -196,11 +196,13 @@ static void test_parameters(void **state)
     hunting_conicity_free(c);
     hunting_flange_free(f);
     assert_int_equal(hunting_system_dim(s), 4);
-    assert_int_equal(hunting_system_nparams(s), HUNTING_WHEELSET_NPARAMS);
+    assert_int_equal(hunting_system_nparams(s), 12);
+    assert_int_equal(hunting_wheelset_param_count(), 12);
     const char *names[] = {"v", "m", "J", "r0", "b", "b1", "K1x", "K1y", "f11", "f22", "W", "lam_scale"};
-    for (size_t i = 0; i < HUNTING_WHEELSET_NPARAMS; i++) {
+    for (size_t i = 0; i < 12; i++) {
         size_t k;
         assert_string_equal(hunting_system_param_name(s, i), names[i]);
+        assert_string_equal(hunting_wheelset_param_name((int)i), names[i]);
         assert_ok(hunting_system_param_index(s, names[i], &k));
         assert_int_equal(k, i);
     }

@@ -16,6 +16,9 @@
 #define CLI_EXIT_NUMERIC 1
 #define CLI_EXIT_USAGE 2
 
+/* The wheelset's state dimension, for arrays (hunting_wheelset_state_count();
+ * build_speed_system checks the built system against it). */
+#define CLI_NX 4
 #define CLI_DEFAULT_PRESET "lma-100k"
 #define CLI_DEFAULT_FLANGE "exponential"
 #define CLI_DEFAULT_VMIN 5.0
@@ -167,7 +170,8 @@ void discard_plot(const struct cli_options *o, FILE *plot);
 /* ---------------------------------------------------- cli_hopf.c */
 
 struct hopf_row {
-    double speed, omega, freq, l1, c1_real, amp_mm, side, dmu;
+    double speed, omega, freq, l1, c1_real, amp_mm, dmu;
+    int side; /* +1 / -1: the predicted cycle is above / below V_H; 0 none */
     int type;
     size_t unstable;
 };

@@ -198,9 +198,10 @@ static int load_profile(const char *spec, int kind, const char *opt, hunting_pro
     for (size_t i = 0; i < hunting_profile_builtin_count(); i++) {
         if (strcmp(spec, hunting_profile_builtin_name(i)) == 0) {
             st = hunting_profile_create_builtin(out, spec);
-            if (st == HUNTING_OK && hunting_profile_kind(*out) != kind) {
+            int got = -1;
+            if (st == HUNTING_OK && (hunting_profile_kind(*out, &got) != HUNTING_OK || got != kind)) {
                 fprintf(stderr, "hunting: %s: \"%s\" is a %s profile\n", opt, spec,
-                        kind == HUNTING_PROFILE_WHEEL ? "rail" : "wheel");
+                        hunting_profile_kind_name(got));
                 hunting_profile_free(*out);
                 *out = NULL;
                 return CLI_EXIT_USAGE;

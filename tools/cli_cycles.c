@@ -18,7 +18,7 @@
 struct cycle_row {
     double speed, amp_mm, psi_mrad, period;
     int stable;
-    double mu_re[HUNTING_WHEELSET_DIM], mu_im[HUNTING_WHEELSET_DIM];
+    double mu_re[CLI_NX], mu_im[CLI_NX];
 };
 
 struct cycle_special_row {
@@ -362,7 +362,7 @@ static void cycles_print_text(const struct cli_options *o, const struct cycle_re
         }
         printf("%4zu %12.6f %10.4f %13.4f %9.6f  %-6s ", i, c->speed, c->amp_mm, c->psi_mrad,
                c->period, c->stable ? "yes" : "no");
-        for (k = 0; k < HUNTING_WHEELSET_DIM; k++) {
+        for (k = 0; k < CLI_NX; k++) {
             printf(" %7.4f", hypot(c->mu_re[k], c->mu_im[k]));
         }
         putchar('\n');
@@ -453,7 +453,7 @@ static void json_branch_points(const struct cycle_result *r, const char *ind)
         fputs(", \"period\": ", stdout);
         cli_json_number(stdout, c->period);
         printf(", \"stable\": %s, \"multipliers\": [", c->stable ? "true" : "false");
-        for (k = 0; k < HUNTING_WHEELSET_DIM; k++) {
+        for (k = 0; k < CLI_NX; k++) {
             fputs(k == 0 ? "{\"re\": " : ", {\"re\": ", stdout);
             cli_json_number(stdout, c->mu_re[k]);
             fputs(", \"im\": ", stdout);
@@ -610,7 +610,7 @@ static void cycles_print_csv(const struct cycle_result *r)
     size_t i, k;
 
     fputs("speed,amplitude_mm,psi_amplitude_mrad,period,stable", stdout);
-    for (k = 0; k < HUNTING_WHEELSET_DIM; k++) {
+    for (k = 0; k < CLI_NX; k++) {
         printf(",mu%zu_re,mu%zu_im", k + 1, k + 1);
     }
     putchar('\n');
@@ -624,7 +624,7 @@ static void cycles_print_csv(const struct cycle_result *r)
         putchar(',');
         cli_csv_number(stdout, c->period);
         printf(",%d", c->stable ? 1 : 0);
-        for (k = 0; k < HUNTING_WHEELSET_DIM; k++) {
+        for (k = 0; k < CLI_NX; k++) {
             putchar(',');
             cli_csv_number(stdout, c->mu_re[k]);
             putchar(',');

@@ -15,7 +15,7 @@
 static const double cli_pi = 3.14159265358979323846;
 
 
-static const char *side_name(double side)
+static const char *side_name(int side)
 {
     return side > 0 ? "above" : side < 0 ? "below" : "none";
 }
@@ -207,8 +207,8 @@ done:
 int run_eig(const struct cli_options *o)
 {
     hunting_system *sys = NULL;
-    double x[HUNTING_WHEELSET_DIM] = {0.0, 0.0, 0.0, 0.0};
-    double re[HUNTING_WHEELSET_DIM], im[HUNTING_WHEELSET_DIM];
+    double x[CLI_NX] = {0.0, 0.0, 0.0, 0.0};
+    double re[CLI_NX], im[CLI_NX];
     size_t n, i, unstable = 0;
     int rc, st;
 
@@ -223,7 +223,7 @@ int run_eig(const struct cli_options *o)
         goto done;
     }
     n = hunting_system_dim(sys);
-    if (n != HUNTING_WHEELSET_DIM) {
+    if (n != CLI_NX) {
         fprintf(stderr, "hunting: eig: unexpected state dimension %zu\n", n);
         rc = CLI_EXIT_NUMERIC;
         goto done;

@@ -431,6 +431,12 @@ int build_system(const struct cli_options *o, double speed, hunting_system **sys
         rc = st == HUNTING_ENOMEM ? CLI_EXIT_NUMERIC : CLI_EXIT_USAGE;
         goto done;
     }
+    if (hunting_system_dim(*sys) != CLI_NX) {
+        fprintf(stderr, "hunting: the wheelset has %zu states, this tool was built for %d\n",
+                hunting_system_dim(*sys), CLI_NX);
+        rc = CLI_EXIT_NUMERIC;
+        goto done;
+    }
     for (k = 0; k < o->nsets; k++) {
         const struct cli_set *s = &o->sets[k];
         if (strcmp(s->name, "lam_scale") != 0) {

@@ -15,7 +15,7 @@
 
 /* The start on a cycle: the stable cycles of the branch at the speed. */
 struct sim_cycle {
-    double x[HUNTING_WHEELSET_DIM], period, amp_mm, mu_max;
+    double x[CLI_NX], period, amp_mm, mu_max;
 };
 struct sim_start {
     double v_hopf;
@@ -77,7 +77,7 @@ static int find_start_cycles(const struct cli_options *o, const hunting_system *
     count = hunting_cycle_count(br);
     for (i = 0; i + 1 < count && st->n < SIM_MAX_CYCLES; i++) {
         struct sim_cycle *c = &st->c[st->n];
-        double pa, pb, xmin[HUNTING_WHEELSET_DIM], xmax[HUNTING_WHEELSET_DIM];
+        double pa, pb, xmin[CLI_NX], xmax[CLI_NX];
         int sa, sb, stable = 0;
         size_t k;
         if ((s = hunting_cycle_point(br, i, &pa, NULL, &sa)) != HUNTING_OK ||
@@ -164,7 +164,7 @@ static void print_cycle_choice(FILE *out, const struct cli_options *o, const str
 }
 
 struct sim_sample {
-    double t, x[HUNTING_WHEELSET_DIM];
+    double t, x[CLI_NX];
 };
 
 /* max |y| and the range of y over [ta, tb] of the trajectory: at every stored
@@ -173,7 +173,7 @@ static int trajectory_y_range(const hunting_trajectory *tr, double ta, double tb
                               double *ymax)
 {
     size_t i, n = hunting_trajectory_count(tr);
-    double tprev = 0.0, x[HUNTING_WHEELSET_DIM];
+    double tprev = 0.0, x[CLI_NX];
     int st, first = 1, k;
 
     *ymin = 0.0;
@@ -186,7 +186,7 @@ static int trajectory_y_range(const hunting_trajectory *tr, double ta, double tb
         if (i > 0 && t > ta) {
             for (k = 1; k < 8; k++) {
                 double ts = tprev + (t - tprev) * k / 8.0;
-                double xs[HUNTING_WHEELSET_DIM];
+                double xs[CLI_NX];
                 if (ts < ta || ts > tb) {
                     continue;
                 }
@@ -213,7 +213,7 @@ int run_simulate(const struct cli_options *o)
     hunting_system *sys = NULL;
     hunting_trajectory *tr = NULL;
     struct sim_sample *smp = NULL;
-    double x0[HUNTING_WHEELSET_DIM], tend, xe[HUNTING_WHEELSET_DIM], ta, ymin, ymax;
+    double x0[CLI_NX], tend, xe[CLI_NX], ta, ymin, ymax;
     size_t n = 0, k, steps;
     char failure[600] = "";
     char desc[4096];
@@ -224,7 +224,7 @@ int run_simulate(const struct cli_options *o)
     if (rc != CLI_EXIT_OK) {
         return rc;
     }
-    if (hunting_system_dim(sys) != HUNTING_WHEELSET_DIM) {
+    if (hunting_system_dim(sys) != CLI_NX) {
         fprintf(stderr, "hunting: simulate: unexpected state dimension %zu\n",
                 hunting_system_dim(sys));
         rc = CLI_EXIT_NUMERIC;

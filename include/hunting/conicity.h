@@ -7,7 +7,8 @@
  * table abscissae, are given in mm.  The conversion is done inside.
  *
  * Models: Gaussian sum  lam(y) = sum_i a_i exp(-((Y - c_i)/s_i)^2), Y = 1000 y;
- * natural cubic spline through a table (y_mm, lam); constant.  The paper's
+ * natural cubic spline through a table (y_mm, lam); constant; a user law
+ * through a callback (in metres, see hunting_conicity_create_callback).  The paper's
  * three fits ship as presets "lma-50k", "lma-100k", "lma-200k". */
 #ifndef HUNTING_CONICITY_H
 #define HUNTING_CONICITY_H
@@ -22,8 +23,12 @@ typedef struct hunting_conicity hunting_conicity;
 enum hunting_conicity_kind {
     HUNTING_CONICITY_CONSTANT = 0,
     HUNTING_CONICITY_GAUSSIAN = 1,
-    HUNTING_CONICITY_SPLINE = 2
+    HUNTING_CONICITY_SPLINE = 2,
+    HUNTING_CONICITY_CALLBACK = 3 /* a user law (hunting_conicity_create_callback; since 1.0) */
 };
+/* "constant", "gaussian", "spline", "callback"; NULL for another value.
+ * Static strings (since 1.0). */
+HUNTING_API const char *hunting_conicity_kind_name(int kind);
 
 /* Extrapolation beyond a spline table's end points. */
 enum hunting_extrapolation {
@@ -34,6 +39,8 @@ enum hunting_extrapolation {
      * only C0 at the end points. */
     HUNTING_EXTRAPOLATE_CONSTANT = 1
 };
+/* "linear", "constant"; NULL for another value.  Static (since 1.0). */
+HUNTING_API const char *hunting_extrapolation_name(int extrapolation);
 
 /* Constant conicity lam (finite, >= 0). */
 HUNTING_API int hunting_conicity_create_constant(hunting_conicity **out, double lam);
@@ -76,16 +83,47 @@ HUNTING_API int hunting_conicity_create_preset(hunting_conicity **out, const cha
 HUNTING_API size_t hunting_conicity_preset_count(void);
 HUNTING_API const char *hunting_conicity_preset_name(size_t i);
 
+/* A user conicity law (since 1.0), for a code with its own contact model.
+ * fn(y, d, user) receives y in METRES and fills d[0] = lam(y) and, for
+ * nder >= 1, d[1..nder] = its derivatives per metre (0 <= nder <= 3); it
+ * returns 0, or any non-zero value to fail.  The derivatives above nder are
+ * computed by central finite differences of d[nder], fourth-order stencils
+ * with steps h = eps^(1/5) L, eps^(1/6) L, eps^(1/7) L for one, two, three
+ * more derivatives (eps = DBL_EPSILON, L = 1 mm = 1e-3 m), which balance
+ * the O(h^4) truncation against rounding: the error of the m-th extra
+ * derivative is of the order of eps^(4/(m+4)) (3e-13, 4e-11, 1e-9) times
+ * |d[nder]| / L^m when d[nder] varies on a length of about 1 mm (laws
+ * that vary much faster or much slower lose accuracy), for 4, 4 and 6 more
+ * calls of fn.  Analytic derivatives (nder = 3) are
+ * exact and the fastest; the wheelset's Hopf speed needs only lam(0), its
+ * l1 needs lam'(0) and lam''(0).
+ * Results: a non-zero return of fn makes hunting_conicity_eval (and any
+ * analysis of a wheelset built with the law) fail with HUNTING_ECALLBACK,
+ * and hunting_last_callback_status() gives the value returned; a non-finite
+ * d[0..nder] is HUNTING_ENONFINITE (in an analysis: a recoverable failure,
+ * like an overflow of a built-in law).
+ * Ownership: with destroy != NULL the law owns user; copies of the law (and
+ * every wheelset built from it, which copies it) share it, and destroy(user)
+ * runs once, when the last of them is freed.  On failure the caller keeps
+ * ownership (destroy is not called).  fn must be thread-safe when the law is
+ * used from several threads (hunting_map).  Errors: HUNTING_ENULL (out or
+ * fn), HUNTING_EINVAL (nder outside 0..3), HUNTING_ENOMEM. */
+typedef int (*hunting_conicity_fn)(double y, double d[4], void *user);
+HUNTING_API int hunting_conicity_create_callback(hunting_conicity **out, hunting_conicity_fn fn,
+                                                 int nder, void *user, void (*destroy)(void *));
+
 HUNTING_API int hunting_conicity_copy(hunting_conicity **out, const hunting_conicity *src);
 /* Release; NULL is accepted and ignored. */
 HUNTING_API void hunting_conicity_free(hunting_conicity *c);
 
-/* enum hunting_conicity_kind of c, or HUNTING_EINVAL when c is NULL. */
-HUNTING_API int hunting_conicity_kind(const hunting_conicity *c);
+/* *kind = enum hunting_conicity_kind of c (since 1.0 through kind; 0.x
+ * returned it, and HUNTING_EINVAL for a NULL c: now HUNTING_ENULL). */
+HUNTING_API int hunting_conicity_kind(const hunting_conicity *c, int *kind);
 
 /* d[0] = lam(y), d[1] = lam'(y), d[2] = lam''(y), d[3] = lam'''(y), y in m.
  * HUNTING_ENONFINITE for a non-finite y; HUNTING_ERANGE when a result
- * overflows (linear extrapolation at absurd y). */
+ * overflows (linear extrapolation at absurd y, a finite-difference
+ * derivative of a callback law); a callback law's own failures as above. */
 HUNTING_API int hunting_conicity_eval(const hunting_conicity *c, double y, double d[4]);
 
 HUNTING_END_DECLS

@@ -43,8 +43,22 @@ HUNTING_API const char *hunting_strerror(int status);
  * function) and emptied by hunting_clear_error(). */
 HUNTING_API const char *hunting_last_error(void);
 
-/* Forget the calling thread's last error detail. */
+/* Forget the calling thread's last error detail (and set
+ * hunting_last_callback_status() back to 0). */
 HUNTING_API void hunting_clear_error(void);
+
+/* The value the most recent failing user callback returned in the calling
+ * thread: the right-hand side, Jacobian and derivative callbacks of a user
+ * system (system.h), a conicity or flange callback (conicity.h, flange.h).
+ * When a call returns HUNTING_ECALLBACK because of a user callback, this is
+ * that callback's own (non-zero) return value.  A recoverable system
+ * callback failure (> 0) records its value too, also when the iteration
+ * then recovers (a smaller step) and the call succeeds.  0 when no user
+ * callback has failed in this thread since it started or since
+ * hunting_clear_error().  Per-thread: a callback that fails in a worker
+ * thread of a parallel analysis (hunting_map) is recorded in that worker
+ * (since 1.0). */
+HUNTING_API int hunting_last_callback_status(void);
 
 HUNTING_END_DECLS
 

@@ -10,10 +10,12 @@
  *                  Ft = k0 eps [sp((y - delta)/eps) - sp((-y - delta)/eps)],
  *                  sp(u) = log(1 + exp(u)) (softplus): infinitely
  *                  differentiable; tends to the dead-band law as eps -> 0
- *  none            Ft = 0 */
+ *  none            Ft = 0
+ *  callback        a user law (hunting_flange_create_callback) */
 #ifndef HUNTING_FLANGE_H
 #define HUNTING_FLANGE_H
 
+#include <stddef.h>
 #include "export.h"
 
 HUNTING_BEGIN_DECLS
@@ -24,8 +26,17 @@ enum hunting_flange_kind {
     HUNTING_FLANGE_NONE = 0,
     HUNTING_FLANGE_EXPONENTIAL = 1,
     HUNTING_FLANGE_DEADBAND = 2,
-    HUNTING_FLANGE_SMOOTH_DEADBAND = 3
+    HUNTING_FLANGE_SMOOTH_DEADBAND = 3,
+    HUNTING_FLANGE_CALLBACK = 4 /* a user law (hunting_flange_create_callback; since 1.0) */
 };
+/* "none", "exponential", "deadband", "smooth-deadband", "callback"; NULL for
+ * another value.  Static strings (since 1.0). */
+HUNTING_API const char *hunting_flange_kind_name(int kind);
+/* The laws hunting_flange_create_by_name knows (since 1.0): their number and
+ * the name of law i ("exponential", "deadband", "smooth-deadband", "none",
+ * in this order; static; NULL when i is out of range). */
+HUNTING_API size_t hunting_flange_law_count(void);
+HUNTING_API const char *hunting_flange_law_name(size_t i);
 
 /* Defaults: the paper's exponential law and a typical dead band. */
 #define HUNTING_FLANGE_EXP_P1 (-3.906e-4)     /* N */
@@ -44,6 +55,18 @@ HUNTING_API int hunting_flange_create_smooth_deadband(hunting_flange **out, doub
                                                       double eps);
 /* No flange force. */
 HUNTING_API int hunting_flange_create_none(hunting_flange **out);
+/* A user flange law (since 1.0): fn(y, d, user) receives y in METRES and
+ * fills d[0] = Ft(y) [N] and d[1..nder] its derivatives (N/m, N/m^2, N/m^3;
+ * 0 <= nder <= 3); it returns 0, or any non-zero value to fail.  The same
+ * contract as hunting_conicity_create_callback (conicity.h): derivatives
+ * above nder by the documented fourth-order finite differences (steps
+ * scaled by L = 1 mm), HUNTING_ECALLBACK with hunting_last_callback_status()
+ * for a non-zero return, HUNTING_ENONFINITE for a non-finite value, user data
+ * owned with destroy and shared by copies (and by the wheelsets built with
+ * the law).  The library does not check that the law is odd or restoring. */
+typedef int (*hunting_flange_fn)(double y, double d[4], void *user);
+HUNTING_API int hunting_flange_create_callback(hunting_flange **out, hunting_flange_fn fn,
+                                               int nder, void *user, void (*destroy)(void *));
 /* A law with its defaults by name: "exponential", "deadband",
  * "smooth-deadband", "none"; HUNTING_EUNKNOWN for another name. */
 HUNTING_API int hunting_flange_create_by_name(hunting_flange **out, const char *name);
@@ -52,8 +75,9 @@ HUNTING_API int hunting_flange_copy(hunting_flange **out, const hunting_flange *
 /* Release; NULL is accepted and ignored. */
 HUNTING_API void hunting_flange_free(hunting_flange *f);
 
-/* enum hunting_flange_kind of f, or HUNTING_EINVAL when f is NULL. */
-HUNTING_API int hunting_flange_kind(const hunting_flange *f);
+/* *kind = enum hunting_flange_kind of f (since 1.0 through kind; 0.x
+ * returned it, and HUNTING_EINVAL for a NULL f: now HUNTING_ENULL). */
+HUNTING_API int hunting_flange_kind(const hunting_flange *f, int *kind);
 /* Name of the law ("exponential", ...), or NULL when f is NULL. */
 HUNTING_API const char *hunting_flange_name(const hunting_flange *f);
 

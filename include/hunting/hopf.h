@@ -109,9 +109,10 @@ HUNTING_API int hunting_hopf_transversality(const hunting_hopf_list *h, size_t i
 HUNTING_API int hunting_hopf_unstable_count(const hunting_hopf_list *h, size_t i, size_t *count);
 /* Amplitude prediction for state component k: *coeff = a_k (state units per
  * sqrt(parameter unit)), *side = +1 when the cycle exists for p > p_H, -1 for
- * p < p_H; 0 and 0 at a degenerate point. */
+ * p < p_H; 0 and 0 at a degenerate point.  (Since 1.0 side is an int; 0.x
+ * gave it as a double.) */
 HUNTING_API int hunting_hopf_amplitude(const hunting_hopf_list *h, size_t i, size_t k,
-                                       double *coeff, double *side);
+                                       double *coeff, int *side);
 
 /* First Lyapunov coefficient at an equilibrium x of s (current parameters)
  * whose Jacobian has a pair of imaginary eigenvalues +-i omega: the pair with

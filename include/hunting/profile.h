@@ -103,8 +103,11 @@ HUNTING_API int hunting_profile_copy(hunting_profile **out, const hunting_profil
 /* Release; NULL is accepted and ignored. */
 HUNTING_API void hunting_profile_free(hunting_profile *p);
 
-/* enum hunting_profile_kind of p, or HUNTING_ENULL when p is NULL. */
-HUNTING_API int hunting_profile_kind(const hunting_profile *p);
+/* *kind = enum hunting_profile_kind of p (since 1.0 through kind; 0.x
+ * returned it). */
+HUNTING_API int hunting_profile_kind(const hunting_profile *p, int *kind);
+/* "wheel", "rail", "delta-r"; NULL for another value.  Static (since 1.0). */
+HUNTING_API const char *hunting_profile_kind_name(int kind);
 /* Number of points (0 when p is NULL). */
 HUNTING_API size_t hunting_profile_size(const hunting_profile *p);
 /* Copy the points into y_mm[0..n) and z_mm[0..n) (either may be NULL);

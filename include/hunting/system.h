@@ -11,6 +11,8 @@
  * model's domain): it is reported as HUNTING_ECONVERGE, and a continuation
  * retries with a smaller step; < 0 for a fatal failure: the analysis stops
  * and returns HUNTING_ECALLBACK.  Outputs must be fully written on success.
+ * The value a callback returned is kept: hunting_last_callback_status()
+ * (error.h) gives it after the failure.
  *
  * Layouts: vectors have n doubles.  The Jacobian is column-major n x n:
  * jac[i + n * j] = d f_i / d x_j (it goes straight to LAPACK).  B and C are
@@ -57,7 +59,8 @@ typedef int (*hunting_d3_fn)(const double *x, const double *p, const double *u, 
 
 /* A user-defined system: n >= 1 states, nparams >= 0 parameters with distinct
  * non-empty names and finite initial values (both arrays copied; they may be
- * NULL when nparams is 0).  user is passed to every callback and not owned. */
+ * NULL when nparams is 0).  user is passed to every callback and not owned
+ * (hunting_system_set_user hands over data with a destructor). */
 HUNTING_API int hunting_system_create(hunting_system **out, size_t n, size_t nparams,
                                       const char *const *param_names, const double *param_values,
                                       hunting_rhs_fn rhs, void *user);
@@ -66,17 +69,42 @@ HUNTING_API int hunting_system_set_jacobian(hunting_system *s, hunting_jacobian_
 HUNTING_API int hunting_system_set_d2(hunting_system *s, hunting_d2_fn d2);
 HUNTING_API int hunting_system_set_d3(hunting_system *s, hunting_d3_fn d3);
 
-/* Independent copy (same callbacks and user pointer; a built-in system's
- * model data are copied). */
+/* Independent copy (same callbacks and user pointer, parameter values and
+ * units; a built-in system's model data are copied).  User data set with a
+ * destructor is shared by the copies, not copied (see hunting_system_set_user). */
 HUNTING_API int hunting_system_copy(hunting_system **out, const hunting_system *src);
 /* Release; NULL is accepted and ignored. */
 HUNTING_API void hunting_system_free(hunting_system *s);
+
+/* User data (since 1.0).  hunting_system_user gives the pointer passed to the
+ * callbacks of a user system (NULL for a NULL handle and for a built-in
+ * system, whose callbacks use the library's own model data).
+ * hunting_system_set_user replaces it for this handle; with a non-NULL
+ * destroy the system owns user: the handle and every copy made from it
+ * afterwards share it, and destroy(user) runs exactly once, when the last of
+ * them is freed or gets other user data (destroy == NULL: not owned, as with
+ * hunting_system_create).  Errors: HUNTING_ENULL (s NULL), HUNTING_EINVAL
+ * (a built-in system), HUNTING_ENOMEM; on failure nothing changes and the
+ * caller keeps ownership (destroy is not called).  Set the user data before
+ * sharing the handle between threads (a setter, see above); destroy may run
+ * in whichever thread frees the last handle. */
+HUNTING_API void *hunting_system_user(const hunting_system *s);
+HUNTING_API int hunting_system_set_user(hunting_system *s, void *user, void (*destroy)(void *));
 
 /* State dimension and parameter count (0 for a NULL handle). */
 HUNTING_API size_t hunting_system_dim(const hunting_system *s);
 HUNTING_API size_t hunting_system_nparams(const hunting_system *s);
 /* Name of parameter i, or NULL when out of range. */
 HUNTING_API const char *hunting_system_param_name(const hunting_system *s, size_t i);
+/* Unit of parameter i (since 1.0), for display: "m/s", "kg", "N/m", ...;
+ * "1" for a dimensionless parameter of a built-in system; "" when a user
+ * system has not set one; NULL for a NULL handle or i out of range.  The
+ * string lives as long as the handle (or until the unit is set again).
+ * hunting_system_set_param_unit sets it for a user system (the string is
+ * copied; HUNTING_EINVAL for a bad index or a built-in system, whose units
+ * are fixed). */
+HUNTING_API const char *hunting_system_param_unit(const hunting_system *s, size_t i);
+HUNTING_API int hunting_system_set_param_unit(hunting_system *s, size_t i, const char *unit);
 /* Index of a parameter name; HUNTING_EUNKNOWN when there is none. */
 HUNTING_API int hunting_system_param_index(const hunting_system *s, const char *name, size_t *i);
 /* Set / get parameter values.  Values must be finite; built-in systems also
@@ -86,9 +114,10 @@ HUNTING_API int hunting_system_get_param(const hunting_system *s, size_t i, doub
 HUNTING_API int hunting_system_set_param_by_name(hunting_system *s, const char *name, double value);
 HUNTING_API int hunting_system_get_param_by_name(const hunting_system *s, const char *name,
                                                  double *value);
-/* 1 when derivative `order` (1 = Jacobian, 2 = B, 3 = C) is analytic, 0 when
- * the finite-difference fallback is used, HUNTING_EINVAL for a bad order. */
-HUNTING_API int hunting_system_has_derivative(const hunting_system *s, int order);
+/* *has = 1 when derivative `order` (1 = Jacobian, 2 = B, 3 = C) is
+ * analytic, 0 when the finite-difference fallback is used; HUNTING_EINVAL
+ * for a bad order (since 1.0 the value goes through has; 0.x returned it). */
+HUNTING_API int hunting_system_has_derivative(const hunting_system *s, int order, int *has);
 
 /* Evaluate at state x with the handle's current parameters.  These check
  * that x (and u, v, w) are finite and that the results are finite. */

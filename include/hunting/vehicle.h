@@ -6,6 +6,7 @@
 #ifndef HUNTING_VEHICLE_H
 #define HUNTING_VEHICLE_H
 
+#include <stddef.h>
 #include "export.h"
 
 HUNTING_BEGIN_DECLS
@@ -24,9 +25,11 @@ enum hunting_vehicle_param {
     HUNTING_VEHICLE_K1Y = 6, /* "K1y" primary lateral stiffness [N/m], >= 0; 2e6 */
     HUNTING_VEHICLE_F11 = 7, /* "f11" longitudinal creep coefficient [N], > 0; 1.5e6 */
     HUNTING_VEHICLE_F22 = 8, /* "f22" lateral creep coefficient [N], > 0; 1.5e6 */
-    HUNTING_VEHICLE_W = 9,   /* "W"   axle load [N], >= 0; 7e4 */
-    HUNTING_VEHICLE_NPARAMS = 10
+    HUNTING_VEHICLE_W = 9    /* "W"   axle load [N], >= 0; 7e4 */
 };
+/* Number of parameters, 10 (since 1.0; 0.x had the count enumerator
+ * HUNTING_VEHICLE_NPARAMS): identifiers are 0 .. count - 1. */
+HUNTING_API size_t hunting_vehicle_param_count(void);
 
 /* New parameter set with the Table 1 defaults.  *out is NULL on failure. */
 HUNTING_API int hunting_vehicle_create(hunting_vehicle **out);
@@ -47,6 +50,9 @@ HUNTING_API int hunting_vehicle_get_by_name(const hunting_vehicle *v, const char
 
 /* Name of a parameter identifier ("m", ...), or NULL for a bad identifier. */
 HUNTING_API const char *hunting_vehicle_param_name(int param);
+/* SI unit of a parameter ("kg", "kg m^2", "m", "N/m", "N"), or NULL for a
+ * bad identifier (since 1.0).  Static strings. */
+HUNTING_API const char *hunting_vehicle_param_unit(int param);
 /* Identifier of a name, or HUNTING_EUNKNOWN. */
 HUNTING_API int hunting_vehicle_param_from_name(const char *name, int *param);
 /* Allowed range of a parameter: min <= value (or min < value when

@@ -17,6 +17,7 @@
 #ifndef HUNTING_WHEELSET_H
 #define HUNTING_WHEELSET_H
 
+#include <stddef.h>
 #include "export.h"
 #include "system.h"
 #include "vehicle.h"
@@ -37,18 +38,29 @@ enum hunting_wheelset_param {
     HUNTING_WHEELSET_F11 = 8,        /* "f11" */
     HUNTING_WHEELSET_F22 = 9,        /* "f22" */
     HUNTING_WHEELSET_W = 10,         /* "W"   */
-    HUNTING_WHEELSET_LAM_SCALE = 11, /* "lam_scale" conicity factor, >= 0; 1 */
-    HUNTING_WHEELSET_NPARAMS = 12
+    HUNTING_WHEELSET_LAM_SCALE = 11  /* "lam_scale" conicity factor, >= 0; 1 */
 };
+/* Since 1.0 (0.x had the count enumerator HUNTING_WHEELSET_NPARAMS): the
+ * number of parameters (12; also hunting_system_nparams of a wheelset), and
+ * the name of parameter `param` ("v", ..., "lam_scale"; static; NULL for a
+ * bad value), as hunting_system_param_name of a wheelset.  Units:
+ * hunting_system_param_unit ("m/s" for v, the vehicle's units, "1" for
+ * lam_scale). */
+HUNTING_API size_t hunting_wheelset_param_count(void);
+HUNTING_API const char *hunting_wheelset_param_name(int param);
 
-/* State components. */
+/* State components (units in the header comment). */
 enum hunting_wheelset_state {
-    HUNTING_WHEELSET_Y = 0,
-    HUNTING_WHEELSET_DY = 1,
-    HUNTING_WHEELSET_PSI = 2,
-    HUNTING_WHEELSET_DPSI = 3,
-    HUNTING_WHEELSET_DIM = 4
+    HUNTING_WHEELSET_Y = 0,    /* "y" */
+    HUNTING_WHEELSET_DY = 1,   /* "dy" */
+    HUNTING_WHEELSET_PSI = 2,  /* "psi" */
+    HUNTING_WHEELSET_DPSI = 3  /* "dpsi" */
 };
+/* Since 1.0 (0.x had HUNTING_WHEELSET_DIM): the state dimension (4; also
+ * hunting_system_dim of a wheelset) and the name of a state component
+ * ("y", "dy", "psi", "dpsi"; static; NULL for a bad value). */
+HUNTING_API size_t hunting_wheelset_state_count(void);
+HUNTING_API const char *hunting_wheelset_state_name(int state);
 
 /* Build the wheelset system from copies of the three models (the caller keeps
  * and may free its handles) at forward speed `speed` [m/s] (> 0, finite). */

@@ -944,7 +944,7 @@ int hunting_hopf_unstable_count(const hunting_hopf_list *h, size_t i, size_t *co
 }
 
 int hunting_hopf_amplitude(const hunting_hopf_list *h, size_t i, size_t k, double *coeff,
-                           double *side)
+                           int *side)
 {
     HX_CHECK_NULL(coeff);
     HX_CHECK_NULL(side);
@@ -953,12 +953,12 @@ int hunting_hopf_amplitude(const hunting_hopf_list *h, size_t i, size_t k, doubl
         return hx_fail(HUNTING_EINVAL, __func__, "component %zu out of range (dimension %zu)", k, h->n);
     if (pt->type == HUNTING_HOPF_DEGENERATE || pt->dmu == 0.0) {
         *coeff = 0.0;
-        *side = 0.0;
+        *side = 0;
         return HUNTING_OK;
     }
     double ratio = pt->dmu / pt->c1_real;
     *coeff = 2.0 * cabs(pt->q[k]) * sqrt(fabs(ratio));
-    *side = ratio < 0 ? 1.0 : -1.0;
+    *side = ratio < 0 ? 1 : -1;
     return HUNTING_OK;
 }
 

@@ -3,6 +3,7 @@
 #include <string.h>
 
 #include "core/status.h"
+#include "core/userdata.h"
 
 #define HX_MSG_LEN 512
 
@@ -37,7 +38,11 @@ const char *hunting_strerror(int status)
 
 const char *hunting_last_error(void) { return hx_last_msg; }
 
-void hunting_clear_error(void) { hx_last_msg[0] = '\0'; }
+void hunting_clear_error(void)
+{
+    hx_last_msg[0] = '\0';
+    hx_callback_status_set(0);
+}
 
 /* Remove every "<func>: " that starts a chained cause (after ": ") inside
  * body: a message "f: context: f: cause" becomes "f: context: cause". */

@@ -60,6 +60,9 @@ struct hunting_conicity {
     const double *x, *cf;
     /* spline end data (per mm): values and slopes at x_0 and x_{n-1} */
     double y_left, slope_left, y_right, slope_right;
+    /* callback law (HUNTING_CONICITY_CALLBACK); its user data is shared by
+     * the copies */
+    struct hx_law_cb cb;
 };
 
 /* ---------------------------------------------------------------- presets */
@@ -146,6 +149,7 @@ static int hx_conicity_alloc(hunting_conicity **out, int kind, size_t n, size_t 
 void hunting_conicity_free(hunting_conicity *c)
 {
     if (c == NULL) return;
+    hx_userdata_unref(c->cb.ud);
     free(c->data);
     free(c);
 }
@@ -347,14 +351,59 @@ int hunting_conicity_copy(hunting_conicity **out, const hunting_conicity *src)
     c->data = data;
     if (src->ndata > 0) memcpy(c->data, src->data, src->ndata * sizeof(double));
     hx_conicity_layout(c);
+    hx_userdata_ref(c->cb.ud);
     *out = c;
     return HUNTING_OK;
 }
 
-int hunting_conicity_kind(const hunting_conicity *c)
+int hunting_conicity_create_callback(hunting_conicity **out, hunting_conicity_fn fn, int nder,
+                                     void *user, void (*destroy)(void *))
 {
-    if (c == NULL) return hx_fail(HUNTING_EINVAL, __func__, "c is NULL");
-    return c->kind;
+    HX_CHECK_NULL(out);
+    *out = NULL;
+    HX_CHECK_NULL(fn);
+    struct hx_law_cb cb;
+    int rc = hx_law_cb_init(&cb, __func__, "conicity", fn, nder, user, destroy);
+    if (rc != HUNTING_OK) return rc;
+    hunting_conicity *c = NULL;
+    rc = hx_conicity_alloc(&c, HUNTING_CONICITY_CALLBACK, 0, 0, __func__);
+    if (rc != HUNTING_OK) {
+        /* the caller keeps ownership on failure: drop the block without
+         * running the destructor */
+        hx_userdata_disown(cb.ud);
+        return rc;
+    }
+    c->cb = cb;
+    *out = c;
+    return HUNTING_OK;
+}
+
+int hunting_conicity_kind(const hunting_conicity *c, int *kind)
+{
+    HX_CHECK_NULL(c);
+    HX_CHECK_NULL(kind);
+    *kind = c->kind;
+    return HUNTING_OK;
+}
+
+const char *hunting_conicity_kind_name(int kind)
+{
+    switch (kind) {
+    case HUNTING_CONICITY_CONSTANT: return "constant";
+    case HUNTING_CONICITY_GAUSSIAN: return "gaussian";
+    case HUNTING_CONICITY_SPLINE: return "spline";
+    case HUNTING_CONICITY_CALLBACK: return "callback";
+    default: return NULL;
+    }
+}
+
+const char *hunting_extrapolation_name(int extrapolation)
+{
+    switch (extrapolation) {
+    case HUNTING_EXTRAPOLATE_LINEAR: return "linear";
+    case HUNTING_EXTRAPOLATE_CONSTANT: return "constant";
+    default: return NULL;
+    }
 }
 
 /* ------------------------------------------------------------ evaluation */
@@ -418,6 +467,9 @@ void hx_conicity_eval4(const hunting_conicity *c, double y, double d[4])
     switch (c->kind) {
     case HUNTING_CONICITY_GAUSSIAN: hx_eval_gaussian(c, Y, d); return;
     case HUNTING_CONICITY_SPLINE: hx_eval_spline(c, Y, d); return;
+    case HUNTING_CONICITY_CALLBACK: /* checked path only (hunting_conicity_eval) */
+        d[0] = d[1] = d[2] = d[3] = NAN;
+        return;
     default:
         d[0] = c->lam;
         d[1] = d[2] = d[3] = 0.0;
@@ -432,7 +484,12 @@ int hunting_conicity_eval(const hunting_conicity *c, double y, double d[4])
     int rc = hx_check_finite(__func__, "y", y);
     if (rc != HUNTING_OK) return rc;
     double t[4];
-    hx_conicity_eval4(c, y, t);
+    if (c->kind == HUNTING_CONICITY_CALLBACK) {
+        rc = hx_law_cb_eval(&c->cb, __func__, y, t);
+        if (rc != HUNTING_OK) return rc;
+    } else {
+        hx_conicity_eval4(c, y, t);
+    }
     for (int k = 0; k < 4; k++)
         if (!isfinite(t[k]))
             return hx_fail(HUNTING_ERANGE, __func__,

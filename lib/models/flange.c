@@ -30,14 +30,33 @@ struct hunting_flange {
     double p1, q1;   /* exponential */
     double delta, k0; /* dead band, smooth dead band */
     double eps;      /* smooth dead band */
+    struct hx_law_cb cb; /* callback law; user data shared by copies */
 };
 
+/* Names of the kinds; the laws hunting_flange_create_by_name knows are the
+ * first HX_FLANGE_NLAWS (in this order), not the callback. */
 static const char *const hx_flange_names[] = {
     [HUNTING_FLANGE_NONE] = "none",
     [HUNTING_FLANGE_EXPONENTIAL] = "exponential",
     [HUNTING_FLANGE_DEADBAND] = "deadband",
     [HUNTING_FLANGE_SMOOTH_DEADBAND] = "smooth-deadband",
+    [HUNTING_FLANGE_CALLBACK] = "callback",
 };
+static const int hx_flange_laws[] = {HUNTING_FLANGE_EXPONENTIAL, HUNTING_FLANGE_DEADBAND,
+                                     HUNTING_FLANGE_SMOOTH_DEADBAND, HUNTING_FLANGE_NONE};
+#define HX_FLANGE_NLAWS (sizeof hx_flange_laws / sizeof hx_flange_laws[0])
+
+size_t hunting_flange_law_count(void) { return HX_FLANGE_NLAWS; }
+
+const char *hunting_flange_law_name(size_t i)
+{
+    return i < HX_FLANGE_NLAWS ? hx_flange_names[hx_flange_laws[i]] : NULL;
+}
+
+const char *hunting_flange_kind_name(int kind)
+{
+    return (kind >= 0 && kind <= HUNTING_FLANGE_CALLBACK) ? hx_flange_names[kind] : NULL;
+}
 
 static int hx_flange_new(hunting_flange **out, const hunting_flange *init, const char *func)
 {
@@ -121,9 +140,9 @@ int hunting_flange_create_by_name(hunting_flange **out, const char *name)
                                                      HUNTING_FLANGE_SMOOTH_EPS);
     if (strcmp(name, "none") == 0) return hunting_flange_create_none(out);
     return hx_fail(HUNTING_EUNKNOWN, __func__,
-                   "unknown flange law \"%s\" (expected exponential, deadband, "
-                   "smooth-deadband or none)",
-                   name);
+                   "unknown flange law \"%s\" (expected %s, %s, %s or %s)", name,
+                   hunting_flange_law_name(0), hunting_flange_law_name(1),
+                   hunting_flange_law_name(2), hunting_flange_law_name(3));
 }
 
 int hunting_flange_copy(hunting_flange **out, const hunting_flange *src)
@@ -131,15 +150,38 @@ int hunting_flange_copy(hunting_flange **out, const hunting_flange *src)
     HX_CHECK_NULL(out);
     *out = NULL;
     HX_CHECK_NULL(src);
-    return hx_flange_new(out, src, __func__);
+    int rc = hx_flange_new(out, src, __func__);
+    if (rc == HUNTING_OK) hx_userdata_ref((*out)->cb.ud);
+    return rc;
 }
 
-void hunting_flange_free(hunting_flange *f) { free(f); }
-
-int hunting_flange_kind(const hunting_flange *f)
+void hunting_flange_free(hunting_flange *f)
 {
-    if (f == NULL) return hx_fail(HUNTING_EINVAL, __func__, "f is NULL");
-    return f->kind;
+    if (f == NULL) return;
+    hx_userdata_unref(f->cb.ud);
+    free(f);
+}
+
+int hunting_flange_create_callback(hunting_flange **out, hunting_flange_fn fn, int nder,
+                                   void *user, void (*destroy)(void *))
+{
+    HX_CHECK_NULL(out);
+    *out = NULL;
+    HX_CHECK_NULL(fn);
+    hunting_flange init = {.kind = HUNTING_FLANGE_CALLBACK};
+    int rc = hx_law_cb_init(&init.cb, __func__, "flange", fn, nder, user, destroy);
+    if (rc != HUNTING_OK) return rc;
+    rc = hx_flange_new(out, &init, __func__);
+    if (rc != HUNTING_OK) hx_userdata_disown(init.cb.ud); /* the caller keeps user */
+    return rc;
+}
+
+int hunting_flange_kind(const hunting_flange *f, int *kind)
+{
+    HX_CHECK_NULL(f);
+    HX_CHECK_NULL(kind);
+    *kind = f->kind;
+    return HUNTING_OK;
 }
 
 const char *hunting_flange_name(const hunting_flange *f)
@@ -212,6 +254,9 @@ void hx_flange_eval4(const hunting_flange *f, double y, double d[4])
         d[3] = k0 * (((s2a + s2b) / eps) / eps);
         return;
     }
+    case HUNTING_FLANGE_CALLBACK: /* checked path only (hunting_flange_eval) */
+        d[0] = d[1] = d[2] = d[3] = NAN;
+        return;
     default: /* HUNTING_FLANGE_NONE */
         d[0] = d[1] = d[2] = d[3] = 0.0;
         return;
@@ -225,7 +270,12 @@ int hunting_flange_eval(const hunting_flange *f, double y, double d[4])
     int rc = hx_check_finite(__func__, "y", y);
     if (rc != HUNTING_OK) return rc;
     double t[4];
-    hx_flange_eval4(f, y, t);
+    if (f->kind == HUNTING_FLANGE_CALLBACK) {
+        rc = hx_law_cb_eval(&f->cb, __func__, y, t);
+        if (rc != HUNTING_OK) return rc;
+    } else {
+        hx_flange_eval4(f, y, t);
+    }
     for (int k = 0; k < 4; k++)
         if (!isfinite(t[k]))
             return hx_fail(HUNTING_ERANGE, __func__,

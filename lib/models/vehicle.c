@@ -12,37 +12,41 @@
 #include "core/status.h"
 #include "models/models.h"
 
+#define HX_VEHICLE_NPARAMS 10
+
 struct hunting_vehicle {
-    double p[HUNTING_VEHICLE_NPARAMS];
+    double p[HX_VEHICLE_NPARAMS];
 };
 
 struct hx_param_info {
     const char *name;
+    const char *unit;  /* SI */
     double def;        /* Table 1 default */
     double min;        /* lower bound */
     int min_exclusive; /* 1: value > min required; 0: value >= min */
 };
 
-static const struct hx_param_info hx_params[HUNTING_VEHICLE_NPARAMS] = {
-    [HUNTING_VEHICLE_M] = {"m", 1780.0, 0.0, 1},
-    [HUNTING_VEHICLE_J] = {"J", 967.0, 0.0, 1},
-    [HUNTING_VEHICLE_R0] = {"r0", 0.43, 0.0, 1},
-    [HUNTING_VEHICLE_B] = {"b", 0.7465, 0.0, 1},
-    [HUNTING_VEHICLE_B1] = {"b1", 1.0, 0.0, 0},
-    [HUNTING_VEHICLE_K1X] = {"K1x", 2e6, 0.0, 0},
-    [HUNTING_VEHICLE_K1Y] = {"K1y", 2e6, 0.0, 0},
-    [HUNTING_VEHICLE_F11] = {"f11", 1.5e6, 0.0, 1},
-    [HUNTING_VEHICLE_F22] = {"f22", 1.5e6, 0.0, 1},
-    [HUNTING_VEHICLE_W] = {"W", 7e4, 0.0, 0},
+static const struct hx_param_info hx_params[HX_VEHICLE_NPARAMS] = {
+    [HUNTING_VEHICLE_M] = {"m", "kg", 1780.0, 0.0, 1},
+    [HUNTING_VEHICLE_J] = {"J", "kg m^2", 967.0, 0.0, 1},
+    [HUNTING_VEHICLE_R0] = {"r0", "m", 0.43, 0.0, 1},
+    [HUNTING_VEHICLE_B] = {"b", "m", 0.7465, 0.0, 1},
+    [HUNTING_VEHICLE_B1] = {"b1", "m", 1.0, 0.0, 0},
+    [HUNTING_VEHICLE_K1X] = {"K1x", "N/m", 2e6, 0.0, 0},
+    [HUNTING_VEHICLE_K1Y] = {"K1y", "N/m", 2e6, 0.0, 0},
+    [HUNTING_VEHICLE_F11] = {"f11", "N", 1.5e6, 0.0, 1},
+    [HUNTING_VEHICLE_F22] = {"f22", "N", 1.5e6, 0.0, 1},
+    [HUNTING_VEHICLE_W] = {"W", "N", 7e4, 0.0, 0},
 };
+_Static_assert(HUNTING_VEHICLE_W + 1 == HX_VEHICLE_NPARAMS, "vehicle parameter count");
 
 #define HX_VEHICLE_MAX DBL_MAX
 
-static int hx_param_valid(int param) { return param >= 0 && param < HUNTING_VEHICLE_NPARAMS; }
+static int hx_param_valid(int param) { return param >= 0 && param < HX_VEHICLE_NPARAMS; }
 
 static int hx_param_lookup(const char *name)
 {
-    for (int i = 0; i < HUNTING_VEHICLE_NPARAMS; i++)
+    for (int i = 0; i < HX_VEHICLE_NPARAMS; i++)
         if (strcmp(hx_params[i].name, name) == 0) return i;
     return -1;
 }
@@ -69,7 +73,7 @@ int hunting_vehicle_create(hunting_vehicle **out)
     *out = NULL;
     hunting_vehicle *v = malloc(sizeof *v);
     if (v == NULL) return hx_fail(HUNTING_ENOMEM, __func__, "cannot allocate a vehicle");
-    for (int i = 0; i < HUNTING_VEHICLE_NPARAMS; i++) v->p[i] = hx_params[i].def;
+    for (int i = 0; i < HX_VEHICLE_NPARAMS; i++) v->p[i] = hx_params[i].def;
     *out = v;
     return HUNTING_OK;
 }
@@ -136,6 +140,13 @@ const char *hunting_vehicle_param_name(int param)
 {
     return hx_param_valid(param) ? hx_params[param].name : NULL;
 }
+
+const char *hunting_vehicle_param_unit(int param)
+{
+    return hx_param_valid(param) ? hx_params[param].unit : NULL;
+}
+
+size_t hunting_vehicle_param_count(void) { return HX_VEHICLE_NPARAMS; }
 
 int hunting_vehicle_param_from_name(const char *name, int *param)
 {

@@ -22,6 +22,10 @@ struct ws_model {
 };
 
 enum { P_V, P_M, P_J, P_R0, P_B, P_B1, P_K1X, P_K1Y, P_F11, P_F22, P_W, P_S };
+_Static_assert((int)P_S == (int)HUNTING_WHEELSET_LAM_SCALE, "wheelset parameter order");
+_Static_assert((int)P_W == (int)HUNTING_WHEELSET_W &&
+                   (int)HUNTING_VEHICLE_W + 1 == (int)HUNTING_WHEELSET_W,
+               "wheelset parameters are the vehicle's shifted by one");
 
 /* Coefficients of the nonlinear terms at lateral displacement y. */
 struct ws_local {
@@ -35,11 +39,15 @@ struct ws_local {
  * NaN at its centre) is a recoverable callback failure (the message recorded
  * by the evaluator names y and the derivative), never a NaN in f or its
  * derivatives. */
+/* A user law's callback that fails (HUNTING_ECALLBACK) is fatal: -1, which the
+ * evaluation layer reports as HUNTING_ECALLBACK (the law recorded the
+ * callback's value for hunting_last_callback_status). */
 static int ws_local_eval(const struct ws_model *md, const double *p, double y, struct ws_local *o)
 {
     double lam[4];
-    if (hunting_conicity_eval(md->con, y, lam) != HUNTING_OK) return 1;
-    if (hunting_flange_eval(md->fl, y, o->ft) != HUNTING_OK) return 1;
+    int rc = hunting_conicity_eval(md->con, y, lam);
+    if (rc == HUNTING_OK) rc = hunting_flange_eval(md->fl, y, o->ft);
+    if (rc != HUNTING_OK) return rc == HUNTING_ECALLBACK ? -1 : 1;
     for (int k = 0; k < 4; k++) o->L[k] = p[P_S] * lam[k];
     o->g[0] = o->L[0] * y;
     o->g[1] = o->L[0] + o->L[1] * y;
@@ -147,7 +155,34 @@ static void *ws_copy(const void *user)
     return md;
 }
 
-static const struct hx_system_ops ws_ops = {ws_check_param, ws_copy, ws_free};
+#define WS_NPARAMS 12
+#define WS_DIM 4
+static const char *const ws_names[WS_NPARAMS] = {
+    "v", "m", "J", "r0", "b", "b1", "K1x", "K1y", "f11", "f22", "W", "lam_scale"};
+static const char *const ws_states[WS_DIM] = {"y", "dy", "psi", "dpsi"};
+
+static const char *ws_param_unit(size_t i)
+{
+    if (i == P_V) return "m/s";
+    if (i == P_S) return "1";
+    return hunting_vehicle_param_unit((int)i - 1);
+}
+
+size_t hunting_wheelset_param_count(void) { return WS_NPARAMS; }
+
+const char *hunting_wheelset_param_name(int param)
+{
+    return (param >= 0 && param < WS_NPARAMS) ? ws_names[param] : NULL;
+}
+
+size_t hunting_wheelset_state_count(void) { return WS_DIM; }
+
+const char *hunting_wheelset_state_name(int state)
+{
+    return (state >= 0 && state < WS_DIM) ? ws_states[state] : NULL;
+}
+
+static const struct hx_system_ops ws_ops = {ws_check_param, ws_copy, ws_free, ws_param_unit};
 
 int hunting_wheelset_create(hunting_system **out, const hunting_vehicle *vehicle,
                             const hunting_conicity *conicity, const hunting_flange *flange,
@@ -162,12 +197,10 @@ int hunting_wheelset_create(hunting_system **out, const hunting_vehicle *vehicle
     if (rc == HUNTING_OK) rc = ws_check_param(__func__, P_V, speed);
     if (rc != HUNTING_OK) return rc;
 
-    static const char *const names[HUNTING_WHEELSET_NPARAMS] = {
-        "v", "m", "J", "r0", "b", "b1", "K1x", "K1y", "f11", "f22", "W", "lam_scale"};
-    double values[HUNTING_WHEELSET_NPARAMS];
+    double values[WS_NPARAMS];
     const double *vp = hx_vehicle_values(vehicle);
     values[P_V] = speed;
-    for (int k = 0; k < HUNTING_VEHICLE_NPARAMS; k++) values[k + 1] = vp[k];
+    for (int k = 0; k < (int)hunting_vehicle_param_count(); k++) values[k + 1] = vp[k];
     values[P_S] = 1.0;
 
     struct ws_model *md = calloc(1, sizeof *md);
@@ -177,6 +210,6 @@ int hunting_wheelset_create(hunting_system **out, const hunting_vehicle *vehicle
         ws_free(md);
         return rc;
     }
-    return hx_system_create_builtin(out, HUNTING_WHEELSET_DIM, HUNTING_WHEELSET_NPARAMS, names,
+    return hx_system_create_builtin(out, WS_DIM, WS_NPARAMS, ws_names,
                                     values, ws_rhs, ws_jac, ws_d2, ws_d3, md, &ws_ops);
 }

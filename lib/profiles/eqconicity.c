@@ -33,6 +33,7 @@
 
 #include "cont/cont.h"
 #include "core/status.h"
+#include "core/userdata.h"
 #include "profiles/profiles.h"
 
 struct hx_dr {
@@ -69,6 +70,7 @@ static int hx_dr_eval(struct hx_dr *s, double y, double *v)
         int rc = s->f(y, v, s->user);
         if (rc != 0) {
             s->cb_status = rc;
+            hx_callback_status_set(rc);
             return hx_fail(HUNTING_ECALLBACK, "hunting_equivalent_conicity",
                            "the Delta r callback returned %d at y = %g mm", rc, y);
         }

@@ -134,10 +134,22 @@ int hunting_profile_copy(hunting_profile **out, const hunting_profile *src)
     return hx_profile_build(out, src->kind, src->n, src->y, src->z, NULL, NULL, __func__);
 }
 
-int hunting_profile_kind(const hunting_profile *p)
+int hunting_profile_kind(const hunting_profile *p, int *kind)
 {
-    if (p == NULL) return hx_fail(HUNTING_ENULL, __func__, "p is NULL");
-    return p->kind;
+    HX_CHECK_NULL(p);
+    HX_CHECK_NULL(kind);
+    *kind = p->kind;
+    return HUNTING_OK;
+}
+
+const char *hunting_profile_kind_name(int kind)
+{
+    switch (kind) {
+    case HUNTING_PROFILE_WHEEL: return "wheel";
+    case HUNTING_PROFILE_RAIL: return "rail";
+    case HUNTING_PROFILE_DELTA_R: return "delta-r";
+    default: return NULL;
+    }
 }
 
 size_t hunting_profile_size(const hunting_profile *p) { return p == NULL ? 0 : p->n; }

@@ -6,6 +6,7 @@
 
 #include "core/linalg.h"
 #include "core/status.h"
+#include "core/userdata.h"
 #include "systems/system_impl.h"
 
 size_t hx_eval_work(size_t n) { return 2 * n * n + 6 * n; }
@@ -16,6 +17,9 @@ size_t hx_eval_work(size_t n) { return 2 * n * n + 6 * n; }
  * as the cause (a user callback's last error may be stale, so it is not). */
 static int callback_failed(const hunting_system *s, const char *which, int rc)
 {
+    /* a built-in model's callbacks are the library's own: the user callback
+     * behind them (a conicity or flange law) has recorded its status */
+    if (s->ops == NULL) hx_callback_status_set(rc);
     const char *cause = s->ops != NULL ? hunting_last_error() : "";
     const char *sep = cause[0] != '\0' ? ": " : "";
     if (rc > 0)

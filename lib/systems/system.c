@@ -11,8 +11,12 @@ static void system_release(hunting_system *s)
     if (s->names)
         for (size_t i = 0; i < s->np; i++) free(s->names[i]);
     free(s->names);
+    if (s->units)
+        for (size_t i = 0; i < s->np; i++) free(s->units[i]);
+    free(s->units);
     free(s->p);
     if (s->ops && s->ops->free_user) s->ops->free_user(s->user);
+    hx_userdata_unref(s->ud);
     free(s);
 }
 
@@ -133,9 +137,70 @@ int hunting_system_copy(hunting_system **out, const hunting_system *src)
         if (src->ops && src->ops->free_user) src->ops->free_user(user);
         return rc;
     }
-    (*out)->jac = src->jac;
-    (*out)->d2 = src->d2;
-    (*out)->d3 = src->d3;
+    hunting_system *c = *out;
+    c->jac = src->jac;
+    c->d2 = src->d2;
+    c->d3 = src->d3;
+    c->ud = hx_userdata_ref(src->ud);
+    if (src->units) {
+        c->units = calloc(src->np ? src->np : 1, sizeof *c->units);
+        for (size_t i = 0; c->units && i < src->np; i++)
+            if (src->units[i] && !(c->units[i] = dup_string(src->units[i]))) {
+                for (size_t k = 0; k < i; k++) free(c->units[k]);
+                free(c->units);
+                c->units = NULL;
+            }
+        if (!c->units) {
+            system_release(c);
+            *out = NULL;
+            return hx_fail(HUNTING_ENOMEM, __func__, "out of memory");
+        }
+    }
+    return HUNTING_OK;
+}
+
+void *hunting_system_user(const hunting_system *s)
+{
+    return (s && s->ops == NULL) ? s->user : NULL;
+}
+
+int hunting_system_set_user(hunting_system *s, void *user, void (*destroy)(void *))
+{
+    HX_CHECK_NULL(s);
+    if (s->ops != NULL)
+        return hx_fail(HUNTING_EINVAL, __func__,
+                       "a built-in system's callbacks use their own data (no user data to set)");
+    struct hx_userdata *ud = NULL;
+    if (destroy != NULL && !(ud = hx_userdata_new(user, destroy)))
+        return hx_fail(HUNTING_ENOMEM, __func__, "out of memory");
+    hx_userdata_unref(s->ud);
+    s->ud = ud;
+    s->user = user;
+    return HUNTING_OK;
+}
+
+const char *hunting_system_param_unit(const hunting_system *s, size_t i)
+{
+    if (!s || i >= s->np) return NULL;
+    if (s->ops && s->ops->param_unit) return s->ops->param_unit(i);
+    return (s->units && s->units[i]) ? s->units[i] : "";
+}
+
+int hunting_system_set_param_unit(hunting_system *s, size_t i, const char *unit)
+{
+    HX_CHECK_NULL(s);
+    HX_CHECK_NULL(unit);
+    if (i >= s->np)
+        return hx_fail(HUNTING_EINVAL, __func__, "parameter index %zu out of range (%zu parameters)",
+                       i, s->np);
+    if (s->ops != NULL)
+        return hx_fail(HUNTING_EINVAL, __func__, "the units of a built-in system are fixed");
+    if (!s->units && !(s->units = calloc(s->np, sizeof *s->units)))
+        return hx_fail(HUNTING_ENOMEM, __func__, "out of memory");
+    char *u = dup_string(unit);
+    if (!u) return hx_fail(HUNTING_ENOMEM, __func__, "out of memory");
+    free(s->units[i]);
+    s->units[i] = u;
     return HUNTING_OK;
 }
 
@@ -204,13 +269,14 @@ int hunting_system_get_param_by_name(const hunting_system *s, const char *name, 
     return rc != HUNTING_OK ? rc : hunting_system_get_param(s, i, value);
 }
 
-int hunting_system_has_derivative(const hunting_system *s, int order)
+int hunting_system_has_derivative(const hunting_system *s, int order, int *has)
 {
     HX_CHECK_NULL(s);
+    HX_CHECK_NULL(has);
     switch (order) {
-    case 1: return s->jac != NULL;
-    case 2: return s->d2 != NULL;
-    case 3: return s->d3 != NULL;
+    case 1: *has = s->jac != NULL; return HUNTING_OK;
+    case 2: *has = s->d2 != NULL; return HUNTING_OK;
+    case 3: *has = s->d3 != NULL; return HUNTING_OK;
     default: return hx_fail(HUNTING_EINVAL, __func__, "derivative order %d is not 1, 2 or 3", order);
     }
 }

@@ -6,6 +6,7 @@
 
 #include <stddef.h>
 #include "hunting/system.h"
+#include "core/userdata.h"
 
 /* Hooks of a built-in system (NULL for user systems). */
 struct hx_system_ops {
@@ -14,6 +15,8 @@ struct hx_system_ops {
     /* deep copy / release of the user data */
     void *(*copy_user)(const void *user);
     void (*free_user)(void *user);
+    /* unit of parameter i (static string) */
+    const char *(*param_unit)(size_t i);
 };
 
 struct hunting_system {
@@ -26,6 +29,11 @@ struct hunting_system {
     hunting_d3_fn d3;
     void *user;
     const struct hx_system_ops *ops;
+    /* user systems: the owner of user when set with a destructor
+     * (hunting_system_set_user; shared by copies), and the parameter units
+     * (NULL until one is set; entries NULL for none) */
+    struct hx_userdata *ud;
+    char **units;
 };
 
 /* Create a system owning `user` (freed with ops->free_user on failure too). */

@@ -11,7 +11,8 @@ static const int load_status[] = {HUNTING_OK,        HUNTING_EIO,    HUNTING_EPA
 
 static void check_model(const hunting_conicity *c, int kind)
 {
-    FUZZ_CHECK(hunting_conicity_kind(c) == kind);
+    int got = -1;
+    FUZZ_CHECK(hunting_conicity_kind(c, &got) == HUNTING_OK && got == kind);
     hunting_conicity *d = NULL;
     FUZZ_CHECK(hunting_conicity_copy(&d, c) == HUNTING_OK);
     static const double ys[] = {0.0, 1e-3, -2.5e-3, 0.0101, -0.04, 1.0, -1e3};

@@ -28,9 +28,9 @@ static hunting_vehicle *fuzz_vehicle(struct fuzz_in *in)
     FUZZ_CHECK(hunting_vehicle_create(&v) == HUNTING_OK);
     int count = fuzz_byte(in) % 12;
     for (int k = 0; k < count; k++) {
-        int param = fuzz_byte(in) % (HUNTING_VEHICLE_NPARAMS + 1); /* one bad identifier */
+        int param = fuzz_byte(in) % ((int)hunting_vehicle_param_count() + 1); /* one bad identifier */
         double value = fuzz_double(in), before = 0, after = 0;
-        if (param == HUNTING_VEHICLE_NPARAMS) {
+        if (param == (int)hunting_vehicle_param_count()) {
             FUZZ_CHECK(hunting_vehicle_set(v, param, value) == HUNTING_EINVAL);
             continue;
         }
@@ -47,7 +47,7 @@ static hunting_vehicle *fuzz_vehicle(struct fuzz_in *in)
     }
     hunting_vehicle *c = NULL;
     FUZZ_CHECK(hunting_vehicle_copy(&c, v) == HUNTING_OK);
-    for (int p = 0; p < HUNTING_VEHICLE_NPARAMS; p++) {
+    for (int p = 0; p < (int)hunting_vehicle_param_count(); p++) {
         double a, b;
         FUZZ_CHECK(hunting_vehicle_get(v, p, &a) == HUNTING_OK);
         FUZZ_CHECK(hunting_vehicle_get(c, p, &b) == HUNTING_OK);
@@ -116,7 +116,9 @@ static hunting_flange *fuzz_flange(struct fuzz_in *in)
     }
     hunting_flange *g = NULL;
     FUZZ_CHECK(hunting_flange_copy(&g, f) == HUNTING_OK);
-    FUZZ_CHECK(hunting_flange_kind(f) == hunting_flange_kind(g));
+    int kf = -1, kg = -2;
+    FUZZ_CHECK(hunting_flange_kind(f, &kf) == HUNTING_OK && hunting_flange_kind(g, &kg) == HUNTING_OK);
+    FUZZ_CHECK(kf == kg);
     for (int k = 0; k < 4; k++) {
         double y = k == 0 ? 0.0 : fuzz_double(in), e[4], h[4];
         int ra = hunting_flange_eval(f, y, e), rb = hunting_flange_eval(g, y, h);

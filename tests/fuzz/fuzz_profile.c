@@ -20,7 +20,8 @@ static const int load_status[] = {HUNTING_OK,         HUNTING_EIO,    HUNTING_EP
 
 static void check_profile(const hunting_profile *p, int kind)
 {
-    FUZZ_CHECK(hunting_profile_kind(p) == kind);
+    int got = -1;
+    FUZZ_CHECK(hunting_profile_kind(p, &got) == HUNTING_OK && got == kind);
     size_t n = hunting_profile_size(p);
     FUZZ_CHECK(n >= (kind == HUNTING_PROFILE_DELTA_R ? 2u : 4u));
     FUZZ_CHECK(n <= HUNTING_PROFILE_MAX_POINTS);
