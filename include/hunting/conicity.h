@@ -90,13 +90,17 @@ HUNTING_API const char *hunting_conicity_preset_name(size_t i);
  * computed by central finite differences of d[nder], fourth-order stencils
  * with steps h = eps^(1/5) L, eps^(1/6) L, eps^(1/7) L for one, two, three
  * more derivatives (eps = DBL_EPSILON, L = 1 mm = 1e-3 m), which balance
- * the O(h^4) truncation against rounding: the error of the m-th extra
- * derivative is of the order of eps^(4/(m+4)) (3e-13, 4e-11, 1e-9) times
- * |d[nder]| / L^m when d[nder] varies on a length of about 1 mm (laws
- * that vary much faster or much slower lose accuracy), for 4, 4 and 6 more
- * calls of fn.  Analytic derivatives (nder = 3) are
- * exact and the fastest; the wheelset's Hopf speed needs only lam(0), its
- * l1 needs lam'(0) and lam''(0).
+ * the truncation c h^4 max|g^(m+4)| (c = 1/30, 1/90, 7/120; g = d[nder])
+ * against the rounding, about 5 eps max|g| / h^m: for a law that varies on
+ * a length of about 1 mm the m-th extra derivative is accurate to about
+ * eps^(4/(m+4)) (3e-13, 4e-11, 1e-9) times max|g| / L^m, up to the size of
+ * its higher derivatives (for exp(-(y/L)^2) from values: 4e-13, 7e-11,
+ * 3e-8 measured, tests/test_embed.c); a law that varies much faster or much
+ * slower than 1 mm loses accuracy.  Costs 4, 4 and 6 more calls of fn.
+ * Analytic derivatives (nder = 3) are exact and the fastest.  The
+ * wheelset's Hopf speed needs only lam(0); its l1 needs lam'(0) and
+ * lam''(0): for the lma-100k fit given by values alone (nder = 0), l1
+ * differs from the built-in fit's by 4e-5 relative (nder = 1: 5e-12).
  * Results: a non-zero return of fn makes hunting_conicity_eval (and any
  * analysis of a wheelset built with the law) fail with HUNTING_ECALLBACK,
  * and hunting_last_callback_status() gives the value returned; a non-finite

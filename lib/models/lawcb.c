@@ -61,16 +61,18 @@ int hx_law_cb_eval(const struct hx_law_cb *cb, const char *func, double y, doubl
     double g0 = t[cb->nder], g[7];
     for (int m = 1; cb->nder + m <= 3; m++) {
         double h = pow(DBL_EPSILON, 1.0 / (m + 4)) * HX_LAW_FD_LENGTH, v;
+        /* differences against the centre first: exact zeros for a constant,
+         * and less rounding */
         if (m == 1) {
             if ((rc = law_samples(cb, func, y, h, 2, g0, g))) return rc;
-            v = (-g[4] + 8.0 * g[3] - 8.0 * g[1] + g[0]) / (12.0 * h);
+            v = (8.0 * (g[3] - g[1]) - (g[4] - g[0])) / (12.0 * h);
         } else if (m == 2) {
             if ((rc = law_samples(cb, func, y, h, 2, g0, g))) return rc;
-            v = (-g[4] + 16.0 * g[3] - 30.0 * g[2] + 16.0 * g[1] - g[0]) / (12.0 * h * h);
+            v = (16.0 * ((g[3] - g[2]) + (g[1] - g[2])) - ((g[4] - g[2]) + (g[0] - g[2]))) /
+                (12.0 * h * h);
         } else {
             if ((rc = law_samples(cb, func, y, h, 3, g0, g))) return rc;
-            v = (-g[6] + 8.0 * g[5] - 13.0 * g[4] + 13.0 * g[2] - 8.0 * g[1] + g[0]) /
-                (8.0 * h * h * h);
+            v = (13.0 * (g[2] - g[4]) + 8.0 * (g[5] - g[1]) - (g[6] - g[0])) / (8.0 * h * h * h);
         }
         d[cb->nder + m] = v;
     }

@@ -59,7 +59,8 @@ static int ws_local_eval(const struct ws_model *md, const double *p, double y, s
 static int ws_rhs(const double *x, const double *p, double *f, void *user)
 {
     struct ws_local c;
-    if (ws_local_eval(user, p, x[0], &c)) return 1;
+    int rc = ws_local_eval(user, p, x[0], &c);
+    if (rc) return rc;
     double v = p[P_V], b = p[P_B];
     f[0] = x[1];
     f[1] = -(2.0 * p[P_F22] / v * x[1] + p[P_K1Y] * x[0] + p[P_W] / b * c.g[0] -
@@ -73,7 +74,8 @@ static int ws_rhs(const double *x, const double *p, double *f, void *user)
 static int ws_jac(const double *x, const double *p, double *jac, void *user)
 {
     struct ws_local c;
-    if (ws_local_eval(user, p, x[0], &c)) return 1;
+    int rc = ws_local_eval(user, p, x[0], &c);
+    if (rc) return rc;
     double v = p[P_V], b = p[P_B], m = p[P_M], J = p[P_J];
     memset(jac, 0, 16 * sizeof *jac);
 #define A(i, j) jac[(i) + 4 * (j)]
@@ -93,7 +95,8 @@ static int ws_d2(const double *x, const double *p, const double *u, const double
                  void *user)
 {
     struct ws_local c;
-    if (ws_local_eval(user, p, x[0], &c)) return 1;
+    int rc = ws_local_eval(user, p, x[0], &c);
+    if (rc) return rc;
     double b = p[P_B];
     out[0] = 0.0;
     out[2] = 0.0;
@@ -107,7 +110,8 @@ static int ws_d3(const double *x, const double *p, const double *u, const double
                  const double *w, double *out, void *user)
 {
     struct ws_local c;
-    if (ws_local_eval(user, p, x[0], &c)) return 1;
+    int rc = ws_local_eval(user, p, x[0], &c);
+    if (rc) return rc;
     double b = p[P_B];
     double uvw = u[0] * v[0] * w[0];
     out[0] = 0.0;
