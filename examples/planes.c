@@ -43,12 +43,20 @@
 static const char *const presets[NPRESETS] = {"lma-50k", "lma-100k", "lma-200k"};
 static const char *const colors[NPRESETS] = {"#1e8449", "#1f5fbf", "#c0392b"};
 static const struct {
-    const char *p1, *p2, *unit1, *unit2;
+    const char *p1, *p2;
 } planes[NPLANES] = {
-    {"K1x", "K1y", "N/m", "N/m"},
-    {"K1x", "f11", "N/m", "N"},
-    {"f11", "f22", "N", "N"},
+    {"K1x", "K1y"},
+    {"K1x", "f11"},
+    {"f11", "f22"},
 };
+
+/* The unit of a vehicle parameter, from the library. */
+static const char *unit_of(const char *name)
+{
+    int id;
+    return hunting_vehicle_param_from_name(name, &id) == HUNTING_OK ? hunting_vehicle_param_unit(id)
+                                                                     : "?";
+}
 
 /* One wear state's critical line in one plane. */
 struct line {
@@ -321,8 +329,8 @@ static int write_svg(const char *path, int ip, struct line lines[NPRESETS], cons
     legend[NPRESETS] = (struct cli_plot_legend){CLI_LEGEND_MARKER, 0, CLI_SHAPE_CROSS, NULL,
                                                 "Table 1 values"};
 
-    snprintf(xl, sizeof xl, "%s [%s]", planes[ip].p1, planes[ip].unit1);
-    snprintf(yl, sizeof yl, "%s [%s]", planes[ip].p2, planes[ip].unit2);
+    snprintf(xl, sizeof xl, "%s [%s]", planes[ip].p1, unit_of(planes[ip].p1));
+    snprintf(yl, sizeof yl, "%s [%s]", planes[ip].p2, unit_of(planes[ip].p2));
     panels[0].xlabel = xl;
     panels[0].ylabel = yl;
     panels[0].fix_x = panels[0].fix_y = 1;

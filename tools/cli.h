@@ -133,6 +133,8 @@ int parse_whole(const char *option, const char *text, double lo, const char *lo_
 
 /* The conicity preset names, comma-separated. */
 void print_presets(FILE *out);
+/* The flange-law names (the library's), comma-separated. */
+void print_flange_laws(FILE *out);
 void conicity_description(const struct cli_options *o, char *buf, size_t size);
 /* Each of these returns an exit code (CLI_EXIT_*). */
 int build_system(const struct cli_options *o, double speed, hunting_system **sys);

@@ -259,6 +259,15 @@ int parse_grid(const char *text, size_t *grid)
 
 
 /* The preset names, comma-separated. */
+void print_flange_laws(FILE *out)
+{
+    size_t i, n = hunting_flange_law_count();
+
+    for (i = 0; i < n; i++) {
+        fprintf(out, "%s%s", i > 0 ? ", " : "", hunting_flange_law_name(i));
+    }
+}
+
 void print_presets(FILE *out)
 {
     size_t i, n = hunting_conicity_preset_count();
@@ -414,8 +423,9 @@ int build_system(const struct cli_options *o, double speed, hunting_system **sys
 
     st = hunting_flange_create_by_name(&fl, o->flange);
     if (st == HUNTING_EUNKNOWN) {
-        fprintf(stderr, "hunting: --flange: unknown flange law \"%s\" (known: exponential, deadband, "
-                        "smooth-deadband, none)\n", o->flange);
+        fprintf(stderr, "hunting: --flange: unknown flange law \"%s\" (known: ", o->flange);
+        print_flange_laws(stderr);
+        fputs(")\n", stderr);
         rc = CLI_EXIT_USAGE;
         goto done;
     }
@@ -518,19 +528,15 @@ int check_speed_range(const struct cli_options *o)
 
 /* ------------------------------------------------ two-parameter commands */
 
-/* Unit of a wheelset parameter, for axis labels and text ("" when none). */
+/* Unit of a wheelset parameter (the library's), for axis labels and text
+ * ("" for another name). */
 static const char *param_unit(const char *name)
 {
-    static const struct {
-        const char *name, *unit;
-    } units[] = {{"m", "kg"},    {"J", "kg m^2"}, {"r0", "m"},   {"b", "m"},
-                 {"b1", "m"},    {"K1x", "N/m"},  {"K1y", "N/m"}, {"f11", "N"},
-                 {"f22", "N"},   {"W", "N"},      {"lam_scale", "1"}};
-    size_t k;
+    int k, n = (int)hunting_wheelset_param_count();
 
-    for (k = 0; k < sizeof units / sizeof units[0]; k++) {
-        if (strcmp(units[k].name, name) == 0) {
-            return units[k].unit;
+    for (k = 0; k < n; k++) {
+        if (strcmp(hunting_wheelset_param_name(k), name) == 0) {
+            return hunting_wheelset_param_unit(k);
         }
     }
     return "";

@@ -35,6 +35,61 @@
 
 /* ------------------------------------------------------------------ help */
 
+/* Words of the help text with their wrapping: word w starts a new line
+ * (indented by `indent`) when it would pass column 80; *col is the column. */
+static void help_word(FILE *out, const char *w, int indent, int *col)
+{
+    int len = (int)strlen(w);
+    if (*col > indent && *col + 1 + len > 80) {
+        fprintf(out, "\n%*s", indent, "");
+        *col = indent;
+    } else if (*col > indent) {
+        fputc(' ', out);
+        (*col)++;
+    }
+    fputs(w, out);
+    *col += len;
+}
+
+/* "exponential (default), deadband, ..." and "m [kg] J [kg m^2] ..." from
+ * the library's metadata. */
+static void print_flange_help(FILE *out)
+{
+    char w[96];
+    int col = 0;
+    size_t i, n = hunting_flange_law_count();
+
+    fputs("  --flange LAW              flange-force law:", out);
+    col = 45;
+    for (i = 0; i < n; i++) {
+        const char *name = hunting_flange_law_name(i);
+        snprintf(w, sizeof w, "%s%s%s", name, strcmp(name, CLI_DEFAULT_FLANGE) == 0 ? " (default)" : "",
+                 i + 1 < n ? "," : "");
+        /* "(default)" stays with its name */
+        help_word(out, w, 28, &col);
+    }
+    fputc('\n', out);
+}
+
+static void print_set_help(FILE *out)
+{
+    char w[96];
+    int col = 30, k, n = (int)hunting_vehicle_param_count();
+
+    fputs("  --set NAME=VALUE          set a model parameter (repeatable), SI units:\n", out);
+    fprintf(out, "%30s", "");
+    col = 30;
+    for (k = 0; k < n; k++) {
+        snprintf(w, sizeof w, "%s [%s]", hunting_vehicle_param_name(k),
+                 hunting_vehicle_param_unit(k));
+        help_word(out, w, 30, &col);
+    }
+    help_word(out, "(Table 1 defaults)", 30, &col);
+    k = HUNTING_WHEELSET_LAM_SCALE;
+    fprintf(out, "\n%30s%s [%s] conicity factor (default 1)\n", "", hunting_wheelset_param_name(k),
+            hunting_wheelset_param_unit(k));
+}
+
 static void print_model_help(FILE *out)
 {
     fputs("Model options:\n"
@@ -58,14 +113,10 @@ static void print_model_help(FILE *out)
           "                            flange-back=MM, inclination=1:N, r0=MM, roll=0|1,\n"
           "                            max-amplitude=MM (15), step=MM (0.25)\n"
           "                            (give at most one conicity source)\n"
-          "  --flange LAW              flange-force law: exponential (default), deadband,\n"
-          "                            smooth-deadband, none\n"
-          "  --set NAME=VALUE          set a model parameter (repeatable), SI units:\n"
-          "                              m [kg] J [kg m^2] r0 [m] b [m] b1 [m] K1x [N/m]\n"
-          "                              K1y [N/m] f11 [N] f22 [N] W [N] (Table 1 defaults)\n"
-          "                              lam_scale [1] conicity factor (default 1)\n"
-          "  --format text|json|csv    output format (default text)\n",
-          out);
+          , out);
+    print_flange_help(out);
+    print_set_help(out);
+    fputs("  --format text|json|csv    output format (default text)\n", out);
 }
 
 static void print_picture_help(FILE *out)

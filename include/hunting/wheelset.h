@@ -42,12 +42,13 @@ enum hunting_wheelset_param {
 };
 /* Since 1.0 (0.x had the count enumerator HUNTING_WHEELSET_NPARAMS): the
  * number of parameters (12; also hunting_system_nparams of a wheelset), and
- * the name of parameter `param` ("v", ..., "lam_scale"; static; NULL for a
- * bad value), as hunting_system_param_name of a wheelset.  Units:
- * hunting_system_param_unit ("m/s" for v, the vehicle's units, "1" for
- * lam_scale). */
+ * the name and unit of parameter `param` ("v" / "m/s", the vehicle's names
+ * and units, "lam_scale" / "1"; static strings; NULL for a bad value), the
+ * same as hunting_system_param_name / hunting_system_param_unit give for a
+ * wheelset, without building one. */
 HUNTING_API size_t hunting_wheelset_param_count(void);
 HUNTING_API const char *hunting_wheelset_param_name(int param);
+HUNTING_API const char *hunting_wheelset_param_unit(int param);
 
 /* State components (units in the header comment). */
 enum hunting_wheelset_state {

@@ -179,6 +179,11 @@ const char *hunting_wheelset_param_name(int param)
     return (param >= 0 && param < WS_NPARAMS) ? ws_names[param] : NULL;
 }
 
+const char *hunting_wheelset_param_unit(int param)
+{
+    return (param >= 0 && param < WS_NPARAMS) ? ws_param_unit((size_t)param) : NULL;
+}
+
 size_t hunting_wheelset_state_count(void) { return WS_DIM; }
 
 const char *hunting_wheelset_state_name(int state)
