@@ -51,9 +51,12 @@ static void pair(const char *name, const hunting_contact *c)
         }
         hunting_nonlinearity_parameter(n, y, d, HUNTING_EQCON_KLINGEL, &np);
         jumps = 0;
-        for (size_t i = 0; i < n; i++)
-            if (hunting_contact_table_flags(t, i) & (HUNTING_CONTACT_JUMP_LEFT | HUNTING_CONTACT_JUMP_RIGHT))
+        for (size_t i = 0; i < n; i++) {
+            int fl = 0;
+            hunting_contact_table_flags(t, i, &fl);
+            if (fl & (HUNTING_CONTACT_JUMP_LEFT | HUNTING_CONTACT_JUMP_RIGHT))
                 jumps++;
+        }
         free(y);
         hunting_contact_table_free(t);
         tgeo[r] = (t1 - t0) * 1e3;

@@ -117,7 +117,9 @@ static void test_cone_knife_edge(void **state)
                 assert_close(dr[i], 2.0 * gamma * y[i], 1e-9);
                 assert_true(phi[i] == 0.0);
             }
-            assert_int_equal(hunting_contact_table_flags(t, i), 0);
+            int fl = -1;
+            assert_ok(hunting_contact_table_flags(t, i, &fl));
+            assert_int_equal(fl, 0);
         }
         /* tan gamma_e of the linear Delta r is gamma (roll-free) or lam, by
          * every method */
@@ -478,7 +480,9 @@ static void test_s1002_60e1(void **state)
     for (size_t i = 0; i < n; i++) {
         if (y[i] > 0.0) assert_true(d[i] > 0.0);
         if (i > 0) assert_true(d[i] >= d[i - 1] - 1e-6);
-        if (y[i] < 8.0 && (hunting_contact_table_flags(t, i) & HUNTING_CONTACT_FLANGE_LEFT)) flange = 1;
+        int fl = 0;
+        assert_ok(hunting_contact_table_flags(t, i, &fl));
+        if (y[i] < 8.0 && (fl & HUNTING_CONTACT_FLANGE_LEFT)) flange = 1;
     }
     assert_true(flange);
     double a3 = 3.0, tg[3];

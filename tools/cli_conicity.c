@@ -16,7 +16,6 @@
 #define CON_MAX_AMPLITUDES 10000.0
 #define CON_DY_STEP 0.01 /* mm, the Delta r table from profiles */
 
-static const char *const con_method_names[3] = {"klingel", "regression", "harmonic"};
 
 void print_conicity_help(FILE *out)
 {
@@ -142,8 +141,8 @@ int parse_conicity_option(struct cli_con_options *c, const char *name, const cha
     else if (strcmp(name, "roll-free") == 0) c->roll_free = 1;
     else if (strcmp(name, "amplitudes") == 0) return parse_amplitudes(c, value);
     else if (strcmp(name, "method") == 0) {
-        for (int m = 0; m < 3; m++)
-            if (strcmp(value, con_method_names[m]) == 0) {
+        for (int m = 0; hunting_eqcon_method_name(m) != NULL; m++)
+            if (strcmp(value, hunting_eqcon_method_name(m)) == 0) {
                 c->method = m;
                 return 0;
             }
@@ -359,7 +358,7 @@ static int compute(const struct cli_options *o, struct con_result *res)
         res->dr = res->y + res->n;
         hunting_contact_table_column(t, HUNTING_CONTACT_Y_MM, res->n, res->y);
         hunting_contact_table_column(t, HUNTING_CONTACT_DELTA_R_MM, res->n, res->dr);
-        for (size_t i = 0; i < res->n; i++) res->flags[i] = hunting_contact_table_flags(t, i);
+        for (size_t i = 0; i < res->n; i++) hunting_contact_table_flags(t, i, &res->flags[i]);
         hunting_contact_table_free(t);
     }
     res->namp = (size_t)floor((c->amp_to - c->amp_from) / c->amp_step + 1e-9) + 1;
@@ -406,7 +405,7 @@ static void print_json(const struct cli_options *o, const struct con_result *r)
 {
     const struct cli_con_options *c = &o->con;
     fputs("{\n  \"method\": ", stdout);
-    cli_json_string(stdout, con_method_names[c->method]);
+    cli_json_string(stdout, hunting_eqcon_method_name(c->method));
     fputs(",\n  \"source\": ", stdout);
     cli_json_string(stdout, c->delta_r != NULL ? "delta-r" : "profiles");
     fputs(",\n  \"equivalent_conicity\": [", stdout);
@@ -446,7 +445,7 @@ static void print_text(const struct cli_options *o, const struct con_result *r)
                c->wheel[1] ? " / " : "", c->wheel[1] ? c->wheel[1] : "", c->rail[0],
                c->rail[1] ? " / " : "", c->rail[1] ? c->rail[1] : "",
                c->roll_free ? ", roll-free" : "");
-    printf("method: %s\n\n  amplitude [mm]   tan gamma_e\n", con_method_names[c->method]);
+    printf("method: %s\n\n  amplitude [mm]   tan gamma_e\n", hunting_eqcon_method_name(c->method));
     for (size_t k = 0; k < r->namp; k++) printf("  %14.3f   %11.5f\n", r->amp[k], r->tg[k]);
     if (r->have3) printf("\ntan gamma_e at 3 mm: %.5f\n", r->at3);
     if (r->havenp) printf("nonlinearity parameter (slope 2-4 mm): %.5f 1/mm\n", r->np);

@@ -55,19 +55,7 @@ struct cycle_result {
     double from_speed;
 };
 
-static const char *stop_name(int reason)
-{
-    switch (reason) {
-    case HUNTING_CYCLE_STOP_AMPLITUDE: return "amplitude";
-    case HUNTING_CYCLE_STOP_PARAM: return "parameter";
-    case HUNTING_CYCLE_STOP_POINTS: return "points";
-    case HUNTING_CYCLE_STOP_PERIOD: return "period";
-    case HUNTING_CYCLE_STOP_FAILED: return "failed";
-    case HUNTING_CYCLE_STOP_BUDGET: return "budget";
-    case HUNTING_CYCLE_STOP_JOINED: return "joined";
-    default: return NULL;
-    }
-}
+static const char *stop_name(int reason) { return hunting_cycle_stop_name(reason); }
 
 static const char *stop_explanation(int reason)
 {

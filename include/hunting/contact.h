@@ -59,6 +59,8 @@ typedef struct hunting_contact hunting_contact;
 typedef struct hunting_contact_table hunting_contact_table;
 
 enum hunting_side { HUNTING_SIDE_LEFT = 0, HUNTING_SIDE_RIGHT = 1 };
+/* "left", "right"; NULL for another value.  Static (since 1.0). */
+HUNTING_API const char *hunting_side_name(int side);
 
 enum hunting_contact_param {
     HUNTING_CONTACT_GAUGE_MM = 0,       /* "gauge_mm" 1435, in [1000, 2000] */
@@ -69,9 +71,11 @@ enum hunting_contact_param {
     HUNTING_CONTACT_R0_RIGHT_MM = 5,    /* "r0_right_mm" 460 */
     HUNTING_CONTACT_TAPE_LEFT_MM = 6,   /* "tape_left_mm" 70, in [0, 200] */
     HUNTING_CONTACT_TAPE_RIGHT_MM = 7,  /* "tape_right_mm" 70 */
-    HUNTING_CONTACT_ROLL = 8,           /* "roll" 1 (rigid with roll) or 0 (roll-free) */
-    HUNTING_CONTACT_NPARAMS = 9
+    HUNTING_CONTACT_ROLL = 8            /* "roll" 1 (rigid with roll) or 0 (roll-free) */
 };
+/* Number of contact parameters, 9 (since 1.0; 0.x had the count enumerator
+ * HUNTING_CONTACT_NPARAMS). */
+HUNTING_API size_t hunting_contact_param_count(void);
 
 enum hunting_contact_field {
     HUNTING_CONTACT_Y_MM = 0,            /* wheelset lateral displacement y [mm] */
@@ -86,9 +90,13 @@ enum hunting_contact_field {
     HUNTING_CONTACT_TRACK_LEFT_MM = 9,   /* contact position u from the track centre [mm] */
     HUNTING_CONTACT_TRACK_RIGHT_MM = 10,
     HUNTING_CONTACT_PART_LEFT = 11,      /* index of the rail part carrying the contact */
-    HUNTING_CONTACT_PART_RIGHT = 12,
-    HUNTING_CONTACT_NFIELDS = 13
+    HUNTING_CONTACT_PART_RIGHT = 12
 };
+/* Number of fields, 13 (since 1.0; 0.x had HUNTING_CONTACT_NFIELDS), and the
+ * name of a field: the enumerator's name in lower case without the prefix
+ * ("y_mm", "delta_r_mm", ..., "part_right"; static; NULL for a bad value). */
+HUNTING_API size_t hunting_contact_field_count(void);
+HUNTING_API const char *hunting_contact_field_name(int field);
 
 enum hunting_contact_flag {
     HUNTING_CONTACT_JUMP_LEFT = 1,
@@ -98,6 +106,10 @@ enum hunting_contact_flag {
     HUNTING_CONTACT_FLANGE_LEFT = 16,
     HUNTING_CONTACT_FLANGE_RIGHT = 32
 };
+/* Name of one flag bit: "jump_left", "jump_right", "two_point_left",
+ * "two_point_right", "flange_left", "flange_right"; NULL for any other value
+ * (also for a combination of bits).  Static (since 1.0). */
+HUNTING_API const char *hunting_contact_flag_name(int flag);
 
 /* A wheelset on a track from copies of its profiles.  wheel_left and
  * rail_left are required (kinds WHEEL and RAIL: HUNTING_EINVAL otherwise);
@@ -138,8 +150,10 @@ HUNTING_API size_t hunting_contact_table_size(const hunting_contact_table *t);
  * table size (HUNTING_EDIM otherwise). */
 HUNTING_API int hunting_contact_table_column(const hunting_contact_table *t, int field,
                                              size_t n, double *out);
-/* Bit set of enum hunting_contact_flag at row i (0 for a bad t or i). */
-HUNTING_API int hunting_contact_table_flags(const hunting_contact_table *t, size_t i);
+/* *flags = the bit set of enum hunting_contact_flag at row i; HUNTING_EINVAL
+ * for a row out of range (since 1.0 through flags; 0.x returned the bits,
+ * and 0 for a bad t or i). */
+HUNTING_API int hunting_contact_table_flags(const hunting_contact_table *t, size_t i, int *flags);
 
 /* ------------------------------------------------ equivalent conicity */
 
@@ -159,6 +173,9 @@ enum hunting_eqcon_method {
     HUNTING_EQCON_REGRESSION = 1,
     HUNTING_EQCON_HARMONIC = 2
 };
+/* "klingel", "regression", "harmonic"; NULL for another value.  Static
+ * (since 1.0). */
+HUNTING_API const char *hunting_eqcon_method_name(int method);
 
 /* Delta r [mm] at y [mm]: return 0, or non-zero to stop (HUNTING_ECALLBACK). */
 typedef int (*hunting_delta_r_fn)(double y_mm, double *delta_r_mm, void *user);

@@ -122,6 +122,10 @@ enum hunting_cycle_stop {
                                          from, at another PD (its last special point) */
 };
 
+/* "amplitude", "parameter", "points", "period", "failed", "budget",
+ * "joined"; NULL for another value.  Static (since 1.0). */
+HUNTING_API const char *hunting_cycle_stop_name(int reason);
+
 /* Continue the cycles born at Hopf point ihopf of h (found for this system
  * and parameter by hunting_hopf_find).  opt may be NULL (defaults).  Once
  * the Hopf point is checked, *out holds the branch computed so far (at

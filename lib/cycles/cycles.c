@@ -1414,6 +1414,20 @@ int hunting_cycle_special(const hunting_cycle_branch *b, size_t j, int *type, do
     return HUNTING_OK;
 }
 
+const char *hunting_cycle_stop_name(int reason)
+{
+    switch (reason) {
+    case HUNTING_CYCLE_STOP_AMPLITUDE: return "amplitude";
+    case HUNTING_CYCLE_STOP_PARAM: return "parameter";
+    case HUNTING_CYCLE_STOP_POINTS: return "points";
+    case HUNTING_CYCLE_STOP_PERIOD: return "period";
+    case HUNTING_CYCLE_STOP_FAILED: return "failed";
+    case HUNTING_CYCLE_STOP_BUDGET: return "budget";
+    case HUNTING_CYCLE_STOP_JOINED: return "joined";
+    default: return NULL;
+    }
+}
+
 const char *hunting_cycle_special_name(int type)
 {
     switch (type) {

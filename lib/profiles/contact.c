@@ -38,6 +38,13 @@ struct hx_part {
     double dy, dz;
 };
 
+/* The numbers of enum hunting_contact_param and hunting_contact_field values
+ * (hunting_contact_param_count, hunting_contact_field_count). */
+#define HX_CONTACT_NPARAMS 9
+#define HX_CONTACT_NFIELDS 13
+_Static_assert(HUNTING_CONTACT_ROLL + 1 == HX_CONTACT_NPARAMS, "contact parameter count");
+_Static_assert(HUNTING_CONTACT_PART_RIGHT + 1 == HX_CONTACT_NFIELDS, "contact field count");
+
 struct hx_side {
     hunting_profile *wheel;
     size_t nparts;
@@ -46,23 +53,23 @@ struct hx_side {
 
 struct hunting_contact {
     struct hx_side side[2];
-    double par[HUNTING_CONTACT_NPARAMS];
+    double par[HX_CONTACT_NPARAMS];
 };
 
 struct hunting_contact_table {
     size_t n;
-    double *col; /* HUNTING_CONTACT_NFIELDS columns of n */
+    double *col; /* HX_CONTACT_NFIELDS columns of n */
     int *flags;
 };
 
-static const char *const hx_names[HUNTING_CONTACT_NPARAMS] = {
+static const char *const hx_names[HX_CONTACT_NPARAMS] = {
     "gauge_mm", "flange_back_mm", "inclination", "gauge_depth_mm", "r0_left_mm",
     "r0_right_mm", "tape_left_mm", "tape_right_mm", "roll"};
-static const double hx_defaults[HUNTING_CONTACT_NPARAMS] = {1435.0, 1360.0, 0.025, 14.0, 460.0,
+static const double hx_defaults[HX_CONTACT_NPARAMS] = {1435.0, 1360.0, 0.025, 14.0, 460.0,
                                                             460.0,  70.0,   70.0,  1.0};
-static const double hx_lo[HUNTING_CONTACT_NPARAMS] = {1000.0, 900.0, 0.0, 0.0, 100.0,
+static const double hx_lo[HX_CONTACT_NPARAMS] = {1000.0, 900.0, 0.0, 0.0, 100.0,
                                                       100.0,  0.0,   0.0, 0.0};
-static const double hx_hi[HUNTING_CONTACT_NPARAMS] = {2000.0, 1950.0, 0.2, 50.0, 1000.0,
+static const double hx_hi[HX_CONTACT_NPARAMS] = {2000.0, 1950.0, 0.2, 50.0, 1000.0,
                                                       1000.0, 200.0,  200.0, 1.0};
 
 /* ------------------------------------------------------------ the handle */
@@ -166,7 +173,7 @@ int hunting_contact_copy(hunting_contact **out, const hunting_contact *src)
 int hunting_contact_set(hunting_contact *c, int param, double value)
 {
     HX_CHECK_NULL(c);
-    if (param < 0 || param >= HUNTING_CONTACT_NPARAMS)
+    if (param < 0 || param >= HX_CONTACT_NPARAMS)
         return hx_fail(HUNTING_EINVAL, __func__, "bad contact parameter %d", param);
     int rc = hx_check_finite(__func__, hx_names[param], value);
     if (rc != HUNTING_OK) return rc;
@@ -185,7 +192,7 @@ int hunting_contact_get(const hunting_contact *c, int param, double *value)
 {
     HX_CHECK_NULL(c);
     HX_CHECK_NULL(value);
-    if (param < 0 || param >= HUNTING_CONTACT_NPARAMS)
+    if (param < 0 || param >= HX_CONTACT_NPARAMS)
         return hx_fail(HUNTING_EINVAL, __func__, "bad contact parameter %d", param);
     *value = c->par[param];
     return HUNTING_OK;
@@ -193,14 +200,14 @@ int hunting_contact_get(const hunting_contact *c, int param, double *value)
 
 const char *hunting_contact_param_name(int param)
 {
-    return (param >= 0 && param < HUNTING_CONTACT_NPARAMS) ? hx_names[param] : NULL;
+    return (param >= 0 && param < HX_CONTACT_NPARAMS) ? hx_names[param] : NULL;
 }
 
 int hunting_contact_set_by_name(hunting_contact *c, const char *name, double value)
 {
     HX_CHECK_NULL(c);
     HX_CHECK_NULL(name);
-    for (int i = 0; i < HUNTING_CONTACT_NPARAMS; i++)
+    for (int i = 0; i < HX_CONTACT_NPARAMS; i++)
         if (strcmp(name, hx_names[i]) == 0) return hunting_contact_set(c, i, value);
     return hx_fail(HUNTING_EUNKNOWN, __func__, "unknown contact parameter \"%s\"", name);
 }
@@ -862,7 +869,7 @@ int hunting_contact_table_column(const hunting_contact_table *t, int field, size
 {
     HX_CHECK_NULL(t);
     HX_CHECK_NULL(out);
-    if (field < 0 || field >= HUNTING_CONTACT_NFIELDS)
+    if (field < 0 || field >= HX_CONTACT_NFIELDS)
         return hx_fail(HUNTING_EINVAL, __func__, "bad contact field %d", field);
     if (n != t->n)
         return hx_fail(HUNTING_EDIM, __func__, "n = %zu but the table has %zu rows", n, t->n);
@@ -870,9 +877,45 @@ int hunting_contact_table_column(const hunting_contact_table *t, int field, size
     return HUNTING_OK;
 }
 
-int hunting_contact_table_flags(const hunting_contact_table *t, size_t i)
+int hunting_contact_table_flags(const hunting_contact_table *t, size_t i, int *flags)
 {
-    return (t == NULL || i >= t->n) ? 0 : t->flags[i];
+    HX_CHECK_NULL(t);
+    HX_CHECK_NULL(flags);
+    if (i >= t->n)
+        return hx_fail(HUNTING_EINVAL, __func__, "row %zu out of range (%zu rows)", i, t->n);
+    *flags = t->flags[i];
+    return HUNTING_OK;
+}
+
+size_t hunting_contact_param_count(void) { return HX_CONTACT_NPARAMS; }
+
+size_t hunting_contact_field_count(void) { return HX_CONTACT_NFIELDS; }
+
+const char *hunting_contact_field_name(int field)
+{
+    static const char *const names[HX_CONTACT_NFIELDS] = {
+        "y_mm",          "delta_r_mm",     "r_left_mm",      "r_right_mm",    "tan_delta_left",
+        "tan_delta_right", "roll_rad",     "wheel_left_mm",  "wheel_right_mm", "track_left_mm",
+        "track_right_mm", "part_left",     "part_right"};
+    return (field >= 0 && field < HX_CONTACT_NFIELDS) ? names[field] : NULL;
+}
+
+const char *hunting_contact_flag_name(int flag)
+{
+    switch (flag) {
+    case HUNTING_CONTACT_JUMP_LEFT: return "jump_left";
+    case HUNTING_CONTACT_JUMP_RIGHT: return "jump_right";
+    case HUNTING_CONTACT_TWO_POINT_LEFT: return "two_point_left";
+    case HUNTING_CONTACT_TWO_POINT_RIGHT: return "two_point_right";
+    case HUNTING_CONTACT_FLANGE_LEFT: return "flange_left";
+    case HUNTING_CONTACT_FLANGE_RIGHT: return "flange_right";
+    default: return NULL;
+    }
+}
+
+const char *hunting_side_name(int side)
+{
+    return side == HUNTING_SIDE_LEFT ? "left" : side == HUNTING_SIDE_RIGHT ? "right" : NULL;
 }
 
 int hunting_contact_compute(const hunting_contact *c, double y_from_mm, double y_to_mm,
@@ -898,7 +941,7 @@ int hunting_contact_compute(const hunting_contact *c, double y_from_mm, double y
     if (rc != HUNTING_OK) return rc;
     hunting_contact_table *t = calloc(1, sizeof *t);
     if (t != NULL) {
-        t->col = malloc((size_t)HUNTING_CONTACT_NFIELDS * n * sizeof(double));
+        t->col = malloc((size_t)HX_CONTACT_NFIELDS * n * sizeof(double));
         t->flags = calloc(n, sizeof(int));
     }
     if (t == NULL || t->col == NULL || t->flags == NULL) {
@@ -978,7 +1021,7 @@ int hunting_contact_compute(const hunting_contact *c, double y_from_mm, double y
         if (fabs(C[HUNTING_CONTACT_WHEEL_RIGHT_MM * n + i] - C[HUNTING_CONTACT_WHEEL_RIGHT_MM * n + i - 1]) > jump)
             t->flags[i] |= HUNTING_CONTACT_JUMP_RIGHT;
     }
-    for (size_t i = 0; i < (size_t)HUNTING_CONTACT_NFIELDS * n; i++) {
+    for (size_t i = 0; i < (size_t)HX_CONTACT_NFIELDS * n; i++) {
         if (!isfinite(C[i])) {
             hunting_contact_table_free(t);
             return hx_fail(HUNTING_ERANGE, __func__, "a contact quantity is not finite (row %zu)",

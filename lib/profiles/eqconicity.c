@@ -403,6 +403,16 @@ static int hx_dr_table(struct hx_dr *s, size_t n, const double *y, const double 
     return HUNTING_OK;
 }
 
+const char *hunting_eqcon_method_name(int method)
+{
+    switch (method) {
+    case HUNTING_EQCON_KLINGEL: return "klingel";
+    case HUNTING_EQCON_REGRESSION: return "regression";
+    case HUNTING_EQCON_HARMONIC: return "harmonic";
+    default: return NULL;
+    }
+}
+
 int hunting_equivalent_conicity(size_t n, const double *y_mm, const double *dr_mm, int method,
                                 size_t namp, const double *amp_mm, double *tan_gamma_e)
 {
