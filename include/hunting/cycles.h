@@ -153,7 +153,8 @@ HUNTING_API int hunting_cycle_stop_reason(const hunting_cycle_branch *b, int *re
  * one is inside the unit circle) of point i; any output may be NULL. */
 HUNTING_API int hunting_cycle_point(const hunting_cycle_branch *b, size_t i, double *p,
                                     double *period, int *stable);
-/* Range of state component k over the cycle: min and max of x_k(t). */
+/* Range of state component k over the cycle: min and max of x_k(t); either
+ * may be NULL. */
 HUNTING_API int hunting_cycle_extent(const hunting_cycle_branch *b, size_t i, size_t k,
                                      double *min, double *max);
 /* State at time 0 of the cycle (n values): start a simulation from it. */

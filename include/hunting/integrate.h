@@ -35,7 +35,7 @@ HUNTING_API int hunting_integrate(const hunting_system *s, const double *x0, dou
 HUNTING_API void hunting_trajectory_free(hunting_trajectory *tr);
 /* Number of stored points (the start and every accepted step; 0 for NULL). */
 HUNTING_API size_t hunting_trajectory_count(const hunting_trajectory *tr);
-/* Time and state (n values) of stored point i. */
+/* Time and state (n values) of stored point i; either may be NULL. */
 HUNTING_API int hunting_trajectory_point(const hunting_trajectory *tr, size_t i, double *t,
                                          double *x);
 /* State at any time t within the computed interval (dense output). */
