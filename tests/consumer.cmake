@@ -5,6 +5,9 @@
 #   consumer_pkgconfig_cmake  a CMake project with pkg_check_modules(IMPORTED_TARGET)
 #   consumer_config_cmake     a CMake project with find_package(hunting CONFIG REQUIRED)
 #                             (+ a probe of the SameMajorVersion rules)
+#   consumer_callback_cc      tests/consumer/callback.c: a user conicity law through
+#                             a callback (hunting_conicity_create_callback) against
+#                             the built-in preset, its status and its destructor
 # and, when the static libhunting.a is built (tests/consumer/run.cmake checks
 # its symbols with nm and readelf first):
 #   consumer_static_pkgconfig_cc     cc/c++ $(pkg-config --static --cflags --libs hunting)
@@ -88,7 +91,7 @@ set_tests_properties(consumer_install PROPERTIES
 
 set(_hunting_modes "")
 if(_hunting_shared)
-  list(APPEND _hunting_modes pkgconfig-cc pkgconfig-cmake config-cmake)
+  list(APPEND _hunting_modes pkgconfig-cc pkgconfig-cmake config-cmake callback-cc)
 endif()
 if(_hunting_static AND CMAKE_NM AND CMAKE_READELF)
   list(APPEND _hunting_modes static-pkgconfig-cc static-config-cmake)

@@ -12,6 +12,8 @@
 #                           defining a function named like an internal one of the library
 #   -DMODE=static-config-cmake
 #                           the same with find_package(hunting CONFIG COMPONENTS static)
+#   -DMODE=callback-cc      compile callback.c (a user conicity law through a callback)
+#                           with `cc $(pkg-config --cflags --libs hunting)` and run it
 #   -DMODE=deb              make the Debian packages with cpack, check and unpack them
 #                           (dpkg-deb -x), build and run consumers against the unpacked tree
 #
@@ -277,6 +279,24 @@ elseif(MODE STREQUAL "pkgconfig-cc")
       "${SOURCE_DIR}/consumer.cpp" -o "${WORK_DIR}/consumer_cxx" ${libs} ${rpath})
   run_consumer("${WORK_DIR}/consumer_c")
   run_consumer("${WORK_DIR}/consumer_cxx")
+
+# ---------------------------------------------------------------------------
+elseif(MODE STREQUAL "callback-cc")
+  set(ENV{PKG_CONFIG_PATH} "${prefix_pcdir}")
+  run("pkg-config cflags" COMMAND "${PKG_CONFIG}" --cflags hunting OUTPUT_VAR cflags)
+  run("pkg-config libs" COMMAND "${PKG_CONFIG}" --libs hunting OUTPUT_VAR libs)
+  separate_arguments(cflags UNIX_COMMAND "${cflags}")
+  separate_arguments(libs UNIX_COMMAND "${libs}")
+  file(REMOVE_RECURSE "${WORK_DIR}")
+  file(MAKE_DIRECTORY "${WORK_DIR}")
+  run("compile callback.c" COMMAND "${C_COMPILER}" -std=c99 -pedantic -Wall -Wextra -Werror
+      ${extra_flags} ${cflags} "${SOURCE_DIR}/callback.c" -o "${WORK_DIR}/consumer_callback"
+      ${libs} -lm "-Wl,-rpath,${prefix_libdir}")
+  run("run consumer_callback" COMMAND "${WORK_DIR}/consumer_callback" OUTPUT_VAR out)
+  string(FIND "${out}" "callback consumer OK" at)
+  if(at LESS 0)
+    message(FATAL_ERROR "consumer_callback: output lacks 'callback consumer OK':\n${out}")
+  endif()
 
 # ---------------------------------------------------------------------------
 elseif(MODE STREQUAL "pkgconfig-cmake" OR MODE STREQUAL "config-cmake")
