@@ -282,6 +282,18 @@ static int rhs_minus7(const double *x, const double *p, double *f, void *user)
     return -7;
 }
 
+/* The Hopf normal form x' = mu x - y - x r^2, y' = x + mu y - y r^2 whose
+ * right-hand side fails (-5) when its parameter a (p[1]) is 1. */
+static int rhs_fails_at_a1(const double *x, const double *p, double *f, void *user)
+{
+    (void)user;
+    if (p[1] == 1.0) return -5;
+    double r2 = x[0] * x[0] + x[1] * x[1];
+    f[0] = p[0] * x[0] - x[1] - x[0] * r2;
+    f[1] = x[0] + p[0] * x[1] - x[1] * r2;
+    return 0;
+}
+
 static void test_callback_status(void **state)
 {
     (void)state;
@@ -310,6 +322,7 @@ static void test_callback_status(void **state)
     hunting_clear_error();
     assert_status(hunting_system_rhs(s, x4, f4), HUNTING_ECALLBACK);
     assert_int_equal(hunting_last_callback_status(), 7);
+
     hunting_system_free(s);
     hunting_conicity_free(c);
 
@@ -345,6 +358,23 @@ static void test_callback_status(void **state)
     double x1 = 0.0, f1;
     assert_status(hunting_system_rhs(u, &x1, &f1), HUNTING_ECALLBACK);
     assert_int_equal(hunting_last_callback_status(), -7);
+    hunting_system_free(u);
+
+    /* a map whose cell 1 (grid order), computed by the second thread, fails:
+     * the value reaches the calling thread (cell 0, computed by the calling
+     * thread itself, succeeds) */
+    const char *nm[3] = {"mu", "a", "b"};
+    const double pv[3] = {-1.0, 0.0, 0.0};
+    assert_ok(hunting_system_create(&u, 2, 3, nm, pv, rhs_fails_at_a1, NULL));
+    double p1[2], l1[2];
+    int st[2];
+    hunting_clear_error();
+    assert_status(hunting_map_status(u, 0, 1, 2, -1.0, 1.0, NULL, 0.0, 1.0, 2, 0.0, 0.0, 1, 2, p1,
+                                     l1, st),
+                  HUNTING_ECALLBACK);
+    assert_int_equal(st[0], HUNTING_OK);
+    assert_int_equal(st[1], HUNTING_ECALLBACK);
+    assert_int_equal(hunting_last_callback_status(), -5);
     hunting_system_free(u);
 
     /* bad arguments of the constructors */

@@ -55,9 +55,9 @@ HUNTING_API void hunting_clear_error(void);
  * callback failure (> 0) records its value too, also when the iteration
  * then recovers (a smaller step) and the call succeeds.  0 when no user
  * callback has failed in this thread since it started or since
- * hunting_clear_error().  Per-thread: a callback that fails in a worker
- * thread of a parallel analysis (hunting_map) is recorded in that worker
- * (since 1.0). */
+ * hunting_clear_error().  Per-thread; a parallel analysis (hunting_map)
+ * that fails hands the value of the first failed cell to the calling
+ * thread (since 1.0). */
 HUNTING_API int hunting_last_callback_status(void);
 
 HUNTING_END_DECLS

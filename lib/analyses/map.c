@@ -8,6 +8,7 @@
 
 #include "analyses/curve.h"
 #include "core/status.h"
+#include "core/userdata.h"
 #include "hunting/hopf.h"
 
 #define MAP_MSG 512
@@ -23,6 +24,7 @@ struct map_job {
     size_t nfail;       /* failed cells of this share */
     size_t first;       /* the first failed cell of this share (grid order) */
     int first_rc;
+    int first_cb;       /* its user callback's status (hunting_last_callback_status) */
     char msg[MAP_MSG];  /* its message */
 };
 
@@ -78,12 +80,14 @@ static void *map_worker(void *arg)
     for (size_t k = j->start; k < j->n2 * j->n3; k += j->stride) {
         size_t i = k % j->n2, m = k / j->n2;
         double p2 = grid_value(j->p2a, j->p2b, i, j->n2), p3 = grid_value(j->p3a, j->p3b, m, j->n3);
+        hx_callback_status_set(0); /* this worker thread's, for this cell */
         int rc = map_cell(j, par, p2, p3, &j->p1_out[k], &j->l1_out[k]);
         if (j->status_out) j->status_out[k] = rc;
         if (rc != HUNTING_OK) {
             if (j->nfail++ == 0) {
                 j->first = k;
                 j->first_rc = rc;
+                j->first_cb = hunting_last_callback_status();
                 snprintf(j->msg, sizeof j->msg, "%s = %g, %s = %g: %s", s->names[j->ip2], p2,
                          s->names[j->ip3], p3, hunting_last_error());
             }
@@ -163,6 +167,8 @@ int hunting_map_status(const hunting_system *s, size_t ip1, size_t ip2, size_t i
     } else if (fj) {
         rc = hx_fail(fj->first_rc, func, "%zu of %zu grid points failed; the first, point (%zu, %zu) at %s",
                      nfail, n2 * n3, first % n2, first / n2, fj->msg);
+        /* the first failed cell's callback status, in the calling thread */
+        hx_callback_status_set(fj->first_cb);
     }
     free(jobs);
     free(th);
