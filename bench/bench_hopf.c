@@ -77,7 +77,7 @@ int main(int argc, char **argv)
     });
 
     hunting_hopf_list *h;
-    check(hunting_hopf_find(sys, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, 0, &h), "hopf");
+    check(hunting_hopf_find(sys, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, NULL, &h), "hopf");
     double vh, om, l1, c1;
     check(hunting_hopf_param(h, 0, &vh), "param");
     check(hunting_hopf_omega(h, 0, &om), "omega");
@@ -85,16 +85,20 @@ int main(int argc, char **argv)
     hunting_hopf_list_free(h);
     printf("  (V_H = %.10f m/s, omega = %.6f rad/s, l1 = %.6e)\n", vh, om, l1);
 
+    hunting_options *ho;
+    check(hunting_options_create(&ho, HUNTING_ANALYSIS_HOPF), "options");
     for (size_t ngrid = 16; ngrid <= 64; ngrid *= 2) {
         char label[80];
+        check(hunting_options_set_int(ho, HUNTING_HOPF_OPT_NGRID, (long long)ngrid), "ngrid");
         snprintf(label, sizeof label, "Hopf search [5, 200] m/s, ngrid %zu%s, with l1", ngrid,
                  ngrid == 16 ? " (default)" : "");
         TIME_IT(label, 500, {
-            check(hunting_hopf_find(sys, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, ngrid, &h), "hopf");
+            check(hunting_hopf_find(sys, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, ho, &h), "hopf");
             sink += (double)hunting_hopf_count(h);
             hunting_hopf_list_free(h);
         });
     }
+    hunting_options_free(ho);
 
     check(hunting_system_set_param(sys, HUNTING_WHEELSET_V, vh), "set v");
     TIME_IT("l1 at the Hopf point (hunting_lyapunov_first)", 5000, {

@@ -21,7 +21,7 @@
 static void first_hopf(const hunting_system *s, double *vh, double *l1)
 {
     hunting_hopf_list *h = NULL;
-    assert_ok(hunting_hopf_find(s, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, 0, &h));
+    assert_ok(hunting_hopf_find(s, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, NULL, &h));
     assert_true(hunting_hopf_count(h) >= 1);
     assert_ok(hunting_hopf_param(h, 0, vh));
     assert_ok(hunting_hopf_lyapunov(h, 0, l1, NULL));
@@ -314,7 +314,7 @@ static void test_callback_status(void **state)
     assert_ok(hunting_flange_create_by_name(&fl, "exponential"));
     hunting_system *s = wheelset(c, fl);
     hunting_hopf_list *h = NULL;
-    assert_status(hunting_hopf_find(s, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, 0, &h),
+    assert_status(hunting_hopf_find(s, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, NULL, &h),
                   HUNTING_ECALLBACK);
     assert_null(h);
     assert_int_equal(hunting_last_callback_status(), 7);
@@ -366,14 +366,23 @@ static void test_callback_status(void **state)
     const char *nm[3] = {"mu", "a", "b"};
     const double pv[3] = {-1.0, 0.0, 0.0};
     assert_ok(hunting_system_create(&u, 2, 3, nm, pv, rhs_fails_at_a1, NULL));
-    double p1[2], l1[2];
-    int st[2];
+    hunting_options *mo = NULL;
+    hunting_map_result *mr = NULL;
+    int st[2] = {1, 1};
+    assert_ok(hunting_options_create(&mo, HUNTING_ANALYSIS_MAP));
+    assert_ok(hunting_options_set_double(mo, HUNTING_MAP_OPT_P2_MIN, 0.0));
+    assert_ok(hunting_options_set_double(mo, HUNTING_MAP_OPT_P2_MAX, 1.0));
+    assert_ok(hunting_options_set_int(mo, HUNTING_MAP_OPT_N2, 2));
+    assert_ok(hunting_options_set_int(mo, HUNTING_MAP_OPT_THREADS, 2));
     hunting_clear_error();
-    assert_status(hunting_map_status(u, 0, 1, 2, -1.0, 1.0, NULL, 0.0, 1.0, 2, 0.0, 0.0, 1, 2, p1,
-                                     l1, st),
-                  HUNTING_ECALLBACK);
+    assert_status(hunting_map(u, 0, 1, 2, -1.0, 1.0, NULL, mo, &mr), HUNTING_ECALLBACK);
+    assert_non_null(mr);
+    assert_ok(hunting_map_cell(mr, 0, 0, NULL, NULL, NULL, NULL, &st[0]));
+    assert_ok(hunting_map_cell(mr, 1, 0, NULL, NULL, NULL, NULL, &st[1]));
     assert_int_equal(st[0], HUNTING_OK);
     assert_int_equal(st[1], HUNTING_ECALLBACK);
+    hunting_map_result_free(mr);
+    hunting_options_free(mo);
     assert_int_equal(hunting_last_callback_status(), -5);
     hunting_system_free(u);
 

@@ -61,10 +61,10 @@ static int dr_fn(double y, double *dr, void *user)
 
 static hunting_system *normal_form(void)
 {
-    const char *names[2] = {"mu", "w"};
-    const double vals[2] = {-0.5, 1.0};
+    const char *names[3] = {"mu", "w", "c"}; /* c: not used */
+    const double vals[3] = {-0.5, 1.0, 0.0};
     hunting_system *s = NULL;
-    assert_ok(hunting_system_create(&s, 2, 2, names, vals, nf_rhs, NULL));
+    assert_ok(hunting_system_create(&s, 2, 3, names, vals, nf_rhs, NULL));
     return s;
 }
 
@@ -325,18 +325,53 @@ static void test_hopf_cycles(void **state)
     NUL(hunting_hopf_refine(s, 0, x, NULL, &om));
     NUL(hunting_hopf_refine(s, 0, x, &p, NULL));
 
+    long long lr, lj, ls;
+    NUL(hunting_hopf_evaluations(NULL, &lr, &lj, &ls));
+    assert_ok(hunting_hopf_evaluations(h, NULL, NULL, NULL));
+
+    /* options.h */
+    hunting_options *o = NULL, *oc = NULL;
+    long long iv = 0;
+    double lo = 0, hi = 0;
+    int id = 0, an = 0, ty = 0;
+    assert_non_null(hunting_analysis_name(0));
+    assert_non_null(hunting_option_type_name(0));
+    NUL(hunting_options_create(NULL, HUNTING_ANALYSIS_CYCLES));
+    assert_ok(hunting_options_create(&o, HUNTING_ANALYSIS_CYCLES));
+    NUL(hunting_options_copy(NULL, o));
+    NUL(hunting_options_copy(&oc, NULL));
+    hunting_options_free(NULL);
+    NUL(hunting_options_analysis(NULL, &an));
+    NUL(hunting_options_analysis(o, NULL));
+    NUL(hunting_options_wheelset(NULL));
+    assert_int_equal(hunting_options_count(NULL), 0);
+    NUL(hunting_options_id(NULL, "pmax", &id));
+    NUL(hunting_options_id(o, NULL, &id));
+    NUL(hunting_options_id(o, "pmax", NULL));
+    assert_null(hunting_options_name(NULL, 0));
+    assert_null(hunting_options_unit(NULL, 0));
+    assert_null(hunting_options_description(NULL, 0));
+    NUL(hunting_options_type(NULL, 0, &ty));
+    NUL(hunting_options_type(o, 0, NULL));
+    NUL(hunting_options_bounds(NULL, 0, &lo, &hi));
+    NUL(hunting_options_default(NULL, 0, &v));
+    NUL(hunting_options_default(o, 0, NULL));
+    NUL(hunting_options_set_double(NULL, HUNTING_CYCLES_OPT_PMAX, 0.2));
+    NUL(hunting_options_get_double(NULL, HUNTING_CYCLES_OPT_PMAX, &v));
+    NUL(hunting_options_get_double(o, HUNTING_CYCLES_OPT_PMAX, NULL));
+    NUL(hunting_options_set_int(NULL, HUNTING_CYCLES_OPT_MAX_POINTS, 50));
+    NUL(hunting_options_get_int(NULL, HUNTING_CYCLES_OPT_MAX_POINTS, &iv));
+    NUL(hunting_options_get_int(o, HUNTING_CYCLES_OPT_MAX_POINTS, NULL));
+    NUL(hunting_options_set_double_by_name(NULL, "pmax", 0.2));
+    NUL(hunting_options_set_double_by_name(o, NULL, 0.2));
+    NUL(hunting_options_set_int_by_name(NULL, "max_points", 50));
+    NUL(hunting_options_set_int_by_name(o, NULL, 50));
+    NUL(hunting_options_set_progress(NULL, NULL, NULL));
+    assert_ok(hunting_options_set_double(o, HUNTING_CYCLES_OPT_PMAX, 0.2));
+
     /* cycles.h */
-    hunting_cycle_options *o = NULL;
     hunting_cycle_branch *b = NULL;
     const hunting_cycle_branch *sub = NULL;
-    NUL(hunting_cycle_options_create(NULL));
-    assert_ok(hunting_cycle_options_create(&o));
-    assert_ok(hunting_cycle_options_set(o, HUNTING_CYCLE_PMAX, 0.2));
-    hunting_cycle_options_free(NULL);
-    NUL(hunting_cycle_options_set(NULL, 0, 1.0));
-    NUL(hunting_cycle_options_get(NULL, 0, &v));
-    NUL(hunting_cycle_options_get(o, 0, NULL));
-    NUL(hunting_cycle_options_wheelset(NULL));
     assert_non_null(hunting_cycle_stop_name(0));
     assert_non_null(hunting_cycle_special_name(0));
     NUL(hunting_cycles_from_hopf(NULL, 0, h, 0, o, &b));
@@ -367,7 +402,6 @@ static void test_hopf_cycles(void **state)
     NUL(hunting_cycle_multipliers_log(b, 1, mr, NULL));
     NUL(hunting_cycle_floquet_error(NULL, 1, &p));
     NUL(hunting_cycle_floquet_error(b, 1, NULL));
-    long lr, lj, ls;
     NUL(hunting_cycle_evaluations(NULL, &lr, &lj, &ls));
     assert_ok(hunting_cycle_evaluations(b, NULL, NULL, NULL));
     assert_int_equal(hunting_cycle_special_count(NULL), 0);
@@ -399,35 +433,43 @@ static void test_hopf_cycles(void **state)
     hunting_cycle_branch_free(b);
 
     /* twopar.h */
-    hunting_curve *cv = NULL;
-    double out[1];
-    int st[1];
+    hunting_curve *cv = NULL, *c2 = NULL;
+    hunting_map_result *mres = NULL;
+    size_t n2 = 0, n3 = 0;
     assert_non_null(hunting_curve_special_name(0));
-    NUL(hunting_hopf_curve(NULL, 0, 1, -1.0, 1.0, NULL, 1.0, 1.5, 1.0, 1.0, 20, &cv));
-    NUL(hunting_hopf_curve(s, 0, 1, -1.0, 1.0, NULL, 1.0, 1.5, 1.0, 1.0, 20, NULL));
-    assert_ok(hunting_hopf_curve(s, 0, 1, -1.0, 1.0, NULL, 1.0, 1.5, 1.0, 1.0, 20, &cv));
-    hunting_curve *c2 = NULL;
-    NUL(hunting_critical_line(NULL, 0, 1, 1, -1.0, 1.0, NULL, 0, 1, 0, 1, 0.5, 10, &c2));
-    NUL(hunting_critical_line(s, 0, 1, 1, -1.0, 1.0, NULL, 0, 1, 0, 1, 0.5, 10, NULL));
-    NUL(hunting_fold_curve(NULL, 0, 1, -1.0, 1.0, NULL, cv, 0, 2.0, 2, NULL, &c2));
-    NUL(hunting_fold_curve(s, 0, 1, -1.0, 1.0, NULL, NULL, 0, 2.0, 2, NULL, &c2));
-    NUL(hunting_fold_curve(s, 0, 1, -1.0, 1.0, NULL, cv, 0, 2.0, 2, NULL, NULL));
+    NUL(hunting_hopf_curve(NULL, 0, 1, -1.0, 1.0, NULL, 1.0, 1.5, NULL, &cv));
+    NUL(hunting_hopf_curve(s, 0, 1, -1.0, 1.0, NULL, 1.0, 1.5, NULL, NULL));
+    assert_ok(hunting_hopf_curve(s, 0, 1, -1.0, 1.0, NULL, 1.0, 1.5, NULL, &cv));
+    NUL(hunting_critical_line(NULL, 0, 1, 2, -1.0, 1.0, NULL, NULL, &c2));
+    NUL(hunting_critical_line(s, 0, 1, 2, -1.0, 1.0, NULL, NULL, NULL));
+    NUL(hunting_fold_curve(NULL, cv, 0, 2.0, NULL, &c2));
+    NUL(hunting_fold_curve(s, NULL, 0, 2.0, NULL, &c2));
+    NUL(hunting_fold_curve(s, cv, 0, 2.0, NULL, NULL));
     NUL(hunting_curve_amplitude(NULL, 0, &p));
     NUL(hunting_curve_amplitude(cv, 0, NULL));
     hunting_curve_free(NULL);
     assert_int_equal(hunting_curve_count(NULL), 0);
+    NUL(hunting_curve_start(NULL, &cnt));
+    NUL(hunting_curve_start(cv, NULL));
+    NUL(hunting_curve_evaluations(NULL, &lr, &lj, &ls));
+    assert_ok(hunting_curve_evaluations(cv, NULL, NULL, NULL));
     NUL(hunting_curve_point(NULL, 0, &p, &p, &p, &p, &p, &p));
     assert_ok(hunting_curve_point(cv, 0, NULL, NULL, NULL, NULL, NULL, NULL));
     assert_int_equal(hunting_curve_special_count(NULL), 0);
     NUL(hunting_curve_special(NULL, 0, &k, &p, &p, &p, &p, &cnt));
     hunting_curve_free(cv);
-    NUL(hunting_map(NULL, 0, 1, 1, -1.0, 1.0, NULL, 1, 1, 1, 1, 1, 1, 1, out, out));
-    NUL(hunting_map(s, 0, 1, 1, -1.0, 1.0, NULL, 1, 1, 1, 1, 1, 1, 1, NULL, out));
-    NUL(hunting_map(s, 0, 1, 1, -1.0, 1.0, NULL, 1, 1, 1, 1, 1, 1, 1, out, NULL));
-    NUL(hunting_map_status(NULL, 0, 1, 1, -1.0, 1.0, NULL, 1, 1, 1, 1, 1, 1, 1, out, out, st));
-    NUL(hunting_map_status(s, 0, 1, 1, -1.0, 1.0, NULL, 1, 1, 1, 1, 1, 1, 1, NULL, out, st));
-    NUL(hunting_map_status(s, 0, 1, 1, -1.0, 1.0, NULL, 1, 1, 1, 1, 1, 1, 1, out, NULL, st));
-    hunting_cycle_options_free(o);
+    NUL(hunting_map(NULL, 0, 1, 2, -1.0, 1.0, NULL, NULL, &mres));
+    NUL(hunting_map(s, 0, 1, 2, -1.0, 1.0, NULL, NULL, NULL));
+    assert_ok(hunting_map(s, 0, 1, 2, -1.0, 1.0, NULL, NULL, &mres));
+    hunting_map_result_free(NULL);
+    NUL(hunting_map_size(NULL, &n2, &n3));
+    assert_ok(hunting_map_size(mres, NULL, NULL)); /* either optional */
+    NUL(hunting_map_cell(NULL, 0, 0, &p, &p, &p, &p, &k));
+    assert_ok(hunting_map_cell(mres, 0, 0, NULL, NULL, NULL, NULL, NULL));
+    NUL(hunting_map_evaluations(NULL, &lr, &lj, &ls));
+    assert_ok(hunting_map_evaluations(mres, NULL, NULL, NULL));
+    hunting_map_result_free(mres);
+    hunting_options_free(o);
     hunting_hopf_list_free(h);
     hunting_system_free(s);
 }

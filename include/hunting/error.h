@@ -30,7 +30,9 @@ enum hunting_status {
     HUNTING_ECALLBACK = -14,   /* a user callback returned a non-zero status */
     HUNTING_ENOTHOPF = -15,    /* the point given is not a Hopf point */
     HUNTING_EDIM = -16,        /* a dimension is zero or does not match */
-    HUNTING_EBUDGET = -17      /* a deterministic step or evaluation budget ran out (since 0.3.0) */
+    HUNTING_EBUDGET = -17,     /* a deterministic step or evaluation budget ran out (since 0.3.0) */
+    HUNTING_ECANCELLED = -18   /* a progress callback asked to stop: the result handle is
+                                  returned holding the partial result (since 1.0.0) */
 };
 
 /* Fixed English text for a status code; never NULL, static storage. */
@@ -47,17 +49,16 @@ HUNTING_API const char *hunting_last_error(void);
  * hunting_last_callback_status() back to 0). */
 HUNTING_API void hunting_clear_error(void);
 
-/* The value the most recent failing user callback returned in the calling
- * thread: the right-hand side, Jacobian and derivative callbacks of a user
- * system (system.h), a conicity or flange callback (conicity.h, flange.h).
- * When a call returns HUNTING_ECALLBACK because of a user callback, this is
- * that callback's own (non-zero) return value.  A recoverable system
- * callback failure (> 0) records its value too, also when the iteration
- * then recovers (a smaller step) and the call succeeds.  0 when no user
- * callback has failed in this thread since it started or since
- * hunting_clear_error().  Per-thread; a parallel analysis (hunting_map)
- * that fails hands the value of the first failed cell to the calling
- * thread (since 1.0). */
+/* The non-zero value a user callback returned that made a libhunting call
+ * of the calling thread fail with HUNTING_ECALLBACK or HUNTING_ECANCELLED:
+ * a fatal (< 0) return of a user system's right-hand side, Jacobian or
+ * derivative callback (system.h), any non-zero return of a conicity or flange
+ * law's callback (conicity.h, flange.h), the return of a progress callback
+ * that stopped an analysis (options.h).  0 when there was none in this
+ * thread since it started or since hunting_clear_error(); replaced by the
+ * next such failure.  Per thread; a parallel analysis (hunting_map) that
+ * fails hands the value of its first failed cell to the calling thread
+ * (since 1.0). */
 HUNTING_API int hunting_last_callback_status(void);
 
 HUNTING_END_DECLS

@@ -2,8 +2,8 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "core/options.h"
 #include "core/status.h"
-#include "core/userdata.h"
 
 #define HX_MSG_LEN 512
 
@@ -32,16 +32,23 @@ const char *hunting_strerror(int status)
     case HUNTING_ENOTHOPF: return "the point is not a Hopf point";
     case HUNTING_EDIM: return "dimension is zero or does not match";
     case HUNTING_EBUDGET: return "the step or evaluation budget ran out";
+    case HUNTING_ECANCELLED: return "cancelled by the progress callback";
     default: return "unknown status code";
     }
 }
 
 const char *hunting_last_error(void) { return hx_last_msg; }
 
+static _Thread_local int hx_callback_status;
+
+int hunting_last_callback_status(void) { return hx_callback_status; }
+
+void hx_set_callback_status(int value) { hx_callback_status = value; }
+
 void hunting_clear_error(void)
 {
     hx_last_msg[0] = '\0';
-    hx_callback_status_set(0);
+    hx_callback_status = 0;
 }
 
 /* Remove every "<func>: " that starts a chained cause (after ": ") inside

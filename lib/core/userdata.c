@@ -1,11 +1,9 @@
-/* Shared user data with a destructor, and the thread's last callback status
- * (lib/core/userdata.h). */
+/* Shared user data with a destructor (lib/core/userdata.h). */
 #include <stdatomic.h>
 #include <stdlib.h>
 
 #include "core/alloc.h"
 #include "core/userdata.h"
-#include "hunting/error.h"
 
 struct hx_userdata {
     atomic_size_t refs;
@@ -40,9 +38,3 @@ void hx_userdata_unref(struct hx_userdata *u)
 void hx_userdata_disown(struct hx_userdata *u) { free(u); }
 
 void *hx_userdata_get(const struct hx_userdata *u) { return u != NULL ? u->user : NULL; }
-
-static _Thread_local int hx_callback_status;
-
-void hx_callback_status_set(int status) { hx_callback_status = status; }
-
-int hunting_last_callback_status(void) { return hx_callback_status; }

@@ -24,9 +24,4 @@ void hx_userdata_disown(struct hx_userdata *u);
 /* The pointer held (NULL for a NULL block). */
 void *hx_userdata_get(const struct hx_userdata *u);
 
-/* The thread's last user-callback status (hunting_last_callback_status):
- * every path on which a user callback's non-zero return makes a call fail
- * records it here. */
-void hx_callback_status_set(int status);
-
 #endif

@@ -15,6 +15,7 @@
 #include <math.h>
 #include <stddef.h>
 
+#include "core/options.h"
 #include "core/status.h"
 #include "models/models.h"
 
@@ -23,7 +24,7 @@ static int law_call(const struct hx_law_cb *cb, const char *func, double y, doub
 {
     int rc = cb->fn(y, t, hx_userdata_get(cb->ud));
     if (rc != 0) {
-        hx_callback_status_set(rc);
+        hx_set_callback_status(rc);
         return hx_fail(HUNTING_ECALLBACK, func, "the %s callback returned %d at y = %.17g m",
                        cb->what, rc, y);
     }
