@@ -61,7 +61,8 @@ static int analyse(const struct paper_row *row, struct vn_result *vn)
     hunting_report *rep = NULL;
     const hunting_hopf_list *hopf = NULL;
     const hunting_cycle_branch *br = NULL;
-    double v_h = 0, omega = 0, l1 = 0, c1 = 0, a_y = 0, side = 0;
+    double v_h = 0, omega = 0, l1 = 0, c1 = 0, a_y = 0;
+    int side = 0;
     size_t i = 0, j;
     int type = 0, found = 0, rc = 1;
     const char *type_name;

@@ -67,7 +67,9 @@ static void test_cone_knife_edge(void **state)
                 assert_close(dr[i], 2.0 * gamma * y[i], 1e-9);
                 assert_true(phi[i] == 0.0);
             }
-            assert_int_equal(hunting_contact_table_flags(t, i), 0);
+            int fl = -1;
+            assert_ok(hunting_contact_table_flags(t, i, &fl));
+            assert_int_equal(fl, 0);
         }
         /* tan gamma_e of the linear Delta r is gamma (roll-free) or lam, by
          * every method */
@@ -391,8 +393,13 @@ static void test_builtin_geometry(void **state)
      * a drawing dimension of 60E1: the flank at 14 mm depth lies beyond 35 mm */
     assert_ok(hunting_profile_eval(r, 35.5, &z, &s));
     assert_true(z < -10.0 && z > -20.0);
-    assert_int_equal(hunting_profile_kind(w), HUNTING_PROFILE_WHEEL);
-    assert_int_equal(hunting_profile_kind(r), HUNTING_PROFILE_RAIL);
+    int kind = -1;
+    assert_ok(hunting_profile_kind(w, &kind));
+    assert_int_equal(kind, HUNTING_PROFILE_WHEEL);
+    assert_ok(hunting_profile_kind(r, &kind));
+    assert_int_equal(kind, HUNTING_PROFILE_RAIL);
+    assert_status(hunting_profile_kind(NULL, &kind), HUNTING_ENULL);
+    assert_status(hunting_profile_kind(r, NULL), HUNTING_ENULL);
     assert_int_equal(hunting_profile_builtin_count(), 2);
     assert_string_equal(hunting_profile_builtin_name(0), "s1002");
     assert_null(hunting_profile_builtin_name(2));
@@ -423,7 +430,9 @@ static void test_s1002_60e1(void **state)
     for (size_t i = 0; i < n; i++) {
         if (y[i] > 0.0) assert_true(d[i] > 0.0);
         if (i > 0) assert_true(d[i] >= d[i - 1] - 1e-6);
-        if (y[i] < 8.0 && (hunting_contact_table_flags(t, i) & HUNTING_CONTACT_FLANGE_LEFT)) flange = 1;
+        int fl = 0;
+        assert_ok(hunting_contact_table_flags(t, i, &fl));
+        if (y[i] < 8.0 && (fl & HUNTING_CONTACT_FLANGE_LEFT)) flange = 1;
     }
     assert_true(flange);
     double a3 = 3.0, tg[3];

@@ -16,6 +16,9 @@
 #define CLI_EXIT_NUMERIC 1
 #define CLI_EXIT_USAGE 2
 
+/* The wheelset's state dimension, for arrays (hunting_wheelset_state_count();
+ * build_speed_system checks the built system against it). */
+#define CLI_NX 4
 #define CLI_DEFAULT_PRESET "lma-100k"
 #define CLI_DEFAULT_FLANGE "exponential"
 #define CLI_DEFAULT_VMIN 5.0
@@ -137,6 +140,8 @@ int parse_whole(const char *option, const char *text, double lo, const char *lo_
 
 /* The conicity preset names, comma-separated. */
 void print_presets(FILE *out);
+/* The flange-law names (the library's), comma-separated. */
+void print_flange_laws(FILE *out);
 void conicity_description(const struct cli_options *o, char *buf, size_t size);
 /* Each of these returns an exit code (CLI_EXIT_*). */
 /* The model's conicity lam(y) of the source (a geometry's lam for delta-r:
@@ -177,7 +182,8 @@ void discard_plot(const struct cli_options *o, FILE *plot);
 /* ---------------------------------------------------- cli_hopf.c */
 
 struct hopf_row {
-    double speed, omega, freq, l1, c1_real, amp_mm, side, dmu;
+    double speed, omega, freq, l1, c1_real, amp_mm, dmu;
+    int side; /* +1 / -1: the predicted cycle is above / below V_H; 0 none */
     int type;
     size_t unstable;
 };

@@ -84,6 +84,10 @@ enum hunting_cycle_stop {
                                          (HUNTING_ECANCELLED; since 1.0.0) */
 };
 
+/* "amplitude", "parameter", "points", "period", "failed", "budget",
+ * "joined"; NULL for another value.  Static (since 1.0). */
+HUNTING_API const char *hunting_cycle_stop_name(int reason);
+
 /* Continue the cycles born at Hopf point ihopf of h (found for this system
  * and parameter by hunting_hopf_find).  opt: options of
  * HUNTING_ANALYSIS_CYCLES, NULL for the defaults (another analysis's:
@@ -115,7 +119,8 @@ HUNTING_API int hunting_cycle_stop_reason(const hunting_cycle_branch *b, int *re
  * one is inside the unit circle) of point i; any output may be NULL. */
 HUNTING_API int hunting_cycle_point(const hunting_cycle_branch *b, size_t i, double *p,
                                     double *period, int *stable);
-/* Range of state component k over the cycle: min and max of x_k(t). */
+/* Range of state component k over the cycle: min and max of x_k(t); either
+ * may be NULL. */
 HUNTING_API int hunting_cycle_extent(const hunting_cycle_branch *b, size_t i, size_t k,
                                      double *min, double *max);
 /* State at time 0 of the cycle (n values): start a simulation from it. */

@@ -45,14 +45,21 @@ HUNTING_API const char *hunting_strerror(int status);
  * function) and emptied by hunting_clear_error(). */
 HUNTING_API const char *hunting_last_error(void);
 
-/* The non-zero value a user callback last returned that made a libhunting
- * call of the calling thread fail with HUNTING_ECANCELLED (a progress
- * callback, options.h) or HUNTING_ECALLBACK; 0 if none yet.  Per thread;
- * replaced by the next such failure. */
-HUNTING_API int hunting_last_callback_status(void);
-
-/* Forget the calling thread's last error detail. */
+/* Forget the calling thread's last error detail (and set
+ * hunting_last_callback_status() back to 0). */
 HUNTING_API void hunting_clear_error(void);
+
+/* The non-zero value a user callback returned that made a libhunting call
+ * of the calling thread fail with HUNTING_ECALLBACK or HUNTING_ECANCELLED:
+ * a fatal (< 0) return of a user system's right-hand side, Jacobian or
+ * derivative callback (system.h), any non-zero return of a conicity or flange
+ * law's callback (conicity.h, flange.h), the return of a progress callback
+ * that stopped an analysis (options.h).  0 when there was none in this
+ * thread since it started or since hunting_clear_error(); replaced by the
+ * next such failure.  Per thread; a parallel analysis (hunting_map) that
+ * fails hands the value of its first failed cell to the calling thread
+ * (since 1.0). */
+HUNTING_API int hunting_last_callback_status(void);
 
 HUNTING_END_DECLS
 

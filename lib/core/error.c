@@ -45,7 +45,11 @@ int hunting_last_callback_status(void) { return hx_callback_status; }
 
 void hx_set_callback_status(int value) { hx_callback_status = value; }
 
-void hunting_clear_error(void) { hx_last_msg[0] = '\0'; }
+void hunting_clear_error(void)
+{
+    hx_last_msg[0] = '\0';
+    hx_callback_status = 0;
+}
 
 /* Remove every "<func>: " that starts a chained cause (after ": ") inside
  * body: a message "f: context: f: cause" becomes "f: context: cause". */

@@ -32,6 +32,7 @@
 #include <string.h>
 
 #include "cont/cont.h"
+#include "core/options.h"
 #include "core/status.h"
 #include "profiles/profiles.h"
 #include "hunting/geometry.h"
@@ -70,6 +71,7 @@ static int hx_dr_eval(struct hx_dr *s, double y, double *v)
         int rc = s->f(y, v, s->user);
         if (rc != 0) {
             s->cb_status = rc;
+            hx_set_callback_status(rc);
             return hx_fail(HUNTING_ECALLBACK, "hunting_equivalent_conicity",
                            "the Delta r callback returned %d at y = %g mm", rc, y);
         }
@@ -400,6 +402,16 @@ static int hx_dr_table(struct hx_dr *s, size_t n, const double *y, const double 
     s->cum[0] = 0.0;
     for (size_t i = 1; i < n; i++) s->cum[i] = s->cum[i - 1] + 0.5 * (d[i] + d[i - 1]) * (y[i] - y[i - 1]);
     return HUNTING_OK;
+}
+
+const char *hunting_eqcon_method_name(int method)
+{
+    switch (method) {
+    case HUNTING_EQCON_KLINGEL: return "klingel";
+    case HUNTING_EQCON_REGRESSION: return "regression";
+    case HUNTING_EQCON_HARMONIC: return "harmonic";
+    default: return NULL;
+    }
 }
 
 int hunting_equivalent_conicity(size_t n, const double *y_mm, const double *dr_mm, int method,

@@ -199,7 +199,8 @@ int hunting_geometry_create_from_contact(hunting_geometry **out, const hunting_c
     int flange = 0;
     size_t jumps = 0;
     for (size_t i = 0; i < n; i++) {
-        int f = hunting_contact_table_flags(t, i);
+        int f = 0;
+        (void)hunting_contact_table_flags(t, i, &f); /* i < n: cannot fail */
         if (f & (HUNTING_CONTACT_FLANGE_LEFT | HUNTING_CONTACT_FLANGE_RIGHT)) flange = 1;
         if (f & (HUNTING_CONTACT_JUMP_LEFT | HUNTING_CONTACT_JUMP_RIGHT)) jumps++;
         tl[i] = 0.5 * (tl[i] - tr[i]);
