@@ -8,6 +8,7 @@ set(HUNTING_SOURCES
   core/table.c
   core/alloc.c
   core/textread.c
+  core/userdata.c
   cont/newton.c
   cont/cont.c
   systems/system.c
@@ -15,10 +16,13 @@ set(HUNTING_SOURCES
   models/vehicle.c
   models/conicity.c
   models/flange.c
+  models/lawcb.c
   models/wheelset.c
   profiles/profile.c
   profiles/contact.c
   profiles/eqconicity.c
+  profiles/geometry.c
+  profiles/life.c
   analyses/equilibrium.c
   analyses/eigen.c
   analyses/hopf.c
@@ -28,6 +32,7 @@ set(HUNTING_SOURCES
   cycles/colloc.c
   cycles/cycles.c
   cycles/cyclestate.c
+  report/report.c
   analyses/lyapunov2.c
   analyses/curve.c
   analyses/hcpoint.c

@@ -22,10 +22,14 @@ hunting_cli_add_test(hopf_help 0 STDOUT "--vmin.*--vmax.*lma-100k" ARGS hopf --h
 hunting_cli_add_test(eig_help 0 STDOUT "--speed" ARGS eig --help)
 
 # The headline: the 100,000 km wheel loses straight-running stability at
-# V_H = 45.38 m/s (paper: 45.37), omega near 39.87 rad/s.
+# V_H = 45.38 m/s (paper: 45.37), omega near 39.87 rad/s, supercritically
+# (l1 = -3.8157e-05 by the mpmath oracle, tests/golden/hopf.json, which
+# checks every field to its tolerance: golden_hopf_lma-100k).
 hunting_cli_add_json_check(hopf_json 0
-  CHECKS "45.37 <= d['hopf'][0]['speed'] < 45.39" "39.8 <= d['hopf'][0]['omega'] < 39.9"
-         "d['hopf'][0]['type'] in ('subcritical', 'supercritical')"
+  CHECKS "45.37626627 <= d['hopf'][0]['speed'] < 45.37626628"
+         "39.8737260938 <= d['hopf'][0]['omega'] < 39.8737260939"
+         "-3.815742078e-05 < d['hopf'][0]['l1'] <= -3.815742077e-05"
+         "d['hopf'][0]['type'] == 'supercritical'"
          "list(d) == ['hopf', 'range', 'model']"
          "list(d['hopf'][0]) == ['speed', 'omega', 'frequency_hz', 'l1', 'c1_real', 'type', 'unstable_count', 'amplitude_y_mm_per_sqrt_mps', 'amplitude_side']"
   ARGS hopf --preset lma-100k --format json)
@@ -33,7 +37,7 @@ hunting_cli_add_test(hopf_default_text 0
   STDOUT "V_H \\[m/s\\].* 45\\.3[78]"
   ARGS hopf)
 hunting_cli_add_test(hopf_csv 0
-  STDOUT "^# hopf\nspeed_mps,omega_rad_per_s,frequency_hz,l1,c1_real,type,unstable_count,amplitude_y_mm_per_sqrt_mps,amplitude_side\n45\\.3[78][^\n]*\n\n# range\nparameter,min,max\nv_mps,5,200\n\n# model\nconicity,flange\npreset:lma-100k,exponential\n\n# parameters\nparameter,value,unit\nm,1780,kg\n"
+  STDOUT "^# hopf\nspeed_mps,omega_rad_per_s,frequency_hz,l1,c1_real,type,unstable_count,amplitude_y_mm_per_sqrt_mps,amplitude_side\n45\\.3[78][^\n]*\n\n# range\nparameter,min,max\nv_mps,5,200\n\n# model\nconicity,way,smoothing_mm,flange,flange_note\npreset:lma-100k,,,exponential,\n\n# parameters\nparameter,value,unit\nm,1780,kg\n"
   ARGS hopf --format csv)
 hunting_cli_add_test(hopf_50k 0 STDOUT "\n86\\.(89|90)" ARGS hopf --preset lma-50k --format csv)
 hunting_cli_add_test(hopf_200k 0 STDOUT "\n40\\.1" ARGS hopf --preset=lma-200k --format=csv)
@@ -63,20 +67,26 @@ hunting_cli_add_test(eig_csv 0 STDOUT "^# eigenvalues\nre_per_s,im_rad_per_s\n[^
 
 # cycles: the limit-cycle branch from the first Hopf point.  Exit 1 would
 # mean the continuation failed part way; the 100k preset must go through.
+# The numbers are the shooting oracle's (tests/golden/cycles_lma-100k.json,
+# where golden_cycles_lma-100k checks them to their tolerances): stable
+# cycles at the (supercritical) Hopf point, V_N = 43.08201 m/s at the lower
+# fold, the branch leaves the speed range (200 m/s) at 12.8 mm < 15 mm.
 hunting_cli_add_test(cycles_help 0 STDOUT "--max-amplitude.*--plot" ARGS cycles --help)
 hunting_cli_add_json_check(cycles_json 0
   CHECKS "45.37 <= d['hopf'][0]['speed'] < 45.39" "d['branch'][0]['speed'] == d['hopf'][0]['speed']"
-         "d['branch'][0]['amplitude_mm'] == 0"
+         "d['branch'][0]['amplitude_mm'] == 0" "d['branch'][0]['stable'] is True"
          "all(isinstance(c['stable'], bool) and len(c['multipliers']) == 4 for c in d['branch'])"
          "list(d)[:6] == ['hopf', 'hopf_index', 'branch', 'folds', 'special', 'branches']"
-         "d['nonlinear_critical_speed'] is None or d['nonlinear_critical_speed'] > 0"
-         "isinstance(d['nonlinear_critical_at_fold'], bool)" "len(d['nonlinear_critical_note']) > 0"
-         "d['stop_reason'] in ('amplitude', 'parameter', 'points', 'period')"
+         "46.83199 <= d['folds'][0]['speed'] < 46.83200" "43.08201 <= d['folds'][1]['speed'] < 43.08202"
+         "43.08201 <= d['nonlinear_critical_speed'] < 43.08202"
+         "d['nonlinear_critical_at_fold'] is True" "d['nonlinear_critical_reason'] == 'fold'"
+         "len(d['nonlinear_critical_note']) > 0"
+         "d['stop_reason'] == 'parameter'"
          "len(d['special']) > 0"
          "all(min(d['branch'][s['after']]['amplitude_mm'], d['branch'][s['after'] + 1]['amplitude_mm']) <= s['amplitude_mm'] <= max(d['branch'][s['after']]['amplitude_mm'], d['branch'][s['after'] + 1]['amplitude_mm']) for s in d['special'])"
   ARGS cycles --preset lma-100k --format json)
 hunting_cli_add_test(cycles_text 0
-  STDOUT "v .m/s.   A_y .mm.  A_psi .mrad.     T .s.  stable.*\n   0    45\\.3[78][0-9]*     0\\.0000.*\nV_H = 45\\.3[78].*\nl1 = .*\nV_N.*\nfolds: [0-9]+.*\nstop: parameter"
+  STDOUT "v .m/s.   A_y .mm.  A_psi .mrad.     T .s.  stable.*\n   0    45\\.3[78][0-9]*     0\\.0000.*\nV_H = 45\\.3[78].*\nl1 = .*\nV_N = 43\\.0820 m/s \\(fold\\): the fold.*\nfolds: 2 \\(46\\.8320 m/s at 11\\.02 mm, 43\\.0820 m/s at 11\\.73 mm\\).*\nstop: parameter"
   ARGS cycles --vmax 60)
 hunting_cli_add_test(cycles_csv 0
   STDOUT "^# branch\nspeed_mps,amplitude_mm,psi_amplitude_mrad,period_s,stable,mu1_re,mu1_im,mu2_re,mu2_im,mu3_re,mu3_im,mu4_re,mu4_im\n45\\.3[78][0-9]*,0,0,0\\.15[0-9]*,[01],.*\n\n# hopf\n.*\n\n# folds\nspeed_mps,amplitude_mm,period_s\n.*\n\n# special\ntype,speed_mps,amplitude_mm,period_s,after\n.*\n\n# stable_windows\nfrom_mps,to_mps,period_multiple,branch,from_type,to_type\n.*\n\n# summary\nhopf_index,nonlinear_critical_speed_mps,"
@@ -101,14 +111,21 @@ hunting_cli_add_test(cycles_ntst_range 2 STDERR "--ntst: NTST = 3 must be a whol
   ARGS cycles --ntst 3)
 hunting_cli_add_test(cycles_pd_depth_range 2 STDERR "--pd-depth: PD_DEPTH = 9 must be"
   ARGS cycles --pd-depth 9)
-hunting_cli_add_test(cycles_budget 1 STDOUT "\"stop_reason\": \"budget\""
+hunting_cli_add_test(cycles_budget 1
+  STDOUT "\"nonlinear_critical_speed\": null,.*\"nonlinear_critical_note\": \"not known: the continuation stopped early.*\"stop_reason\": \"budget\",\n  \"nonlinear_critical_reason\": null,"
   ARGS cycles --max-evals 5000 --format json)
 hunting_cli_add_test(cycles_pd_depth_zero 0 STDOUT "\"branches\": ..,.*\"nonlinear_critical_speed\": 33\\.8815"
   ARGS cycles --preset lma-50k --ntst 40 --ncol 5 --max-steps 5000 --pd-depth 0 --format json)
-# No Hopf point in range: no cycles, not an error.
+# No Hopf point in range: no cycles, not an error; the reason from the report
+# layer (hunting_vn_reason_name).
 hunting_cli_add_test(cycles_none 0
-  STDOUT "\"hopf\": \\[\\],.*\"branch\": \\[\\],.*\"nonlinear_critical_speed\": null,.*\"stop_reason\": null"
+  STDOUT "\"hopf\": \\[\\],.*\"branch\": \\[\\],.*\"nonlinear_critical_speed\": null,.*\"stop_reason\": null,\n  \"nonlinear_critical_reason\": \"no-hopf\""
   ARGS cycles --vmin 5 --vmax 20 --format json)
+# 100k: V_N is the fold of cycles below V_H (reason "fold", the primary
+# branch), the critical Hopf point is the first (hopf_index 0).
+hunting_cli_add_test(cycles_vn_reason 0
+  STDOUT "\"hopf_index\": 0,.*\"nonlinear_critical_at_fold\": true,.*\"nonlinear_critical_reason\": \"fold\",\n  \"nonlinear_critical_branch\": 0,"
+  ARGS cycles --preset lma-100k --pd-depth 0 --format json)
 
 # simulate: a time integration at one speed.
 hunting_cli_add_test(simulate_help 0 STDOUT "--y0.*--psi0.*--t1.*--samples" ARGS simulate --help)

@@ -48,7 +48,7 @@ hunting_cli_add_test(hopf_profiles_bad 2 STDERR "is not profiles:WHEEL,RAIL"
   ARGS hopf --conicity profiles:s1002)
 hunting_cli_add_test(hopf_delta_r_harmonic 0 STDOUT "\n140\\.908"
   ARGS hopf --conicity delta-r:${_d}/delta_r_linear.csv --conicity-option method=harmonic
-       --conicity-option step=0.5 --format csv)
+       --conicity-option smoothing=0 --format csv)
 hunting_cli_add_test(hopf_conicity_option_unknown 2 STDERR "unknown key \"foo\""
   ARGS hopf --conicity profiles:s1002,60e1 --conicity-option foo=1)
 hunting_cli_add_test(hopf_conicity_option_misplaced 2 STDERR "applies to the delta-r: and profiles:"
@@ -73,8 +73,13 @@ hunting_cli_add_test(lambda_text 0
   ARGS conicity --preset lma-50k --overlay lma-100k --ymax 1 --ystep 0.5)
 hunting_cli_add_test(lambda_and_profiles 2 STDERR "give one kind"
   ARGS conicity --preset lma-50k --wheel s1002 --rail 60e1)
-hunting_cli_add_test(lambda_plot_needs_mode 2 STDERR "options of the lambda.y. mode"
-  ARGS conicity --wheel s1002 --rail 60e1 --plot x.svg)
+hunting_cli_add_test(lambda_ymax_needs_mode 2 STDERR "options of the lambda.y. mode"
+  ARGS conicity --wheel s1002 --rail 60e1 --ymax 5)
+# lambda(y) of a profiles: source, through its geometry (the paper's way)
+hunting_cli_add_json_check(lambda_profiles 0
+  CHECKS "d['sources'][0]['source'].startswith('profiles:s1002,60e1 (paper way')"
+         "all(p['lambda'] > 0 for p in d['sources'][0]['points'])"
+  ARGS conicity --conicity profiles:s1002,60e1 --ymax 2 --ystep 0.5 --format json)
 hunting_cli_add_test(lambda_bad_overlay 2 STDERR "--overlay: unknown preset \"lma-7k\""
   ARGS conicity --preset lma-50k --overlay lma-7k)
 if(HUNTING_PYTHON3)
@@ -84,3 +89,22 @@ if(HUNTING_PYTHON3)
             --ystep 0.5)
   set_tests_properties(cli_json_csv_same_lambda PROPERTIES TIMEOUT 60 LABELS cli)
 endif()
+# The two ways into the model (geometry.h).  A Delta r table has no contact
+# angles: the direct way is then the paper's for a linear Delta r (V_H of
+# MODEL.md's closed form, 140.9088 m/s for 0.05).
+hunting_cli_add_test(hopf_delta_r_direct 0 STDOUT "\n140\\.908"
+  ARGS hopf --conicity delta-r:${_d}/delta_r_linear.csv --conicity-option way=direct --format csv)
+# Profiles: the way and the smoothing length are reported, and the flange law
+# is none because the geometry covers flange contact (unless --flange says).
+hunting_cli_add_json_check(hopf_profiles_direct 0
+  CHECKS "d['model']['way'] == 'direct'" "d['model']['smoothing_mm'] == 0.25"
+         "d['model']['flange'] == 'none'"
+         "d['model']['flange_note'] == 'the profile geometry covers flange contact'"
+  ARGS hopf --conicity profiles:s1002,60e1 --conicity-option way=direct
+       --conicity-option smoothing=0.25 --format json)
+hunting_cli_add_test(hopf_profiles_flange_given 0 STDOUT "paper way, smoothing length 0\\.5 mm\\), flange exponential"
+  ARGS hopf --conicity profiles:s1002,60e1 --flange exponential)
+hunting_cli_add_test(hopf_profiles_bad_way 2 STDERR "way: \"sideways\" is not paper or direct"
+  ARGS hopf --conicity profiles:s1002,60e1 --conicity-option way=sideways)
+hunting_cli_add_test(hopf_profiles_bad_smoothing 2 STDERR "smoothing_mm = 3 must be in \\[0, 2\\]"
+  ARGS hopf --conicity profiles:s1002,60e1 --conicity-option smoothing=3)

@@ -83,7 +83,8 @@ static void test_wheelset_against_simulation(void **state)
 }
 
 /* V_N (a fold below V_H for the 100k wheels) does not move when the mesh is
- * refined: 40 intervals against 80. */
+ * refined: 40 intervals against 80; both at the independent shooting
+ * oracle's fold 43.082011578 m/s (tests/golden/cycles_lma-100k.json). */
 static void test_vn_refinement(void **state)
 {
     (void)state;
@@ -92,13 +93,15 @@ static void test_vn_refinement(void **state)
     hunting_cycle_branch *b2 = wheelset_branch(s, 48.0, 80, 5);
     int f1, f2, a1, a2;
     double v1, v2;
-    assert_ok(hunting_cycle_nonlinear_critical(b1, &f1, &v1, NULL, &a1));
-    assert_ok(hunting_cycle_nonlinear_critical(b2, &f2, &v2, NULL, &a2));
+    assert_ok(hunting_cycle_nonlinear_critical(b1, &f1, &v1, NULL, &a1, NULL));
+    assert_ok(hunting_cycle_nonlinear_critical(b2, &f2, &v2, NULL, &a2, NULL));
     print_message("V_N = %.10f (NTST 40), %.10f (NTST 80)\n", v1, v2);
+    assert_near(v1, 43.082011578, 1e-6);
+    assert_near(v2, 43.082011578, 1e-6);
     assert_int_equal(f1, 1);
     assert_int_equal(f2, 1);
-    assert_int_equal(a1, 1);
-    assert_int_equal(a2, 1);
+    assert_int_equal(a1, HUNTING_VN_FOLD);
+    assert_int_equal(a2, HUNTING_VN_FOLD);
     assert_close(v1, v2, 1e-8);
     hunting_cycle_branch_free(b1);
     hunting_cycle_branch_free(b2);
@@ -108,9 +111,10 @@ static void test_vn_refinement(void **state)
 /* 50k wheels: the branch from V_H = 86.9 folds at 109.9, comes down to a
  * fold at 33.8816 where the cycles become stable, and loses stability again
  * at a period doubling 33.8970: a stable window of 0.015 m/s between two
- * branch points, which is V_N.  Reference values from the 0.2.0 multiple
- * shooting (an independent method: explicit integration, 8-16 segments):
- * LPC 33.8816, PD 33.8970 and 52.4403.  The window's edges are the located
+ * branch points, which is V_N.  Reference values from the independent
+ * shooting oracle (tests/golden/oracle/cycles_oracle.py: DOP853 at rtol
+ * 1e-12, Newton, Brent; tests/golden/cycles_lma-50k.json):
+ * LPC 33.881596770, PD 33.897046834 and 52.440308876.  The window's edges are the located
  * special points (0.2.0 read V_N from sampled points and reported 52.44),
  * and V_N does not move when the mesh is refined. */
 static void test_50k_stable_window(void **state)
@@ -120,7 +124,7 @@ static void test_50k_stable_window(void **state)
     double vn[2];
     for (int lev = 0; lev < 2; lev++) {
         hunting_cycle_branch *b = wheelset_branch(s, 200.0, lev ? 80 : 40, 5);
-        int found, at_fold, f_type, t_type;
+        int found, why, f_type, t_type;
         double from, to;
         size_t win = SIZE_MAX, npd = 0;
         for (size_t j = 0; j < hunting_cycle_window_count(b); j++) {
@@ -131,7 +135,7 @@ static void test_50k_stable_window(void **state)
         assert_ok(hunting_cycle_window(b, win, &from, &to, &f_type, &t_type));
         assert_int_equal(f_type, HUNTING_CYCLE_LPC);
         assert_int_equal(t_type, HUNTING_CYCLE_PD);
-        assert_near(to, 33.8970, 1e-4);
+        assert_near(to, 33.897046834, 1e-6); /* the shooting oracle's PD */
         /* where the window's edges lie along the branch */
         size_t after_lpc = 0, after_pd = 1;
         for (size_t j = 0; j < hunting_cycle_special_count(b); j++) {
@@ -145,10 +149,10 @@ static void test_50k_stable_window(void **state)
         }
         print_message("the window's fold and PD are followed by point %zu and %zu\n", after_lpc, after_pd);
         assert_int_equal(npd, 2);
-        assert_ok(hunting_cycle_nonlinear_critical(b, &found, &vn[lev], NULL, &at_fold));
+        assert_ok(hunting_cycle_nonlinear_critical(b, &found, &vn[lev], NULL, &why, NULL));
         assert_int_equal(found, 1);
-        assert_int_equal(at_fold, 1);
-        assert_near(vn[lev], 33.8816, 1e-4);
+        assert_int_equal(why, HUNTING_VN_FOLD);
+        assert_near(vn[lev], 33.881596770, 1e-6); /* the shooting oracle's fold */
         print_message("NTST %d: V_N = %.10f, window [%.10f, %.10f]\n", lev ? 80 : 40, vn[lev], from, to);
         hunting_cycle_branch_free(b);
     }
@@ -305,14 +309,16 @@ static void test_50k_period_two(void **state)
     assert_close(smax, mx, 1e-4);
     assert_close(smin, mn, 1e-4);
     hunting_trajectory_free(tr);
-    /* V_N over every branch: the primary's fold 33.8816 stays the lowest */
-    int found, at_fold;
+    /* V_N over every branch: the primary's fold (shooting oracle 33.881596770)
+     * stays the lowest */
+    int found, why;
     size_t br;
     double vn;
-    assert_ok(hunting_cycle_nonlinear_critical_all(b, &found, &vn, NULL, &at_fold, &br));
+    assert_ok(hunting_cycle_nonlinear_critical(b, &found, &vn, NULL, &why, &br));
     assert_int_equal(found, 1);
+    assert_int_equal(why, HUNTING_VN_FOLD);
     assert_int_equal(br, 0);
-    assert_near(vn, 33.8816, 1e-4);
+    assert_near(vn, 33.881596770, 1e-6);
     hunting_cycle_branch_free(b);
     hunting_system_free(s);
 }

@@ -9,43 +9,22 @@
 
 /* ---- the wheelset with constant conicity: Routh-Hurwitz closed form ---------- */
 
-struct ws_params {
-    double m, J, r0, b, b1, K1x, K1y, f11, f22, W;
-};
-
-/* V_c and omega_H of docs/model.md; kf is an extra linear lateral stiffness (the
- * flange law's Ft'(0)).  Returns 0 when the denominator is <= 0. */
-static int closed_form(const struct ws_params *q, double lam, double kf, double *vc, double *om)
-{
-    double C1 = 2 * q->f22, C2 = 2 * q->f11 * q->b * q->b;
-    double Ky = q->K1y + q->W * lam / q->b + kf, Kp = q->K1x * q->b1 * q->b1 - q->W * q->b * lam;
-    double A = q->m * C2 + q->J * C1, B = C1 * Kp + C2 * Ky, P = q->m * Kp + q->J * Ky;
-    double Q = Ky * Kp + 4 * q->f11 * q->f22 * q->b * lam / q->r0;
-    double den = A * A * Q + B * B * q->m * q->J - A * B * P;
-    if (!(den > 0)) return 0;
-    *vc = sqrt(A * B * C1 * C2 / den);
-    *om = sqrt(B / A);
-    return 1;
-}
-
 static hunting_system *make_wheelset(const struct ws_params *q, hunting_conicity *c, hunting_flange *f)
 {
     hunting_vehicle *v;
     hunting_system *s;
     assert_ok(hunting_vehicle_create(&v));
     const double vals[] = {q->m, q->J, q->r0, q->b, q->b1, q->K1x, q->K1y, q->f11, q->f22, q->W};
-    for (int k = 0; k < HUNTING_VEHICLE_NPARAMS; k++) assert_ok(hunting_vehicle_set(v, k, vals[k]));
+    for (int k = 0; k < (int)hunting_vehicle_param_count(); k++) assert_ok(hunting_vehicle_set(v, k, vals[k]));
     assert_ok(hunting_wheelset_create(&s, v, c, f, 10.0));
     hunting_vehicle_free(v);
     return s;
 }
 
-static const struct ws_params table1 = {1780, 967, 0.43, 0.7465, 1.0, 2e6, 2e6, 1.5e6, 1.5e6, 7e4};
-
 static void test_closed_form_constant_conicity(void **state)
 {
     (void)state;
-    struct ws_params sets[4] = {table1, table1, table1, table1};
+    struct ws_params sets[4] = {ws_table1(), ws_table1(), ws_table1(), ws_table1()};
     sets[1].K1x = 5e6;
     sets[1].K1y = 1e6;
     sets[2].f11 = 8e6;
@@ -63,7 +42,7 @@ static void test_closed_form_constant_conicity(void **state)
         for (int l = 0; l < 4; l++)
             for (int fl = 0; fl < 2; fl++) {
                 double kf = fl ? 2 * HUNTING_FLANGE_EXP_P1 * HUNTING_FLANGE_EXP_Q1 : 0.0, vc, om;
-                if (!closed_form(&sets[k], lams[l], kf, &vc, &om)) continue;
+                if (!ws_closed_form(&sets[k], lams[l], kf, &vc, &om)) continue;
                 if (vc < 1 || vc > 1000) continue;
                 hunting_conicity *c;
                 assert_ok(hunting_conicity_create_constant(&c, lams[l]));
@@ -91,12 +70,13 @@ static void test_model_md_values(void **state)
     /* docs/model.md: lam = 0.05 -> 140.9088, 0.1 -> 81.9576, 0.2 -> 53.7691, 0.3 -> 42.9186 m/s */
     (void)state;
     const double lams[] = {0.05, 0.1, 0.2, 0.3}, vcs[] = {140.9088, 81.9576, 53.7691, 42.9186};
+    const struct ws_params t1 = ws_table1();
     hunting_flange *f;
     assert_ok(hunting_flange_create_none(&f));
     for (int l = 0; l < 4; l++) {
         hunting_conicity *c;
         assert_ok(hunting_conicity_create_constant(&c, lams[l]));
-        hunting_system *s = make_wheelset(&table1, c, f);
+        hunting_system *s = make_wheelset(&t1, c, f);
         hunting_hopf_list *h;
         assert_ok(hunting_hopf_find(s, HUNTING_WHEELSET_V, 5.0, 300.0, NULL, NULL, &h));
         assert_int_equal(hunting_hopf_count(h), 1);
@@ -301,13 +281,14 @@ static void test_amplitude_prediction(void **state)
         hunting_hopf_list *h;
         assert_ok(hunting_hopf_find(s, 0, -1.0, 1.0, NULL, NULL, &h));
         assert_int_equal(hunting_hopf_count(h), 1);
-        double coeff, side, dmu;
+        double coeff, dmu;
+        int side;
         assert_ok(hunting_hopf_transversality(h, 0, &dmu));
         assert_close(dmu, 1.0, 1e-8);
         /* |w|^2 = -mu / a: x1 oscillates with amplitude sqrt(|mu| / |a|) */
         assert_ok(hunting_hopf_amplitude(h, 0, 0, &coeff, &side));
         assert_close(coeff, 1.0 / sqrt(fabs(pv[2])), 1e-8);
-        assert_true(side == (pv[2] < 0 ? 1.0 : -1.0));
+        assert_int_equal(side, pv[2] < 0 ? 1 : -1);
         hunting_hopf_list_free(h);
         hunting_system_free(s);
     }
@@ -441,7 +422,8 @@ static void test_non_normal_3d_and_degenerate(void **state)
     hunting_hopf_list *h;
     assert_ok(hunting_hopf_find(s, 0, -1.0, 0.77, NULL, NULL, &h));
     assert_int_equal(hunting_hopf_count(h), 1);
-    double p, w, coeff, side;
+    double p, w, coeff;
+    int side;
     int type;
     assert_ok(hunting_hopf_param(h, 0, &p));
     assert_ok(hunting_hopf_omega(h, 0, &w));
@@ -450,7 +432,7 @@ static void test_non_normal_3d_and_degenerate(void **state)
     assert_close(w, 2.0, 1e-10);
     assert_int_equal(type, HUNTING_HOPF_DEGENERATE);
     assert_ok(hunting_hopf_amplitude(h, 0, 0, &coeff, &side));
-    assert_true(coeff == 0.0 && side == 0.0);
+    assert_true(coeff == 0.0 && side == 0);
     /* eigenvector relation A q = i omega q, <q, q> = 1, <p, q> = 1 */
     double qr[3], qi[3], pr[3], pi[3], x0[3] = {0, 0, 0}, A[9];
     assert_ok(hunting_hopf_eigenvectors(h, 0, qr, qi, pr, pi));

@@ -13,57 +13,7 @@
 
 /* ------------------------------------------------------------ fixtures */
 
-/* A conical wheel: radius decreasing outward with slope gamma, r(70) = r0
- * (z = radius - r0), y = 0 .. 140 mm from the flange back. */
-static hunting_profile *cone_wheel(double gamma)
-{
-    enum { N = 281 };
-    double y[N], z[N];
-    for (int i = 0; i < N; i++) {
-        y[i] = 0.5 * i;
-        z[i] = -gamma * (y[i] - 70.0);
-    }
-    hunting_profile *p;
-    assert_ok(hunting_profile_create(&p, HUNTING_PROFILE_WHEEL, N, y, z));
-    return p;
-}
-
-/* A "knife-edge" rail: z = -(sqrt(y^2 + eps^2) - eps), a tip of radius eps =
- * 0.01 mm on 45-degree flanks, points crowded near the tip. */
-#define KNIFE_EPS 0.01
-static hunting_profile *knife_rail(void)
-{
-    enum { N = 801 };
-    double y[N], z[N];
-    for (int i = 0; i < N; i++) {
-        double t = (i - 400) / 400.0;
-        y[i] = 20.0 * sinh(8.0 * t) / sinh(8.0);
-        z[i] = -(sqrt(y[i] * y[i] + KNIFE_EPS * KNIFE_EPS) - KNIFE_EPS);
-    }
-    hunting_profile *p;
-    assert_ok(hunting_profile_create(&p, HUNTING_PROFILE_RAIL, N, y, z));
-    return p;
-}
-
-/* Cone on knife edges, the tips at u = +-l, the tape circles over them,
- * radius r0 there, no rail inclination. */
-static hunting_contact *cone_on_knives(double gamma, double l, double r0, int roll)
-{
-    hunting_profile *w = cone_wheel(gamma), *r = knife_rail();
-    hunting_contact *c;
-    assert_ok(hunting_contact_create(&c, w, NULL, r, NULL));
-    /* the gauge point is 14 mm below the tip, at |y| = pg on the flank */
-    double pg = sqrt((14.0 + KNIFE_EPS) * (14.0 + KNIFE_EPS) - KNIFE_EPS * KNIFE_EPS);
-    assert_ok(hunting_contact_set(c, HUNTING_CONTACT_INCLINATION, 0.0));
-    assert_ok(hunting_contact_set(c, HUNTING_CONTACT_GAUGE_MM, 2.0 * (l - pg)));
-    assert_ok(hunting_contact_set(c, HUNTING_CONTACT_FLANGE_BACK_MM, 2.0 * (l - 70.0)));
-    assert_ok(hunting_contact_set(c, HUNTING_CONTACT_R0_LEFT_MM, r0));
-    assert_ok(hunting_contact_set_by_name(c, "r0_right_mm", r0));
-    assert_ok(hunting_contact_set(c, HUNTING_CONTACT_ROLL, roll));
-    hunting_profile_free(w);
-    hunting_profile_free(r);
-    return c;
-}
+#include "cone_fixture.h"
 
 static void column(const hunting_contact_table *t, int field, double *out)
 {
@@ -117,7 +67,9 @@ static void test_cone_knife_edge(void **state)
                 assert_close(dr[i], 2.0 * gamma * y[i], 1e-9);
                 assert_true(phi[i] == 0.0);
             }
-            assert_int_equal(hunting_contact_table_flags(t, i), 0);
+            int fl = -1;
+            assert_ok(hunting_contact_table_flags(t, i, &fl));
+            assert_int_equal(fl, 0);
         }
         /* tan gamma_e of the linear Delta r is gamma (roll-free) or lam, by
          * every method */
@@ -441,8 +393,13 @@ static void test_builtin_geometry(void **state)
      * a drawing dimension of 60E1: the flank at 14 mm depth lies beyond 35 mm */
     assert_ok(hunting_profile_eval(r, 35.5, &z, &s));
     assert_true(z < -10.0 && z > -20.0);
-    assert_int_equal(hunting_profile_kind(w), HUNTING_PROFILE_WHEEL);
-    assert_int_equal(hunting_profile_kind(r), HUNTING_PROFILE_RAIL);
+    int kind = -1;
+    assert_ok(hunting_profile_kind(w, &kind));
+    assert_int_equal(kind, HUNTING_PROFILE_WHEEL);
+    assert_ok(hunting_profile_kind(r, &kind));
+    assert_int_equal(kind, HUNTING_PROFILE_RAIL);
+    assert_status(hunting_profile_kind(NULL, &kind), HUNTING_ENULL);
+    assert_status(hunting_profile_kind(r, NULL), HUNTING_ENULL);
     assert_int_equal(hunting_profile_builtin_count(), 2);
     assert_string_equal(hunting_profile_builtin_name(0), "s1002");
     assert_null(hunting_profile_builtin_name(2));
@@ -473,7 +430,9 @@ static void test_s1002_60e1(void **state)
     for (size_t i = 0; i < n; i++) {
         if (y[i] > 0.0) assert_true(d[i] > 0.0);
         if (i > 0) assert_true(d[i] >= d[i - 1] - 1e-6);
-        if (y[i] < 8.0 && (hunting_contact_table_flags(t, i) & HUNTING_CONTACT_FLANGE_LEFT)) flange = 1;
+        int fl = 0;
+        assert_ok(hunting_contact_table_flags(t, i, &fl));
+        if (y[i] < 8.0 && (fl & HUNTING_CONTACT_FLANGE_LEFT)) flange = 1;
     }
     assert_true(flange);
     double a3 = 3.0, tg[3];

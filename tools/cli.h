@@ -17,6 +17,9 @@
 #define CLI_EXIT_NUMERIC 1
 #define CLI_EXIT_USAGE 2
 
+/* The wheelset's state dimension, for arrays (hunting_wheelset_state_count();
+ * build_speed_system checks the built system against it). */
+#define CLI_NX 4
 #define CLI_DEFAULT_PRESET "lma-100k"
 #define CLI_DEFAULT_FLANGE "exponential"
 #define CLI_DEFAULT_VMIN 5.0
@@ -37,7 +40,7 @@
 
 enum cli_command {
     CMD_HOPF, CMD_EIG, CMD_CYCLES, CMD_SIMULATE, CMD_HOPF_CURVE, CMD_CRITICAL_LINE, CMD_MAP,
-    CMD_CONICITY, CMD_MODEL
+    CMD_CONICITY, CMD_MODEL, CMD_LIFE
 };
 enum cli_format { FMT_TEXT, FMT_JSON, FMT_CSV };
 enum cli_conicity { CON_PRESET, CON_CONSTANT, CON_TABLE, CON_GAUSSIAN, CON_DELTA_R, CON_PROFILES };
@@ -127,6 +130,13 @@ struct cli_options {
     size_t noverlays;
     double lambda_ymax, lambda_step;     /* --ymax MM, --ystep MM */
     int lambda_ymax_given, lambda_step_given;
+    hunting_geometry *geometry;          /* delta-r: and profiles: (prepare_geometry), owned */
+    int way;                             /* its enum hunting_way (--conicity-option way=) */
+    const char *flange_note;             /* why the flange law was set to none, or NULL */
+    const char **series;                 /* life --series MILEAGE_KM:SOURCE, in order */
+    size_t nseries;
+    double operating_speed, margin;      /* life --operating-speed, --margin [m/s] */
+    int operating_speed_given, margin_given;
 };
 
 /* ---------------------------------------------- cli_model.c: parsing */
@@ -150,6 +160,8 @@ int parse_whole(const char *option, const char *text, double lo, const char *lo_
 
 /* The conicity preset names, comma-separated. */
 void print_presets(FILE *out);
+/* The flange-law names (the library's), comma-separated. */
+void print_flange_laws(FILE *out);
 void conicity_description(const struct cli_options *o, char *buf, size_t size);
 /* Each of these returns an exit code (CLI_EXIT_*). */
 int build_system(const struct cli_options *o, double speed, hunting_system **sys);
@@ -168,6 +180,8 @@ json_t *json_model_value(const struct cli_options *o, const hunting_system *sys)
 json_t *json_range_value(const struct cli_options *o);
 json_t *json_pair(const double *r);
 void csv_field(double v);
+/* cli_hopf.c: "above", "below" or "none" (the side of hunting_hopf_amplitude). */
+const char *hopf_side_name(int side);
 /* csv.c: CSV sections.  csv_section prints "# name" (after a blank line
  * unless it is the first); csv_text a field, quoted when it holds a comma
  * or a quote (NULL: empty); the range and model sections as in JSON. */
@@ -194,7 +208,8 @@ void discard_plot(const struct cli_options *o, FILE *plot);
 /* ---------------------------------------------------- cli_hopf.c */
 
 struct hopf_row {
-    double speed, omega, freq, l1, c1_real, amp_mm, side, dmu;
+    double speed, omega, freq, l1, c1_real, amp_mm, dmu;
+    int side; /* +1 / -1: the predicted cycle is above / below V_H; 0 none */
     int type;
     size_t unstable;
 };
@@ -211,6 +226,16 @@ void csv_hopf_table(const struct hopf_row *rows, size_t n);
 int run_hopf(const struct cli_options *o);
 int run_eig(const struct cli_options *o);
 int run_cycles(const struct cli_options *o);     /* cli_cycles.c */
+/* The cycles command's V_H (the report's critical Hopf point), l1, type and V_N of sys. */
+struct cycles_summary {
+    int have_hopf, type, vn_found, failed;
+    double vh, l1, vn;
+    char note[600]; /* why V_N is what it is, or the continuation's failure */
+};
+int cycles_summary(const struct cli_options *o, const hunting_system *sys,
+                   struct cycles_summary *s);
+int run_life(const struct cli_options *o);       /* cli_life.c */
+void print_life_help(FILE *out);
 int run_simulate(const struct cli_options *o);   /* cli_simulate.c */
 int run_hopf_curve(const struct cli_options *o); /* cli_twopar.c */
 int run_critical_line(const struct cli_options *o);
@@ -233,7 +258,8 @@ int run_conicity_lambda(const struct cli_options *o);
 void print_lambda_help(FILE *out);
 /* hunting.c: the help of the picture options. */
 void print_picture_help(FILE *out);
-/* The model's conicity from o's conicity source.  Returns an exit code. */
+/* The model's conicity lam(y) from o's conicity source (a geometry's lam for
+ * delta-r: and profiles:, after prepare_geometry).  Returns an exit code. */
 int build_conicity(const struct cli_options *o, hunting_conicity **con);
 void print_model_file_help(FILE *out);
 /* --model FILE.json into o (command-line values kept over the file's);
@@ -261,9 +287,15 @@ void print_param_names(FILE *out, const hunting_system *sys, size_t skip);
 void print_conicity_help(FILE *out);
 void conicity_defaults(struct cli_con_options *c);
 int parse_conicity_option(struct cli_con_options *c, const char *name, const char *value);
-/* The model's conicity from a Delta r file (delta-r:FILE) or a profile pair
- * (profiles:WHEEL,RAIL), the paper's way (Klingel); r0_mm is the rolling
- * radius of the model.  Returns an exit code. */
-int conicity_from_source(const struct cli_options *o, double r0_mm, hunting_conicity **con);
+/* For a Delta r file (delta-r:FILE) or a profile pair (profiles:WHEEL,RAIL):
+ * the geometry into o->geometry (by the --conicity-option list: way, smoothing,
+ * method, track geometry; the model's r0 unless r0= is given) and, when it
+ * covers flange contact and --flange was not given, the flange law "none"
+ * with o->flange_note saying why.  Nothing for other sources.  Returns an
+ * exit code. */
+int prepare_geometry(struct cli_options *o);
+/* "direct way, smoothing length 0.5 mm, flange law none: ..." ("" without a
+ * geometry). */
+void geometry_description(const struct cli_options *o, char *buf, size_t size);
 
 #endif

@@ -1,5 +1,6 @@
 /* hunting CLI: the command cycles (the branch of limit cycles born at the
- * first Hopf point); simulate is in cli_simulate.c. */
+ * critical Hopf point, V_N and its reason: the report layer, report.h);
+ * simulate is in cli_simulate.c. */
 #include "cli.h"
 
 #include <ctype.h>
@@ -19,7 +20,7 @@
 struct cycle_row {
     double speed, amp_mm, psi_mrad, period;
     int stable;
-    double mu_re[HUNTING_WHEELSET_DIM], mu_im[HUNTING_WHEELSET_DIM];
+    double mu_re[CLI_NX], mu_im[CLI_NX];
 };
 
 struct cycle_special_row {
@@ -36,12 +37,14 @@ struct cycle_window_row {
 struct cycle_result {
     struct hopf_row *hopf;
     size_t nhopf;
+    int critical;      /* the report found a critical Hopf point */
+    size_t ihopf;      /* its index in hopf */
     struct cycle_row *rows;
     size_t n;
     struct cycle_special_row *special;
     size_t nspecial, nfolds;
     int stop;          /* enum hunting_cycle_stop, or -1 when there is no branch */
-    int vn_found, vn_at_fold;
+    int vn_found, vn_reason; /* vn_reason: enum hunting_vn_reason, -1 when not known */
     double vn, vn_amp_mm;
     char note[320];    /* why V_N is what it is */
     int failed;        /* the continuation returned an error with a partial branch */
@@ -56,19 +59,7 @@ struct cycle_result {
     double from_speed;
 };
 
-static const char *stop_name(int reason)
-{
-    switch (reason) {
-    case HUNTING_CYCLE_STOP_AMPLITUDE: return "amplitude";
-    case HUNTING_CYCLE_STOP_PARAM: return "parameter";
-    case HUNTING_CYCLE_STOP_POINTS: return "points";
-    case HUNTING_CYCLE_STOP_PERIOD: return "period";
-    case HUNTING_CYCLE_STOP_FAILED: return "failed";
-    case HUNTING_CYCLE_STOP_BUDGET: return "budget";
-    case HUNTING_CYCLE_STOP_JOINED: return "joined";
-    default: return NULL;
-    }
-}
+static const char *stop_name(int reason) { return hunting_cycle_stop_name(reason); }
 
 static const char *stop_explanation(int reason)
 {
@@ -174,8 +165,7 @@ static int read_branch_data(const hunting_cycle_branch *b, struct cycle_result *
 }
 
 /* Read branch b and its secondary branches into r.  Returns an exit code. */
-static int read_branch(const hunting_cycle_branch *b, double vmin, double vmax,
-                       struct cycle_result *r)
+static int read_branch(const hunting_cycle_branch *b, struct cycle_result *r)
 {
     size_t k;
     int st, rc = read_branch_data(b, r);
@@ -199,71 +189,100 @@ static int read_branch(const hunting_cycle_branch *b, double vmin, double vmax,
             return rc;
         }
     }
-    {
-        double amp = 0.0;
-        st = hunting_cycle_nonlinear_critical_all(b, &r->vn_found, &r->vn, &amp, &r->vn_at_fold,
-                                                  &r->vn_branch);
-        if (st != HUNTING_OK) {
-            report_library_error("cycles: reading the nonlinear critical speed", st);
-            return CLI_EXIT_NUMERIC;
-        }
-        r->vn_amp_mm = 1000.0 * amp;
+    return CLI_EXIT_OK;
+}
+
+/* V_N of report rep into r, with the note that explains it.  Returns an
+ * exit code. */
+static int read_vn(const struct cli_options *o, const hunting_report *rep, struct cycle_result *r)
+{
+    double amp = 0.0;
+    int st;
+
+    r->vn_reason = -1;
+    if (r->failed) {
+        snprintf(r->note, sizeof r->note,
+                 "not known: the continuation stopped early (see continuation_error), and the "
+                 "branch computed up to there may miss a lower stable cycle");
+        return CLI_EXIT_OK;
     }
-    if (!r->vn_found) {
+    st = hunting_report_nonlinear_critical(rep, &r->vn_found, &r->vn, &amp, &r->vn_reason,
+                                           &r->vn_branch);
+    if (st != HUNTING_OK) {
+        report_library_error("cycles: reading the nonlinear critical speed", st);
+        return CLI_EXIT_NUMERIC;
+    }
+    r->vn_amp_mm = 1000.0 * amp;
+    switch (r->vn_reason) {
+    case HUNTING_VN_NO_HOPF:
+        snprintf(r->note, sizeof r->note,
+                 r->nhopf == 0 ? "no Hopf point in [%g, %g] m/s: no cycles are born there"
+                               : "no Hopf point in [%g, %g] m/s where straight running loses "
+                                 "stability: no cycles followed",
+                 o->vmin, o->vmax);
+        break;
+    case HUNTING_VN_NO_STABLE_CYCLE:
         /* Only a branch that left the speed range is complete. */
         if (r->stop == HUNTING_CYCLE_STOP_PARAM) {
             snprintf(r->note, sizeof r->note,
                      "no stable cycle of the branch lies below V_H (followed until it left "
-                     "[%g, %g] m/s): no hysteresis", vmin, vmax);
+                     "[%g, %g] m/s): no hysteresis", o->vmin, o->vmax);
         } else {
             snprintf(r->note, sizeof r->note,
                      "no stable cycle of the computed branch lies below V_H: no hysteresis found "
                      "before the continuation stopped (%s)", stop_explanation(r->stop));
         }
-    } else if (r->vn_at_fold) {
+        break;
+    case HUNTING_VN_HOPF:
+        snprintf(r->note, sizeof r->note,
+                 "V_N = V_H: the cycles are born stable at V_H (a supercritical onset) and none "
+                 "lies below it: no hysteresis");
+        break;
+    case HUNTING_VN_FOLD:
         snprintf(r->note, sizeof r->note,
                  "the fold of the %s branch at y amplitude %.4g mm: between V_N and V_H "
                  "straight running is stable, but a large enough disturbance leads to hunting "
                  "(hysteresis)",
                  r->vn_branch == 0 ? "cycle" : "period-doubled cycle", r->vn_amp_mm);
-    } else {
+        break;
+    case HUNTING_VN_RANGE: {
         const struct cycle_result *vb = r->vn_branch == 0 ? r : &r->subs[r->vn_branch - 1];
         snprintf(r->note, sizeof r->note,
-                 "the lowest stable cycle (on the %s branch) is not at a fold but at a period "
-                 "doubling or torus point, or at the end of the computed branch (stop: %s)",
+                 "an upper bound: the lowest stable cycle (on the %s branch) is at the end of "
+                 "the computed branch (stop: %s), a lower one may exist",
                  r->vn_branch == 0 ? "primary" : "period-doubled",
                  stop_name(vb->stop) != NULL ? stop_name(vb->stop) : "?");
+        break;
+    }
+    default:
+        snprintf(r->note, sizeof r->note,
+                 "the lowest stable cycle (on the %s branch) is not at a fold but at a %s point: "
+                 "between V_N and V_H straight running is stable, but a large enough "
+                 "disturbance leads to hunting (hysteresis)",
+                 r->vn_branch == 0 ? "primary" : "period-doubled",
+                 hunting_vn_reason_name(r->vn_reason) != NULL ? hunting_vn_reason_name(r->vn_reason)
+                                                              : "?");
+        break;
     }
     return CLI_EXIT_OK;
 }
 
-/* Find the Hopf points, continue the cycles of the first one.  Returns an
- * exit code; r->failed is set (and the code is CLI_EXIT_OK) when the
- * continuation failed but left a branch. */
+/* The report: the Hopf points, the critical one, its cycles and V_N.
+ * Returns an exit code; r->failed is set (and the code is CLI_EXIT_OK) when
+ * the continuation failed but left a branch. */
 static int compute_cycles(const struct cli_options *o, const hunting_system *sys,
                           struct cycle_result *r)
 {
-    hunting_hopf_list *list = NULL;
+    hunting_report *rep = NULL;
+    const hunting_hopf_list *list = NULL;
+    const hunting_cycle_branch *branch = NULL;
     hunting_options *opts = NULL;
-    hunting_cycle_branch *branch = NULL;
     struct cli_progress progress = {NULL, 0.0, 0.0, 0};
     int rc = CLI_EXIT_OK, st;
 
     r->stop = -1;
-    st = hunting_hopf_find(sys, HUNTING_WHEELSET_V, o->vmin, o->vmax, NULL, NULL, &list);
-    if (st != HUNTING_OK) {
-        report_library_error("cycles: Hopf point search failed", st);
-        return CLI_EXIT_NUMERIC;
-    }
-    rc = read_hopf_rows(list, "cycles", &r->hopf, &r->nhopf);
-    if (rc != CLI_EXIT_OK || r->nhopf == 0) {
-        snprintf(r->note, sizeof r->note, "no Hopf point in [%g, %g] m/s: no cycles are born there",
-                 o->vmin, o->vmax);
-        goto done;
-    }
-
-    /* Options: the speed range, the amplitude limit, and scales so that one
-     * unit of arclength is about 1 mm of y amplitude or 1 m/s of speed. */
+    /* Options: the wheelset's, with the speed range and the amplitude limit
+     * of the command line. */
     if ((st = hunting_options_create(&opts, HUNTING_ANALYSIS_CYCLES)) != HUNTING_OK ||
         (st = hunting_options_wheelset(opts)) != HUNTING_OK ||
         (st = hunting_options_set_double(opts, HUNTING_CYCLES_OPT_PMIN, o->vmin)) != HUNTING_OK ||
@@ -325,13 +344,14 @@ static int compute_cycles(const struct cli_options *o, const hunting_system *sys
         }
     }
 
-    st = hunting_cycles_from_hopf(sys, HUNTING_WHEELSET_V, list, 0, opts, &branch);
+    st = hunting_report_run(sys, HUNTING_WHEELSET_V, o->vmin, o->vmax, NULL, NULL, opts, &rep);
     cli_progress_done(&progress);
     if (st != HUNTING_OK) {
         /* Keep the message now: the detail lasts only until the next call. */
         const char *detail = hunting_last_error();
-        if (branch == NULL) {
-            report_library_error("cycles: limit-cycle continuation failed", st);
+        if (rep == NULL || hunting_report_branch(rep, &branch) != HUNTING_OK) {
+            report_library_error(rep == NULL ? "cycles: Hopf point search failed"
+                                             : "cycles: limit-cycle continuation failed", st);
             rc = CLI_EXIT_NUMERIC;
             goto done;
         }
@@ -342,12 +362,28 @@ static int compute_cycles(const struct cli_options *o, const hunting_system *sys
             strncat(r->failure, ")", sizeof r->failure - strlen(r->failure) - 1);
         }
     }
-    rc = read_branch(branch, o->vmin, o->vmax, r);
+    if ((st = hunting_report_hopf_list(rep, &list)) != HUNTING_OK ||
+        (st = hunting_report_critical(rep, &r->critical, &r->ihopf)) != HUNTING_OK) {
+        report_library_error("cycles: reading the report", st);
+        rc = CLI_EXIT_NUMERIC;
+        goto done;
+    }
+    rc = read_hopf_rows(list, "cycles", &r->hopf, &r->nhopf);
+    if (rc == CLI_EXIT_OK && r->critical) {
+        if ((st = hunting_report_branch(rep, &branch)) != HUNTING_OK) {
+            report_library_error("cycles: reading the cycle branch", st);
+            rc = CLI_EXIT_NUMERIC;
+            goto done;
+        }
+        rc = read_branch(branch, r);
+    }
+    if (rc == CLI_EXIT_OK) {
+        rc = read_vn(o, rep, r);
+    }
 
 done:
-    hunting_cycle_branch_free(branch);
     hunting_options_free(opts);
-    hunting_hopf_list_free(list);
+    hunting_report_free(rep);
     return rc;
 }
 
@@ -360,7 +396,7 @@ static void cycles_print_text(const struct cli_options *o, const struct cycle_re
     printf("Hunting limit cycles, v in [%g, %g] m/s, up to %g mm of lateral amplitude\n",
            o->vmin, o->vmax, o->max_amplitude_mm);
     printf("model: conicity %s, flange %s\n\n", desc, o->flange);
-    if (r->nhopf == 0) {
+    if (!r->critical) {
         printf("No Hopf point: %s.\n", r->note);
         return;
     }
@@ -380,22 +416,22 @@ static void cycles_print_text(const struct cli_options *o, const struct cycle_re
         }
         printf("%4zu %12.6f %10.4f %13.4f %9.6f  %-6s ", i, c->speed, c->amp_mm, c->psi_mrad,
                c->period, c->stable ? "yes" : "no");
-        for (k = 0; k < HUNTING_WHEELSET_DIM; k++) {
+        for (k = 0; k < CLI_NX; k++) {
             printf(" %7.4f", hypot(c->mu_re[k], c->mu_im[k]));
         }
         putchar('\n');
     }
 
     {
-        const struct hopf_row *h = &r->hopf[0];
+        const struct hopf_row *h = &r->hopf[r->ihopf];
         const char *tn = hunting_hopf_type_name(h->type);
-        printf("\nV_H = %.4f m/s (the lowest of %zu Hopf point%s in range), omega = %.4f rad/s\n",
-               h->speed, r->nhopf, r->nhopf == 1 ? "" : "s", h->omega);
+        printf("\nV_H = %.4f m/s (Hopf point %zu of %zu in range: the first loss of stability), "
+               "omega = %.4f rad/s\n", h->speed, r->ihopf + 1, r->nhopf, h->omega);
         printf("l1 = %.6g (Kuznetsov), c1_real = %.6g (MatCont): %s\n", h->l1, h->c1_real,
                tn != NULL ? tn : "?");
     }
     if (r->vn_found) {
-        printf("V_N = %.4f m/s: %s\n", r->vn, r->note);
+        printf("V_N = %.4f m/s (%s): %s\n", r->vn, hunting_vn_reason_name(r->vn_reason), r->note);
     } else {
         printf("V_N: none: %s\n", r->note);
     }
@@ -476,7 +512,7 @@ static json_t *json_branch_points(const struct cycle_result *r)
         cli_json_put_real(pt, "psi_amplitude_mrad", c->psi_mrad);
         cli_json_put_real(pt, "period", c->period);
         cli_json_put_bool(pt, "stable", c->stable);
-        for (k = 0; k < HUNTING_WHEELSET_DIM; k++) {
+        for (k = 0; k < CLI_NX; k++) {
             json_t *m = cli_json_object();
             cli_json_put_real(m, "re", c->mu_re[k]);
             cli_json_put_real(m, "im", c->mu_im[k]);
@@ -533,7 +569,7 @@ static int cycles_print_json(const struct cli_options *o, const hunting_system *
     size_t j, k;
 
     cli_json_put(root, "hopf", json_hopf_points(r->hopf, r->nhopf));
-    cli_json_put(root, "hopf_index", r->nhopf > 0 ? json_integer(0) : json_null());
+    cli_json_put(root, "hopf_index", r->critical ? json_integer((json_int_t)r->ihopf) : json_null());
     cli_json_put(root, "branch", json_branch_points(r));
     for (j = 0; j < r->nspecial; j++) {
         const struct cycle_special_row *sp = &r->special[j];
@@ -568,9 +604,11 @@ static int cycles_print_json(const struct cli_options *o, const hunting_system *
     }
     cli_json_put(root, "stable_windows", windows);
     cli_json_put(root, "nonlinear_critical_speed", r->vn_found ? cli_json_real(r->vn) : json_null());
-    cli_json_put_bool(root, "nonlinear_critical_at_fold", r->vn_found && r->vn_at_fold);
+    cli_json_put_bool(root, "nonlinear_critical_at_fold",
+                      r->vn_found && r->vn_reason == HUNTING_VN_FOLD);
     cli_json_put_text(root, "nonlinear_critical_note", r->note);
     cli_json_put_text(root, "stop_reason", stop_name(r->stop));
+    cli_json_put_text(root, "nonlinear_critical_reason", hunting_vn_reason_name(r->vn_reason));
     cli_json_put(root, "nonlinear_critical_branch",
                  r->vn_found ? json_integer((json_int_t)r->vn_branch) : json_null());
     cli_json_put_text(root, "continuation_error", r->failed ? r->failure : NULL);
@@ -586,7 +624,7 @@ static void csv_branch_points(const struct cycle_result *r)
     size_t i, k;
 
     fputs("speed_mps,amplitude_mm,psi_amplitude_mrad,period_s,stable", stdout);
-    for (k = 0; k < HUNTING_WHEELSET_DIM; k++) {
+    for (k = 0; k < CLI_NX; k++) {
         printf(",mu%zu_re,mu%zu_im", k + 1, k + 1);
     }
     putchar('\n');
@@ -600,7 +638,7 @@ static void csv_branch_points(const struct cycle_result *r)
         putchar(',');
         cli_csv_number(stdout, c->period);
         printf(",%d", c->stable ? 1 : 0);
-        for (k = 0; k < HUNTING_WHEELSET_DIM; k++) {
+        for (k = 0; k < CLI_NX; k++) {
             putchar(',');
             cli_csv_number(stdout, c->mu_re[k]);
             putchar(',');
@@ -694,21 +732,23 @@ static void cycles_print_csv(const struct cli_options *o, const hunting_system *
     }
     csv_section("summary");
     puts("hopf_index,nonlinear_critical_speed_mps,nonlinear_critical_at_fold,"
-         "nonlinear_critical_branch,stop_reason,max_amplitude_mm,nonlinear_critical_note,"
-         "continuation_error");
-    if (r->nhopf > 0) {
-        putchar('0');
+         "nonlinear_critical_branch,stop_reason,nonlinear_critical_reason,max_amplitude_mm,"
+         "nonlinear_critical_note,continuation_error");
+    if (r->critical) {
+        printf("%zu", r->ihopf);
     }
     putchar(',');
     if (r->vn_found) {
         cli_csv_number(stdout, r->vn);
     }
-    printf(",%d,", r->vn_found && r->vn_at_fold);
+    printf(",%d,", r->vn_found && r->vn_reason == HUNTING_VN_FOLD);
     if (r->vn_found) {
         printf("%zu", r->vn_branch);
     }
     putchar(',');
     csv_text(stop_name(r->stop));
+    putchar(',');
+    csv_text(hunting_vn_reason_name(r->vn_reason));
     putchar(',');
     cli_csv_number(stdout, o->max_amplitude_mm);
     putchar(',');
@@ -728,7 +768,7 @@ static int cycles_plot(FILE *out, const struct cli_options *o, const struct cycl
     double *x, *y;
     int *stable;
     char title[512], subtitle[256], desc[256];
-    const struct hopf_row *h = &r->hopf[0];
+    const struct hopf_row *h = &r->hopf[r->ihopf];
     const char *tn = hunting_hopf_type_name(h->type);
     size_t i, nm = 0;
     int rc;
@@ -761,7 +801,8 @@ static int cycles_plot(FILE *out, const struct cli_options *o, const struct cycl
         m->y = sp->amp_mm;
         m->after = sp->after;
         m->kind = sp->type == HUNTING_CYCLE_LPC ? CLI_MARK_FOLD : CLI_MARK_OTHER;
-        if (r->vn_found && r->vn_at_fold && sp->type == HUNTING_CYCLE_LPC && sp->speed == r->vn) {
+        if (r->vn_found && r->vn_reason == HUNTING_VN_FOLD && sp->type == HUNTING_CYCLE_LPC &&
+            sp->speed == r->vn) {
             snprintf(m->label, sizeof m->label, "V_N = %.3f", sp->speed);
         } else {
             snprintf(m->label, sizeof m->label, "%s %.3f", special_name(sp->type), sp->speed);
@@ -773,7 +814,8 @@ static int cycles_plot(FILE *out, const struct cli_options *o, const struct cycl
     if (r->vn_found) {
         snprintf(subtitle, sizeof subtitle,
                  "V_H = %.4f m/s (l1 = %.4g, %s), V_N = %.4f m/s%s, stop: %s", h->speed, h->l1,
-                 tn != NULL ? tn : "?", r->vn, r->vn_at_fold ? "" : " (not a fold)",
+                 tn != NULL ? tn : "?", r->vn,
+                 r->vn_reason == HUNTING_VN_FOLD ? "" : " (not a fold)",
                  stop_name(r->stop) != NULL ? stop_name(r->stop) : "?");
     } else {
         snprintf(subtitle, sizeof subtitle, "V_H = %.4f m/s (l1 = %.4g, %s), no V_N, stop: %s",
@@ -836,7 +878,7 @@ int run_cycles(const struct cli_options *o)
         }
     }
     if (plot != NULL) {
-        int ok = rc == CLI_EXIT_OK && r.nhopf > 0;
+        int ok = rc == CLI_EXIT_OK && r.critical;
         int written = ok && cycles_plot(plot, o, &r) == 0;
         rc = close_plot(o, plot, ok, written, rc, "no Hopf point in range, no diagram written");
     }
@@ -847,5 +889,31 @@ int run_cycles(const struct cli_options *o)
     }
     cycle_result_free(&r);
     hunting_system_free(sys);
+    return rc;
+}
+
+/* The cycles command's analysis of one system, summed up for the service-life
+ * table (cli_life.c): the same Hopf search and cycle continuation as
+ * run_cycles, so a row reproduces `hunting cycles` of its source. */
+int cycles_summary(const struct cli_options *o, const hunting_system *sys,
+                   struct cycles_summary *s)
+{
+    struct cycle_result r;
+    memset(&r, 0, sizeof r);
+    memset(s, 0, sizeof *s);
+    int rc = compute_cycles(o, sys, &r);
+    if (rc == CLI_EXIT_OK) {
+        s->have_hopf = r.critical; /* the report's critical Hopf point */
+        if (s->have_hopf) {
+            s->vh = r.hopf[r.ihopf].speed;
+            s->l1 = r.hopf[r.ihopf].l1;
+            s->type = r.hopf[r.ihopf].type;
+        }
+        s->vn_found = r.vn_found;
+        s->vn = r.vn;
+        s->failed = r.failed;
+        snprintf(s->note, sizeof s->note, "%s", r.failed ? r.failure : r.note);
+    }
+    cycle_result_free(&r);
     return rc;
 }

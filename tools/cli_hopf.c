@@ -16,7 +16,9 @@
 static const double cli_pi = 3.14159265358979323846;
 
 
-static const char *side_name(double side)
+/* The side of a Hopf point's predicted cycles (hunting_hopf_amplitude): above
+ * or below the Hopf parameter value, or none. */
+const char *hopf_side_name(int side)
 {
     return side > 0 ? "above" : side < 0 ? "below" : "none";
 }
@@ -40,7 +42,7 @@ static void hopf_print_text(const struct cli_options *o, const struct hopf_row *
         const char *tn = hunting_hopf_type_name(r->type);
         printf("%3zu  %10.4f  %13.4f  %8.4f  %14.6g  %17.6g  %-13s  %8zu  %18.6g  %s\n", i + 1,
                r->speed, r->omega, r->freq, r->l1, r->c1_real, tn != NULL ? tn : "?", r->unstable,
-               r->amp_mm, side_name(r->side));
+               r->amp_mm, hopf_side_name(r->side));
     }
     printf("\n"
            "l1 = Re(c)/(2 omega) (Kuznetsov, AUTO-07p); c1_real = Re(c)/2 (MatCont); only the\n"
@@ -68,7 +70,7 @@ json_t *json_hopf_points(const struct hopf_row *rows, size_t n)
         cli_json_put_text(pt, "type", tn != NULL ? tn : "unknown");
         cli_json_put_int(pt, "unstable_count", (long long)r->unstable);
         cli_json_put_real(pt, "amplitude_y_mm_per_sqrt_mps", r->amp_mm);
-        cli_json_put_text(pt, "amplitude_side", side_name(r->side));
+        cli_json_put_text(pt, "amplitude_side", hopf_side_name(r->side));
         cli_json_push(arr, pt);
     }
     return arr;
@@ -106,7 +108,7 @@ void csv_hopf_table(const struct hopf_row *rows, size_t n)
         cli_csv_number(stdout, r->c1_real);
         printf(",%s,%zu,", tn != NULL ? tn : "unknown", r->unstable);
         cli_csv_number(stdout, r->amp_mm);
-        printf(",%s\n", side_name(r->side));
+        printf(",%s\n", hopf_side_name(r->side));
     }
 }
 
@@ -232,8 +234,8 @@ void csv_eigenvalues(const double *re, const double *im, size_t n, const char *h
 int run_eig(const struct cli_options *o)
 {
     hunting_system *sys = NULL;
-    double x[HUNTING_WHEELSET_DIM] = {0.0, 0.0, 0.0, 0.0};
-    double re[HUNTING_WHEELSET_DIM], im[HUNTING_WHEELSET_DIM];
+    double x[CLI_NX] = {0.0, 0.0, 0.0, 0.0};
+    double re[CLI_NX], im[CLI_NX];
     size_t n, i, unstable = 0;
     int rc, st;
 
@@ -248,7 +250,7 @@ int run_eig(const struct cli_options *o)
         goto done;
     }
     n = hunting_system_dim(sys);
-    if (n != HUNTING_WHEELSET_DIM) {
+    if (n != CLI_NX) {
         fprintf(stderr, "hunting: eig: unexpected state dimension %zu\n", n);
         rc = CLI_EXIT_NUMERIC;
         goto done;

@@ -29,11 +29,14 @@ static const char *const lambda_colors[LAMBDA_MAX_SOURCES] = {
     "#1f4e79", "#c0392b", "#1e8449", "#7d3c98", "#b9770e", "#117a65", "#5d6d7e", "#000000"};
 
 /* The sources: the model's (--preset/--conicity, default the default preset)
- * then each --overlay.  Returns the count, or 0 after a message. */
-static size_t lambda_sources(const struct cli_options *o, struct lambda_source *src)
+ * then each --overlay, a delta-r: or profiles: source with its geometry
+ * (prepare_geometry; freed by the caller).  Returns the count, or 0 after a
+ * message with the exit code in *rc. */
+static size_t lambda_sources(const struct cli_options *o, struct lambda_source *src, int *rc)
 {
     size_t n = 0, k;
 
+    *rc = CLI_EXIT_USAGE;
     src[n].o = *o;
     n++;
     for (k = 0; k < o->noverlays; k++) {
@@ -57,6 +60,14 @@ static size_t lambda_sources(const struct cli_options *o, struct lambda_source *
         so->con_option = "--overlay";
         n++;
     }
+    for (k = 0; k < n; k++) {
+        src[k].o.geometry = NULL;
+        src[k].o.flange_note = NULL;
+        if ((*rc = prepare_geometry(&src[k].o)) != CLI_EXIT_OK) {
+            return 0;
+        }
+    }
+    *rc = CLI_EXIT_OK;
     for (k = 0; k < n; k++) {
         conicity_description(&src[k].o, src[k].name, sizeof src[k].name);
         conicity_title(&src[k].o, src[k].title, sizeof src[k].title);
@@ -161,8 +172,8 @@ int run_conicity_lambda(const struct cli_options *o)
         fprintf(stderr, "hunting: conicity: --ymax / --ystep gives more than 100001 points\n");
         return CLI_EXIT_USAGE;
     }
-    if ((n = lambda_sources(o, src)) == 0) {
-        return CLI_EXIT_USAGE;
+    if ((n = lambda_sources(o, src, &rc)) == 0) {
+        goto done;
     }
     y = malloc(ny * sizeof *y);
     for (k = 0; k < n && y != NULL; k++) {
@@ -289,6 +300,7 @@ done:
     for (k = 0; k < LAMBDA_MAX_SOURCES; k++) {
         free(src[k].lam);
         free(src[k].dlam);
+        hunting_geometry_free(src[k].o.geometry);
     }
     return rc;
 }

@@ -288,6 +288,15 @@ int parse_grid(const char *text, size_t *grid)
 
 
 /* The preset names, comma-separated. */
+void print_flange_laws(FILE *out)
+{
+    size_t i, n = hunting_flange_law_count();
+
+    for (i = 0; i < n; i++) {
+        fprintf(out, "%s%s", i > 0 ? ", " : "", hunting_flange_law_name(i));
+    }
+}
+
 void print_presets(FILE *out)
 {
     size_t i, n = hunting_conicity_preset_count();
@@ -303,7 +312,12 @@ void conicity_description(const struct cli_options *o, char *buf, size_t size)
 {
     static const char *const prefixes[] = {"preset", "constant", "table", "gaussian", "delta-r",
                                            "profiles"};
-    snprintf(buf, size, "%s:%s", prefixes[o->con_kind], o->con_arg);
+    /* (the JSON "model" member writes the same prefix:arg, and the geometry
+     * apart) */
+    char geo[256];
+    geometry_description(o, geo, sizeof geo);
+    snprintf(buf, size, "%s:%s%s%s%s", prefixes[o->con_kind], o->con_arg, geo[0] ? " (" : "", geo,
+             geo[0] ? ")" : "");
 }
 
 void conicity_title(const struct cli_options *o, char *buf, size_t size)
@@ -380,11 +394,15 @@ int build_conicity(const struct cli_options *o, hunting_conicity **con)
         st = hunting_conicity_load_gaussian(con, o->con_arg);
         break;
     case CON_DELTA_R:
-    case CON_PROFILES: {
-        double r0 = 0.43; /* Table 1, unless --set r0= */
-        for (size_t k = 0; k < o->nsets; k++)
-            if (strcmp(o->sets[k].name, "r0") == 0) r0 = o->sets[k].value;
-        return conicity_from_source(o, 1e3 * r0, con);
+    case CON_PROFILES: { /* the geometry of prepare_geometry (cli_conicity.c) */
+        const hunting_conicity *lam = NULL;
+        if (o->geometry == NULL) {
+            fprintf(stderr, "hunting: %s: the geometry was not prepared\n", o->con_option);
+            return CLI_EXIT_NUMERIC;
+        }
+        hunting_geometry_conicity(o->geometry, &lam);
+        st = hunting_conicity_copy(con, lam);
+        break;
     }
     }
     if (st != HUNTING_OK) {
@@ -448,8 +466,9 @@ int build_system(const struct cli_options *o, double speed, hunting_system **sys
 
     st = hunting_flange_create_by_name(&fl, o->flange);
     if (st == HUNTING_EUNKNOWN) {
-        fprintf(stderr, "hunting: --flange: unknown flange law \"%.80s\" (known: exponential, deadband, "
-                        "smooth-deadband, none)\n", o->flange);
+        fprintf(stderr, "hunting: --flange: unknown flange law \"%.80s\" (known: ", o->flange);
+        print_flange_laws(stderr);
+        fputs(")\n", stderr);
         rc = CLI_EXIT_USAGE;
         goto done;
     }
@@ -459,10 +478,19 @@ int build_system(const struct cli_options *o, double speed, hunting_system **sys
         goto done;
     }
 
-    st = hunting_wheelset_create(sys, veh, con, fl, speed);
+    if (o->geometry != NULL)
+        st = hunting_wheelset_create_geometry(sys, veh, o->geometry, o->way, fl, speed);
+    else
+        st = hunting_wheelset_create(sys, veh, con, fl, speed);
     if (st != HUNTING_OK) {
         report_library_error("building the wheelset model", st);
         rc = st == HUNTING_ENOMEM ? CLI_EXIT_NUMERIC : CLI_EXIT_USAGE;
+        goto done;
+    }
+    if (hunting_system_dim(*sys) != CLI_NX) {
+        fprintf(stderr, "hunting: the wheelset has %zu states, this tool was built for %d\n",
+                hunting_system_dim(*sys), CLI_NX);
+        rc = CLI_EXIT_NUMERIC;
         goto done;
     }
     for (k = 0; k < o->nsets; k++) {
@@ -499,9 +527,18 @@ json_t *json_model_value(const struct cli_options *o, const hunting_system *sys)
     size_t i, n = hunting_system_nparams(sys);
     json_t *model = cli_json_object(), *par = cli_json_object();
 
-    conicity_description(o, desc, sizeof desc);
+    static const char *const prefixes[] = {"preset", "constant", "table", "gaussian", "delta-r",
+                                           "profiles"};
+    snprintf(desc, sizeof desc, "%s:%s", prefixes[o->con_kind], o->con_arg);
     cli_json_put_text(model, "conicity", desc);
+    if (o->geometry != NULL) {
+        double eps = 0.0;
+        hunting_geometry_smoothing(o->geometry, &eps);
+        cli_json_put_text(model, "way", hunting_way_name(o->way));
+        cli_json_put_real(model, "smoothing_mm", eps);
+    }
     cli_json_put_text(model, "flange", o->flange);
+    if (o->flange_note != NULL) cli_json_put_text(model, "flange_note", o->flange_note);
     for (i = 0; i < n; i++) {
         const char *name = hunting_system_param_name(sys, i);
         double v;
@@ -541,19 +578,15 @@ int check_speed_range(const struct cli_options *o)
 
 /* ------------------------------------------------ two-parameter commands */
 
-/* Unit of a wheelset parameter, for axis labels and text ("" when none). */
+/* Unit of a wheelset parameter (the library's), for axis labels and text
+ * ("" for another name). */
 const char *param_unit(const char *name)
 {
-    static const struct {
-        const char *name, *unit;
-    } units[] = {{"m", "kg"},    {"J", "kg m^2"}, {"r0", "m"},   {"b", "m"},
-                 {"b1", "m"},    {"K1x", "N/m"},  {"K1y", "N/m"}, {"f11", "N"},
-                 {"f22", "N"},   {"W", "N"},      {"lam_scale", "1"}};
-    size_t k;
+    int k, n = (int)hunting_wheelset_param_count();
 
-    for (k = 0; k < sizeof units / sizeof units[0]; k++) {
-        if (strcmp(units[k].name, name) == 0) {
-            return units[k].unit;
+    for (k = 0; k < n; k++) {
+        if (strcmp(hunting_wheelset_param_name(k), name) == 0) {
+            return hunting_wheelset_param_unit(k);
         }
     }
     return "";

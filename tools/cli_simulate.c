@@ -1,7 +1,8 @@
 /* hunting CLI: the command simulate (time integration at one speed), from a
  * disturbed straight run or, with --from-cycle, from the stable cycle of the
- * branch born at the first Hopf point (corrected onto the branch at exactly
- * that speed by hunting_cycle_at_param, cyclestate.h). */
+ * branch born at the critical Hopf point (the report layer, report.h;
+ * corrected onto the branch at exactly that speed by hunting_cycle_at_param,
+ * cyclestate.h). */
 #include "cli.h"
 
 #include <math.h>
@@ -15,7 +16,7 @@
 
 /* The start on a cycle: the stable cycles of the branch at the speed. */
 struct sim_cycle {
-    double x[HUNTING_WHEELSET_DIM], period, amp_mm, mu_max;
+    double x[CLI_NX], period, amp_mm, mu_max;
 };
 struct sim_start {
     double v_hopf;
@@ -23,8 +24,8 @@ struct sim_start {
     size_t n, pick; /* pick: 0-based index of the chosen one */
 };
 
-/* The stable cycles at o->speed of the branch born at the first Hopf point
- * in [CLI_DEFAULT_VMIN, CLI_DEFAULT_VMAX] (cycle options as for the cycles
+/* The stable cycles at o->speed of the branch born at the critical Hopf
+ * point in [CLI_DEFAULT_VMIN, CLI_DEFAULT_VMAX] (cycle options as for the cycles
  * command): every branch interval whose ends bracket the speed and of which
  * one end is stable is corrected onto the branch at that speed; the stable
  * results, duplicates (a speed at a branch point) removed, in branch order.
@@ -32,27 +33,14 @@ struct sim_start {
 static int find_start_cycles(const struct cli_options *o, const hunting_system *sys,
                              struct sim_start *st)
 {
-    hunting_hopf_list *list = NULL;
+    hunting_report *rep = NULL;
     hunting_options *opts = NULL;
-    hunting_cycle_branch *br = NULL;
+    const hunting_cycle_branch *br = NULL;
     size_t i, count;
-    int rc = CLI_EXIT_OK, s;
+    int rc = CLI_EXIT_OK, s, found = 0;
 
     memset(st, 0, sizeof *st);
-    s = hunting_hopf_find(sys, HUNTING_WHEELSET_V, CLI_DEFAULT_VMIN, CLI_DEFAULT_VMAX, NULL, NULL,
-                          &list);
-    if (s != HUNTING_OK) {
-        report_library_error("simulate: Hopf point search failed", s);
-        return CLI_EXIT_NUMERIC;
-    }
-    if (hunting_hopf_count(list) == 0) {
-        fprintf(stderr, "hunting: simulate: --from-cycle: no Hopf point in [%g, %g] m/s, so no "
-                        "cycle branch to start on\n", CLI_DEFAULT_VMIN, CLI_DEFAULT_VMAX);
-        rc = CLI_EXIT_NUMERIC;
-        goto done;
-    }
-    if ((s = hunting_hopf_param(list, 0, &st->v_hopf)) != HUNTING_OK ||
-        (s = hunting_options_create(&opts, HUNTING_ANALYSIS_CYCLES)) != HUNTING_OK ||
+    if ((s = hunting_options_create(&opts, HUNTING_ANALYSIS_CYCLES)) != HUNTING_OK ||
         (s = hunting_options_set_double(opts, HUNTING_CYCLES_OPT_PMIN, CLI_DEFAULT_VMIN)) != HUNTING_OK ||
         (s = hunting_options_set_double(opts, HUNTING_CYCLES_OPT_PMAX, CLI_DEFAULT_VMAX)) != HUNTING_OK ||
         (s = hunting_options_set_double(opts, HUNTING_CYCLES_OPT_MAX_AMPLITUDE,
@@ -63,20 +51,42 @@ static int find_start_cycles(const struct cli_options *o, const hunting_system *
         rc = CLI_EXIT_NUMERIC;
         goto done;
     }
-    s = hunting_cycles_from_hopf(sys, HUNTING_WHEELSET_V, list, 0, opts, &br);
+    s = hunting_report_run(sys, HUNTING_WHEELSET_V, CLI_DEFAULT_VMIN, CLI_DEFAULT_VMAX, NULL, NULL,
+                           opts, &rep);
+    if (rep == NULL) {
+        report_library_error("simulate: Hopf point search failed", s);
+        rc = CLI_EXIT_NUMERIC;
+        goto done;
+    }
+    if (hunting_report_critical(rep, &found, NULL) != HUNTING_OK || !found) {
+        fprintf(stderr, "hunting: simulate: --from-cycle: no Hopf point in [%g, %g] m/s where "
+                        "straight running loses stability, so no cycle branch to start on\n",
+                CLI_DEFAULT_VMIN, CLI_DEFAULT_VMAX);
+        rc = CLI_EXIT_NUMERIC;
+        goto done;
+    }
     if (s != HUNTING_OK) {
-        if (br == NULL) {
-            report_library_error("simulate: limit-cycle continuation failed", s);
+        /* Keep the message now: the detail lasts only until the next call. */
+        const char *detail = hunting_last_error();
+        if (hunting_report_branch(rep, &br) != HUNTING_OK) {
+            fprintf(stderr, "hunting: simulate: limit-cycle continuation failed: %s (%s)\n",
+                    detail, hunting_strerror(s));
             rc = CLI_EXIT_NUMERIC;
             goto done;
         }
         fprintf(stderr, "hunting: simulate: warning: the cycle continuation stopped early (%s); "
                         "only the branch computed up to there is searched\n", hunting_strerror(s));
     }
+    if ((s = hunting_report_critical_point(rep, &st->v_hopf, NULL, NULL, NULL)) != HUNTING_OK ||
+        (s = hunting_report_branch(rep, &br)) != HUNTING_OK) {
+        report_library_error("simulate: reading the report", s);
+        rc = CLI_EXIT_NUMERIC;
+        goto done;
+    }
     count = hunting_cycle_count(br);
     for (i = 0; i + 1 < count && st->n < SIM_MAX_CYCLES; i++) {
         struct sim_cycle *c = &st->c[st->n];
-        double pa, pb, xmin[HUNTING_WHEELSET_DIM], xmax[HUNTING_WHEELSET_DIM];
+        double pa, pb, xmin[CLI_NX], xmax[CLI_NX];
         int sa, sb, stable = 0;
         size_t k;
         if ((s = hunting_cycle_point(br, i, &pa, NULL, &sa)) != HUNTING_OK ||
@@ -141,9 +151,8 @@ static int find_start_cycles(const struct cli_options *o, const hunting_system *
     }
 
 done:
-    hunting_cycle_branch_free(br);
     hunting_options_free(opts);
-    hunting_hopf_list_free(list);
+    hunting_report_free(rep);
     return rc;
 }
 
@@ -163,7 +172,7 @@ static void print_cycle_choice(FILE *out, const struct cli_options *o, const str
 }
 
 struct sim_sample {
-    double t, x[HUNTING_WHEELSET_DIM];
+    double t, x[CLI_NX];
 };
 
 /* max |y| and the range of y over [ta, tb] of the trajectory: at every stored
@@ -172,7 +181,7 @@ static int trajectory_y_range(const hunting_trajectory *tr, double ta, double tb
                               double *ymax)
 {
     size_t i, n = hunting_trajectory_count(tr);
-    double tprev = 0.0, x[HUNTING_WHEELSET_DIM];
+    double tprev = 0.0, x[CLI_NX];
     int st, first = 1, k;
 
     *ymin = 0.0;
@@ -185,7 +194,7 @@ static int trajectory_y_range(const hunting_trajectory *tr, double ta, double tb
         if (i > 0 && t > ta) {
             for (k = 1; k < 8; k++) {
                 double ts = tprev + (t - tprev) * k / 8.0;
-                double xs[HUNTING_WHEELSET_DIM];
+                double xs[CLI_NX];
                 if (ts < ta || ts > tb) {
                     continue;
                 }
@@ -212,7 +221,7 @@ int run_simulate(const struct cli_options *o)
     hunting_system *sys = NULL;
     hunting_trajectory *tr = NULL;
     struct sim_sample *smp = NULL;
-    double x0[HUNTING_WHEELSET_DIM], tend, xe[HUNTING_WHEELSET_DIM], ta, ymin, ymax;
+    double x0[CLI_NX], tend, xe[CLI_NX], ta, ymin, ymax;
     size_t n = 0, k, steps;
     char failure[600] = "";
     char desc[4096];
@@ -223,7 +232,7 @@ int run_simulate(const struct cli_options *o)
     if (rc != CLI_EXIT_OK) {
         return rc;
     }
-    if (hunting_system_dim(sys) != HUNTING_WHEELSET_DIM) {
+    if (hunting_system_dim(sys) != CLI_NX) {
         fprintf(stderr, "hunting: simulate: unexpected state dimension %zu\n",
                 hunting_system_dim(sys));
         rc = CLI_EXIT_NUMERIC;

@@ -172,10 +172,6 @@ static int user_primary(const struct cli_options *o, const hunting_system *sys, 
     return CLI_EXIT_OK;
 }
 
-static const char *user_side_name(double side)
-{
-    return side > 0 ? "above" : side < 0 ? "below" : "none";
-}
 
 int run_user_hopf(const struct cli_options *o)
 {
@@ -229,7 +225,8 @@ int run_user_hopf(const struct cli_options *o)
                    "%s,amplitude_side\n", amp_head);
         }
         for (i = 0; i < n; i++) {
-            double p, om, l1, c1, amp = 0.0, side = 0.0;
+            double p, om, l1, c1, amp = 0.0;
+            int side = 0;
             size_t unstable;
             int type;
             const char *tn;
@@ -258,7 +255,7 @@ int run_user_hopf(const struct cli_options *o)
                 cli_json_put_int(pt, "unstable_count", (long long)unstable);
                 cli_json_put_int(a, "component", (long long)comp);
                 cli_json_put_real(a, "per_sqrt_param", amp);
-                cli_json_put_text(a, "side", user_side_name(side));
+                cli_json_put_text(a, "side", hopf_side_name(side));
                 cli_json_put(pt, "amplitude", a);
                 cli_json_push(arr, pt);
             } else if (o->format == FMT_CSV) {
@@ -273,11 +270,11 @@ int run_user_hopf(const struct cli_options *o)
                 cli_csv_number(stdout, c1);
                 printf(",%s,%zu,%zu,", tn, unstable, comp);
                 cli_csv_number(stdout, amp);
-                printf(",%s\n", user_side_name(side));
+                printf(",%s\n", hopf_side_name(side));
             } else {
                 printf("%3zu  %12.8g  %16.6g  %10.6g  %14.6g  %17.6g  %-13s  %8zu  %21.6g  %s\n",
                        i + 1, p, om, om / (2.0 * user_pi), l1, c1, tn, unstable, amp,
-                       user_side_name(side));
+                       hopf_side_name(side));
             }
         }
         if (o->format == FMT_JSON) {

@@ -58,10 +58,22 @@ void csv_model_section(const struct cli_options *o, const hunting_system *sys)
 
     csv_section("model");
     conicity_description(o, desc, sizeof desc);
-    fputs("conicity,flange\n", stdout);
+    fputs("conicity,way,smoothing_mm,flange,flange_note\n", stdout);
     csv_text(desc);
     putchar(',');
+    if (o->geometry != NULL) {
+        double eps = 0.0;
+        hunting_geometry_smoothing(o->geometry, &eps);
+        csv_text(hunting_way_name(o->way));
+        putchar(',');
+        csv_field(eps);
+    } else {
+        putchar(',');
+    }
+    putchar(',');
     csv_text(o->flange);
+    putchar(',');
+    csv_text(o->flange_note);
     putchar('\n');
     csv_section("parameters");
     puts("parameter,value,unit");

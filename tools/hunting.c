@@ -35,6 +35,61 @@
 
 /* ------------------------------------------------------------------ help */
 
+/* Words of the help text with their wrapping: word w starts a new line
+ * (indented by `indent`) when it would pass column 80; *col is the column. */
+static void help_word(FILE *out, const char *w, int indent, int *col)
+{
+    int len = (int)strlen(w);
+    if (*col > indent && *col + 1 + len > 80) {
+        fprintf(out, "\n%*s", indent, "");
+        *col = indent;
+    } else if (*col > indent) {
+        fputc(' ', out);
+        (*col)++;
+    }
+    fputs(w, out);
+    *col += len;
+}
+
+/* "exponential (default), deadband, ..." and "m [kg] J [kg m^2] ..." from
+ * the library's metadata. */
+static void print_flange_help(FILE *out)
+{
+    char w[96];
+    int col = 0;
+    size_t i, n = hunting_flange_law_count();
+
+    fputs("  --flange LAW              flange-force law:", out);
+    col = 45;
+    for (i = 0; i < n; i++) {
+        const char *name = hunting_flange_law_name(i);
+        snprintf(w, sizeof w, "%s%s%s", name, strcmp(name, CLI_DEFAULT_FLANGE) == 0 ? " (default)" : "",
+                 i + 1 < n ? "," : "");
+        /* "(default)" stays with its name */
+        help_word(out, w, 28, &col);
+    }
+    fputc('\n', out);
+}
+
+static void print_set_help(FILE *out)
+{
+    char w[96];
+    int col = 30, k, n = (int)hunting_vehicle_param_count();
+
+    fputs("  --set NAME=VALUE          set a model parameter (repeatable), SI units:\n", out);
+    fprintf(out, "%30s", "");
+    col = 30;
+    for (k = 0; k < n; k++) {
+        snprintf(w, sizeof w, "%s [%s]", hunting_vehicle_param_name(k),
+                 hunting_vehicle_param_unit(k));
+        help_word(out, w, 30, &col);
+    }
+    help_word(out, "(Table 1 defaults)", 30, &col);
+    k = HUNTING_WHEELSET_LAM_SCALE;
+    fprintf(out, "\n%30s%s [%s] conicity factor (default 1)\n", "", hunting_wheelset_param_name(k),
+            hunting_wheelset_param_unit(k));
+}
+
 static void print_model_help(FILE *out)
 {
     fputs("Model options:\n"
@@ -54,21 +109,23 @@ static void print_model_help(FILE *out)
           "                            spacing, 1:40 inclination, with roll, unless\n"
           "                            --conicity-option says otherwise\n"
           "  --conicity-option KEY=VALUE  options of delta-r: and profiles: (repeatable):\n"
+          "                            way=paper|direct (paper: lam(y) as above; direct:\n"
+          "                            Delta r(y) and the contact-angle difference in the\n"
+          "                            equations), smoothing=MM|auto (of Delta r where the\n"
+          "                            contact point jumps; auto: 0.5 mm if it does),\n"
           "                            method=klingel|regression|harmonic, gauge=MM,\n"
           "                            flange-back=MM, inclination=1:N, r0=MM, roll=0|1,\n"
-          "                            max-amplitude=MM (15), step=MM (0.25)\n"
+          "                            max-amplitude=MM (15); a geometry with flange\n"
+          "                            contact makes the flange law none unless --flange\n"
           "                            (give at most one conicity source)\n"
           "  --units mm                accept a conicity table that looks like metres\n"
           "                            (|y| < 0.1 mm) or has lambda > 10 (both rejected)\n"
           "  --model FILE.json         the model from a file (docs/model-file.md; the\n"
           "                            options here override it; 'hunting model --dump')\n"
-          "  --flange LAW              flange-force law: exponential (default), deadband,\n"
-          "                            smooth-deadband, none\n"
-          "  --set NAME=VALUE          set a model parameter (repeatable), SI units:\n"
-          "                              m [kg] J [kg m^2] r0 [m] b [m] b1 [m] K1x [N/m]\n"
-          "                              K1y [N/m] f11 [N] f22 [N] W [N] (Table 1 defaults)\n"
-          "                              lam_scale [1] conicity factor (default 1)\n"
-          "  --format text|json|csv    output format (default text; CSV in sections: a\n"
+          , out);
+    print_flange_help(out);
+    print_set_help(out);
+    fputs("  --format text|json|csv    output format (default text; CSV in sections: a\n"
           "                            \"# NAME\" line before each table, units in the\n"
           "                            headers)\n"
           "\n"
@@ -129,6 +186,8 @@ static void print_main_help(FILE *out)
             "  model          write the model as a model file (--dump)\n"
             "  conicity       contact geometry and equivalent conicity (EN 15302 methods)\n"
             "                 from wheel and rail profiles or a Delta r table\n"
+            "  life           V_H, l1 and V_N over the wheels' service life (a series of\n"
+            "                 conicity sources at mileages) and when to re-profile\n"
             "\n",
             hunting_version());
     print_model_help(out);
@@ -366,6 +425,7 @@ static const struct cli_command_def {
     {"map", CMD_MAP, print_map_help, run_map},
     {"conicity", CMD_CONICITY, print_conicity_help, run_conicity},
     {"model", CMD_MODEL, print_model_file_help, run_model},
+    {"life", CMD_LIFE, print_life_help, run_life},
 };
 #define CLI_NCOMMANDS (sizeof cli_commands / sizeof cli_commands[0])
 
@@ -396,6 +456,7 @@ static const struct cli_command_def *find_command(const char *name)
 #define OPT_ALL (OPT_HOPF | OPT_EIG | OPT_CYCLES | OPT_SIM | OPT_TWOPAR)
 #define OPT_CON (1u << CMD_CONICITY)
 #define OPT_MODEL (1u << CMD_MODEL)
+#define OPT_LIFE (1u << CMD_LIFE)
 
 /* Options whose value is one number are OPT_ID_NUMBER: the table says where
  * the number goes, which flag says it was given, and whether it must be > 0
@@ -408,7 +469,7 @@ enum cli_option_id {
     OPT_ID_CON, OPT_ID_CON_OPTION, OPT_ID_SIZE, OPT_ID_JOURNAL, OPT_ID_PLOT_LAYOUT,
     OPT_ID_FROM_CYCLE, OPT_ID_CYCLE, OPT_ID_SYSTEM, OPT_ID_PRIMARY, OPT_ID_X0,
     OPT_ID_COMPONENT, OPT_ID_MODEL, OPT_ID_DUMP, OPT_ID_UNITS, OPT_ID_LAMBDA, OPT_ID_OVERLAY,
-    OPT_ID_QUIET
+    OPT_ID_QUIET, OPT_ID_SERIES
 };
 #define NO_FIELD ((size_t)-1)
 struct cli_option_def {
@@ -426,13 +487,13 @@ struct cli_option_def {
     {name, OPT_ID_NUMBER, 1, commands, offsetof(struct cli_options, field), given, unit}
 #define GIVEN(field) offsetof(struct cli_options, field)
 static const struct cli_option_def cli_option_table[] = {
-    OPT("--help", OPT_ID_HELP, 0, OPT_ALL | OPT_CON | OPT_MODEL),
-    OPT("-h", OPT_ID_HELP, 0, OPT_ALL | OPT_CON | OPT_MODEL),
+    OPT("--help", OPT_ID_HELP, 0, OPT_ALL | OPT_LIFE | OPT_CON | OPT_MODEL),
+    OPT("-h", OPT_ID_HELP, 0, OPT_ALL | OPT_LIFE | OPT_CON | OPT_MODEL),
     OPT("--preset", OPT_ID_PRESET, 1, OPT_ALL | OPT_MODEL | OPT_CON),
     OPT("--conicity", OPT_ID_CONICITY, 1, OPT_ALL | OPT_MODEL | OPT_CON),
-    OPT("--flange", OPT_ID_FLANGE, 1, OPT_ALL | OPT_MODEL),
-    OPT("--set", OPT_ID_SET, 1, OPT_ALL | OPT_MODEL | OPT_CON),
-    OPT("--conicity-option", OPT_ID_CON_OPTION, 1, OPT_ALL | OPT_MODEL | OPT_CON),
+    OPT("--flange", OPT_ID_FLANGE, 1, OPT_ALL | OPT_LIFE | OPT_MODEL),
+    OPT("--set", OPT_ID_SET, 1, OPT_ALL | OPT_LIFE | OPT_MODEL | OPT_CON),
+    OPT("--conicity-option", OPT_ID_CON_OPTION, 1, OPT_ALL | OPT_LIFE | OPT_MODEL | OPT_CON),
     OPT("--lambda", OPT_ID_LAMBDA, 0, OPT_CON),
     OPT("--overlay", OPT_ID_OVERLAY, 1, OPT_CON),
     OPT_NUM("--ymax", OPT_CON, lambda_ymax, GIVEN(lambda_ymax_given), " mm"),
@@ -445,24 +506,24 @@ static const struct cli_option_def cli_option_table[] = {
     OPT("--primary", OPT_ID_PRIMARY, 1, OPT_HOPF | OPT_CYCLES | OPT_TWOPAR),
     OPT("--x0", OPT_ID_X0, 1, OPT_ALL),
     OPT("--component", OPT_ID_COMPONENT, 1, OPT_HOPF),
-    OPT_NUM("--vmin", OPT_HOPF | OPT_CYCLES | OPT_TWOPAR, vmin, GIVEN(vmin_given), NULL),
-    OPT_NUM("--vmax", OPT_HOPF | OPT_CYCLES | OPT_TWOPAR, vmax, GIVEN(vmax_given), NULL),
+    OPT_NUM("--vmin", OPT_HOPF | OPT_CYCLES | OPT_LIFE | OPT_TWOPAR, vmin, GIVEN(vmin_given), NULL),
+    OPT_NUM("--vmax", OPT_HOPF | OPT_CYCLES | OPT_LIFE | OPT_TWOPAR, vmax, GIVEN(vmax_given), NULL),
     OPT_NUM("--pmin", OPT_HOPF | OPT_CYCLES | OPT_TWOPAR, vmin, GIVEN(pmin_given), NULL),
     OPT_NUM("--pmax", OPT_HOPF | OPT_CYCLES | OPT_TWOPAR, vmax, GIVEN(pmax_given), NULL),
     OPT_NUM("--speed", OPT_EIG | OPT_SIM, speed, GIVEN(speed_given), NULL),
-    OPT("--format", OPT_ID_FORMAT, 1, OPT_ALL | OPT_CON),
-    OPT_NUM("--max-amplitude", OPT_CYCLES, max_amplitude_mm, NO_FIELD, " mm"),
-    OPT_NUM("--ntst", OPT_CYCLES, ntst, GIVEN(ntst_given), ""),
-    OPT_NUM("--ncol", OPT_CYCLES, ncol, GIVEN(ncol_given), ""),
-    OPT_NUM("--max-steps", OPT_CYCLES, max_steps, GIVEN(max_steps_given), ""),
-    OPT_NUM("--max-evals", OPT_CYCLES, max_evals, GIVEN(max_evals_given), ""),
-    OPT_NUM("--pd-depth", OPT_CYCLES, pd_depth, GIVEN(pd_depth_given), NULL),
-    OPT("--plot", OPT_ID_PLOT, 1, OPT_CYCLES | OPT_TWOPAR | OPT_CON),
-    OPT("--size", OPT_ID_SIZE, 1, OPT_CYCLES | OPT_TWOPAR | OPT_CON),
-    OPT_NUM("--font-size", OPT_CYCLES | OPT_TWOPAR | OPT_CON, page.font_pt, GIVEN(font_given),
+    OPT("--format", OPT_ID_FORMAT, 1, OPT_ALL | OPT_LIFE | OPT_CON),
+    OPT_NUM("--max-amplitude", OPT_CYCLES | OPT_LIFE, max_amplitude_mm, NO_FIELD, " mm"),
+    OPT_NUM("--ntst", OPT_CYCLES | OPT_LIFE, ntst, GIVEN(ntst_given), ""),
+    OPT_NUM("--ncol", OPT_CYCLES | OPT_LIFE, ncol, GIVEN(ncol_given), ""),
+    OPT_NUM("--max-steps", OPT_CYCLES | OPT_LIFE, max_steps, GIVEN(max_steps_given), ""),
+    OPT_NUM("--max-evals", OPT_CYCLES | OPT_LIFE, max_evals, GIVEN(max_evals_given), ""),
+    OPT_NUM("--pd-depth", OPT_CYCLES | OPT_LIFE, pd_depth, GIVEN(pd_depth_given), NULL),
+    OPT("--plot", OPT_ID_PLOT, 1, OPT_CYCLES | OPT_LIFE | OPT_TWOPAR | OPT_CON),
+    OPT("--size", OPT_ID_SIZE, 1, OPT_CYCLES | OPT_LIFE | OPT_TWOPAR | OPT_CON),
+    OPT_NUM("--font-size", OPT_CYCLES | OPT_LIFE | OPT_TWOPAR | OPT_CON, page.font_pt, GIVEN(font_given),
             " pt"),
-    OPT("--journal", OPT_ID_JOURNAL, 0, OPT_CYCLES | OPT_TWOPAR | OPT_CON),
-    OPT("--plot-layout", OPT_ID_PLOT_LAYOUT, 1, OPT_CYCLES | OPT_TWOPAR | OPT_CON),
+    OPT("--journal", OPT_ID_JOURNAL, 0, OPT_CYCLES | OPT_LIFE | OPT_TWOPAR | OPT_CON),
+    OPT("--plot-layout", OPT_ID_PLOT_LAYOUT, 1, OPT_CYCLES | OPT_LIFE | OPT_TWOPAR | OPT_CON),
     OPT_NUM("--y0", OPT_SIM, y0_mm, GIVEN(y0_given), NULL),
     OPT_NUM("--psi0", OPT_SIM, psi0_mrad, GIVEN(psi0_given), NULL),
     OPT_NUM("--dy0", OPT_SIM, dy0, GIVEN(dy0_given), NULL),
@@ -496,6 +557,9 @@ static const struct cli_option_def cli_option_table[] = {
     OPT("--roll-free", OPT_ID_CON, 0, OPT_CON),
     OPT("--amplitudes", OPT_ID_CON, 1, OPT_CON),
     OPT("--method", OPT_ID_CON, 1, OPT_CON),
+    OPT("--series", OPT_ID_SERIES, 1, OPT_LIFE),
+    OPT_NUM("--operating-speed", OPT_LIFE, operating_speed, GIVEN(operating_speed_given), " m/s"),
+    OPT_NUM("--margin", OPT_LIFE, margin, GIVEN(margin_given), NULL),
 };
 #undef OPT
 #undef OPT_NUM
@@ -688,6 +752,9 @@ static int apply_option(const struct cli_option_def *def, const char *value,
             return -1;
         }
         o->units_mm = 1;
+        return 0;
+    case OPT_ID_SERIES:
+        o->series[o->nseries++] = value;
         return 0;
     case OPT_ID_FORMAT:
         if (strcmp(value, "text") == 0) {
@@ -910,14 +977,22 @@ static int run_command(const struct cli_command_def *cmd, struct cli_options *o)
         if (o->lambda) {
             return run_conicity_lambda(o);
         }
-        if (o->plot != NULL || o->lambda_ymax_given || o->lambda_step_given || o->units_mm) {
-            fprintf(stderr, "hunting conicity: --plot, --ymax, --ystep and --units are options "
-                            "of the lambda(y) mode (--lambda)\n");
+        if (o->lambda_ymax_given || o->lambda_step_given || o->units_mm) {
+            fprintf(stderr, "hunting conicity: --ymax, --ystep and --units are options of the "
+                            "lambda(y) mode (--lambda)\n");
             return CLI_EXIT_USAGE;
         }
     }
     if (o->model_file != NULL) {
         int rc = apply_model_file(o);
+        if (rc != CLI_EXIT_OK) {
+            return rc;
+        }
+    }
+    /* delta-r: and profiles: sources: their geometry, once (conicity and life
+     * build their own) */
+    if (cmd->id != CMD_CONICITY && cmd->id != CMD_LIFE) {
+        int rc = prepare_geometry(o);
         if (rc != CLI_EXIT_OK) {
             return rc;
         }
@@ -988,7 +1063,7 @@ int main(int argc, char **argv)
     cmd = find_command(argv[1]);
     if (cmd == NULL) {
         fprintf(stderr, "hunting: unknown command \"%.80s\" (hopf, eig, cycles, simulate, "
-                        "hopf-curve, critical-line, map, conicity or model; see 'hunting "
+                        "hopf-curve, critical-line, map, conicity, life or model; see 'hunting "
                         "--help')\n", argv[1]);
         return CLI_EXIT_USAGE;
     }
@@ -996,7 +1071,9 @@ int main(int argc, char **argv)
     o.sets = calloc((size_t)argc, sizeof *o.sets);
     o.con_opts = calloc((size_t)argc, sizeof *o.con_opts);
     o.overlays = calloc((size_t)argc, sizeof *o.overlays);
-    if (o.sets == NULL || o.con_opts == NULL || o.overlays == NULL) {
+    o.series = calloc((size_t)argc, sizeof *o.series);
+    if (o.sets == NULL || o.con_opts == NULL || o.overlays == NULL || o.series == NULL) {
+        free(o.series);
         free(o.sets);
         free(o.con_opts);
         free(o.overlays);
@@ -1013,13 +1090,16 @@ int main(int argc, char **argv)
         free(o.con_opts);
         free(o.x0);
         free(o.overlays);
+        free(o.series);
         return rc > 0 ? CLI_EXIT_OK : CLI_EXIT_USAGE;
     }
     rc = run_command(cmd, &o);
+    hunting_geometry_free(o.geometry);
     free(o.sets);
     free(o.con_opts);
     free(o.x0);
     free(o.overlays);
+    free(o.series);
     model_file_release();
 
     if (fflush(stdout) != 0 || ferror(stdout)) {

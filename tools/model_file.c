@@ -186,12 +186,13 @@ static int key_param(const char *path, const hunting_system *sys, const char *ke
  * --conicity-option KEY and the value kind. */
 static const struct {
     const char *key, *option;
-    int kind; /* 0 number, 1 string, 2 boolean (0|1) */
+    int kind; /* 0 number, 1 string, 2 boolean (0|1), 3 number or "auto" */
 } model_con_options[] = {
     {"method", "method", 1},           {"gauge_mm", "gauge", 0},
     {"flange_back_mm", "flange-back", 0}, {"inclination", "inclination", 1},
     {"r0_mm", "r0", 0},                {"roll", "roll", 2},
-    {"max_amplitude_mm", "max-amplitude", 0}, {"step_mm", "step", 0},
+    {"max_amplitude_mm", "max-amplitude", 0}, {"way", "way", 1},
+    {"smoothing_mm", "smoothing", 3},
 };
 #define MODEL_NCON_OPTIONS (sizeof model_con_options / sizeof model_con_options[0])
 
@@ -244,12 +245,16 @@ static int model_con_opts(const char *path, json_t *opts, const char ***list, si
         if (k == MODEL_NCON_OPTIONS) {
             fprintf(stderr, "hunting: --model: \"%.80s\": conicity.options.%.80s: unknown key "
                             "(method, gauge_mm, flange_back_mm, inclination, r0_mm, roll, "
-                            "max_amplitude_mm, step_mm)\n", path, key);
+                            "max_amplitude_mm, way, smoothing_mm)\n", path, key);
             return CLI_EXIT_USAGE;
         }
-        if (model_con_options[k].kind == 0 && json_is_number(v)) {
+        if ((model_con_options[k].kind == 0 || model_con_options[k].kind == 3) &&
+            json_is_number(v)) {
             snprintf(num, sizeof num, "%.17g", json_number_value(v));
             text = num;
+        } else if (model_con_options[k].kind == 3 && json_is_string(v) &&
+                   strcmp(json_string_value(v), "auto") == 0) {
+            text = "auto";
         } else if (model_con_options[k].kind == 1 && json_is_string(v)) {
             text = json_string_value(v);
         } else if (model_con_options[k].kind == 2 && json_is_boolean(v)) {
@@ -260,7 +265,8 @@ static int model_con_opts(const char *path, json_t *opts, const char ***list, si
             return model_type_error(path, where,
                                     model_con_options[k].kind == 0   ? "a number"
                                     : model_con_options[k].kind == 1 ? "a string"
-                                                                     : "true or false");
+                                    : model_con_options[k].kind == 2 ? "true or false"
+                                                                     : "a number or \"auto\"");
         }
         (*list)[(*n)++] = kept_join(model_con_options[k].option, "=", text);
         if ((*list)[*n - 1] == NULL) {
@@ -511,7 +517,8 @@ static json_t *dump_conicity(const struct cli_options *o)
             if (eq == NULL || j == MODEL_NCON_OPTIONS) {
                 continue; /* rejected by the build before the dump */
             }
-            if (model_con_options[j].kind == 0) {
+            if (model_con_options[j].kind == 0 ||
+                (model_con_options[j].kind == 3 && strcmp(eq + 1, "auto") != 0)) {
                 cli_json_put_real(opts, model_con_options[j].key, strtod(eq + 1, NULL));
             } else if (model_con_options[j].kind == 2) {
                 cli_json_put_bool(opts, model_con_options[j].key, strcmp(eq + 1, "0") != 0);

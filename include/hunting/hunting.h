@@ -17,8 +17,11 @@
 #include "integrate.h"
 #include "cycles.h"
 #include "cyclestate.h"
+#include "report.h"
 #include "twopar.h"
 #include "profile.h"
 #include "contact.h"
+#include "geometry.h"
+#include "life.h"
 
 #endif

@@ -10,6 +10,11 @@
  * with L(y) = lam_scale * lam(y) from the conicity model and Ft from the
  * flange law.  The Jacobian and the second and third derivatives are
  * analytic.  y = 0 is an equilibrium at every speed (straight running).
+ * hunting_wheelset_create_geometry builds the same system from a profile
+ * geometry (geometry.h), by the paper's way (lam(y) above) or the direct way
+ * (Delta r(y) and the contact-angle difference in place of the lam(y) y
+ * terms; an asymmetric Delta r then moves the equilibrium off y = 0; it does
+ * not depend on the speed).
  *
  * Parameters of the system (index, name): the speed, the ten vehicle
  * parameters in the order of enum hunting_vehicle_param shifted by one, and a
@@ -17,11 +22,13 @@
 #ifndef HUNTING_WHEELSET_H
 #define HUNTING_WHEELSET_H
 
+#include <stddef.h>
 #include "export.h"
 #include "system.h"
 #include "vehicle.h"
 #include "conicity.h"
 #include "flange.h"
+#include "geometry.h"
 
 HUNTING_BEGIN_DECLS
 
@@ -37,24 +44,49 @@ enum hunting_wheelset_param {
     HUNTING_WHEELSET_F11 = 8,        /* "f11" */
     HUNTING_WHEELSET_F22 = 9,        /* "f22" */
     HUNTING_WHEELSET_W = 10,         /* "W"   */
-    HUNTING_WHEELSET_LAM_SCALE = 11, /* "lam_scale" conicity factor, >= 0; 1 */
-    HUNTING_WHEELSET_NPARAMS = 12
+    HUNTING_WHEELSET_LAM_SCALE = 11  /* "lam_scale" conicity factor, >= 0; 1 */
 };
+/* Since 1.0 (0.x had the count enumerator HUNTING_WHEELSET_NPARAMS): the
+ * number of parameters (12; also hunting_system_nparams of a wheelset), and
+ * the name and unit of parameter `param` ("v" / "m/s", the vehicle's names
+ * and units, "lam_scale" / "1"; static strings; NULL for a bad value), the
+ * same as hunting_system_param_name / hunting_system_param_unit give for a
+ * wheelset, without building one. */
+HUNTING_API size_t hunting_wheelset_param_count(void);
+HUNTING_API const char *hunting_wheelset_param_name(int param);
+HUNTING_API const char *hunting_wheelset_param_unit(int param);
 
-/* State components. */
+/* State components (units in the header comment). */
 enum hunting_wheelset_state {
-    HUNTING_WHEELSET_Y = 0,
-    HUNTING_WHEELSET_DY = 1,
-    HUNTING_WHEELSET_PSI = 2,
-    HUNTING_WHEELSET_DPSI = 3,
-    HUNTING_WHEELSET_DIM = 4
+    HUNTING_WHEELSET_Y = 0,    /* "y" */
+    HUNTING_WHEELSET_DY = 1,   /* "dy" */
+    HUNTING_WHEELSET_PSI = 2,  /* "psi" */
+    HUNTING_WHEELSET_DPSI = 3  /* "dpsi" */
 };
+/* Since 1.0 (0.x had HUNTING_WHEELSET_DIM): the state dimension (4; also
+ * hunting_system_dim of a wheelset) and the name of a state component
+ * ("y", "dy", "psi", "dpsi"; static; NULL for a bad value). */
+HUNTING_API size_t hunting_wheelset_state_count(void);
+HUNTING_API const char *hunting_wheelset_state_name(int state);
 
 /* Build the wheelset system from copies of the three models (the caller keeps
  * and may free its handles) at forward speed `speed` [m/s] (> 0, finite). */
 HUNTING_API int hunting_wheelset_create(hunting_system **out, const hunting_vehicle *vehicle,
                                         const hunting_conicity *conicity,
                                         const hunting_flange *flange, double speed);
+
+/* The wheelset on a profile geometry (copied), by `way` (enum hunting_way):
+ * HUNTING_WAY_PAPER is hunting_wheelset_create with the geometry's lam(y);
+ * HUNTING_WAY_DIRECT puts Delta r(y) into the yaw equation and the
+ * contact-angle difference into the lateral one (geometry.h; the equations in
+ * docs/conicity.md).  lam_scale scales every geometry function.  The flange
+ * law is added as given: pass hunting_flange_create_none when the geometry
+ * covers flange contact (hunting_geometry_flange_contact), or the flange is
+ * counted twice.  HUNTING_EINVAL for a bad way. */
+HUNTING_API int hunting_wheelset_create_geometry(hunting_system **out,
+                                                 const hunting_vehicle *vehicle,
+                                                 const hunting_geometry *geometry, int way,
+                                                 const hunting_flange *flange, double speed);
 
 HUNTING_END_DECLS
 

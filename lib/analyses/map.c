@@ -43,6 +43,7 @@ struct map_job {
     size_t nfail;       /* failed cells of this share */
     size_t first;       /* the first failed cell of this share (grid order) */
     int first_rc;
+    int first_cb;       /* its user callback's status (hunting_last_callback_status) */
     char msg[MAP_MSG];  /* its message */
     struct hx_evals ev; /* model evaluations of this share */
     long long nsteps;
@@ -145,6 +146,7 @@ static void *map_worker(void *arg)
         }
         size_t i = k % j->n2, m = k / j->n2;
         double p2 = grid_value(j->p2a, j->p2b, i, j->n2), p3 = grid_value(j->p3a, j->p3b, m, j->n3);
+        hx_set_callback_status(0); /* this worker thread's, for this cell */
         int rc = map_cell(j, par, p2, p3, &j->p1_out[k], &j->l1_out[k]);
         j->status_out[k] = rc;
         if (j->sh->prog->fn && !map_cell_done(j, k)) continue;
@@ -152,6 +154,7 @@ static void *map_worker(void *arg)
             if (j->nfail++ == 0) {
                 j->first = k;
                 j->first_rc = rc;
+                j->first_cb = hunting_last_callback_status();
                 snprintf(j->msg, sizeof j->msg, "%s = %g, %s = %g: %s", s->names[j->ip2], p2,
                          s->names[j->ip3], p3, hunting_last_error());
             }
@@ -266,6 +269,8 @@ int hunting_map(const hunting_system *s, size_t ip1, size_t ip2, size_t ip3, dou
     } else if (fj) {
         rc = hx_fail(fj->first_rc, func, "%zu of %zu grid points failed; the first, point (%zu, %zu) at %s",
                      nfail, n2 * n3, first % n2, first / n2, fj->msg);
+        /* the first failed cell's callback status, in the calling thread */
+        hx_set_callback_status(fj->first_cb);
     }
     free(jobs);
     free(th);

@@ -12,6 +12,8 @@
 #                           defining a function named like an internal one of the library
 #   -DMODE=static-config-cmake
 #                           the same with find_package(hunting CONFIG COMPONENTS static)
+#   -DMODE=callback-cc      compile callback.c (a user conicity law through a callback)
+#                           with `cc $(pkg-config --cflags --libs hunting)` and run it
 #   -DMODE=deb              make the Debian packages with cpack, check and unpack them
 #                           (dpkg-deb -x), build and run consumers against the unpacked tree
 #
@@ -114,6 +116,17 @@ function(run_consumer exe)
     message(FATAL_ERROR "${exe} loads libhunting from '${CMAKE_MATCH_1}', not from ${want}")
   endif()
   message(STATUS "${exe} loads ${loaded}")
+endfunction()
+
+# run_report_consumer(<exe>): run the report-layer consumer (consumer_report.c)
+# and check that it printed V_H, V_N with a reason and its verdict.
+function(run_report_consumer exe)
+  run("run ${exe}" COMMAND "${exe}" OUTPUT_VAR out)
+  foreach(re "V_H = [0-9.]+ m/s" "V_N = [0-9.]+ m/s \\([a-z-]+, branch" "report consumer OK")
+    if(NOT out MATCHES "${re}")
+      message(FATAL_ERROR "${exe}: output does not match '${re}'")
+    endif()
+  endforeach()
 endfunction()
 
 # The static archive: every defined global symbol (nm -g --defined-only) is a
@@ -279,6 +292,24 @@ elseif(MODE STREQUAL "pkgconfig-cc")
   run_consumer("${WORK_DIR}/consumer_cxx")
 
 # ---------------------------------------------------------------------------
+elseif(MODE STREQUAL "callback-cc")
+  set(ENV{PKG_CONFIG_PATH} "${prefix_pcdir}")
+  run("pkg-config cflags" COMMAND "${PKG_CONFIG}" --cflags hunting OUTPUT_VAR cflags)
+  run("pkg-config libs" COMMAND "${PKG_CONFIG}" --libs hunting OUTPUT_VAR libs)
+  separate_arguments(cflags UNIX_COMMAND "${cflags}")
+  separate_arguments(libs UNIX_COMMAND "${libs}")
+  file(REMOVE_RECURSE "${WORK_DIR}")
+  file(MAKE_DIRECTORY "${WORK_DIR}")
+  run("compile callback.c" COMMAND "${C_COMPILER}" -std=c99 -pedantic -Wall -Wextra -Werror
+      ${extra_flags} ${cflags} "${SOURCE_DIR}/callback.c" -o "${WORK_DIR}/consumer_callback"
+      ${libs} -lm "-Wl,-rpath,${prefix_libdir}")
+  run("run consumer_callback" COMMAND "${WORK_DIR}/consumer_callback" OUTPUT_VAR out)
+  string(FIND "${out}" "callback consumer OK" at)
+  if(at LESS 0)
+    message(FATAL_ERROR "consumer_callback: output lacks 'callback consumer OK':\n${out}")
+  endif()
+
+# ---------------------------------------------------------------------------
 elseif(MODE STREQUAL "pkgconfig-cmake" OR MODE STREQUAL "config-cmake")
   file(REMOVE_RECURSE "${WORK_DIR}")
   set(common -G "${GENERATOR}"
@@ -303,6 +334,7 @@ elseif(MODE STREQUAL "pkgconfig-cmake" OR MODE STREQUAL "config-cmake")
   run("build consumer" COMMAND "${CMAKE_COMMAND}" --build "${WORK_DIR}/build")
   run_consumer("${WORK_DIR}/build/consumer_c")
   run_consumer("${WORK_DIR}/build/consumer_cxx")
+  run_report_consumer("${WORK_DIR}/build/consumer_report")
 
   if(MODE STREQUAL "config-cmake" AND NOT SKIP_PROBE)
     # SameMajorVersion: the next major and a newer minor are refused, the
@@ -383,6 +415,7 @@ elseif(MODE STREQUAL "static-config-cmake")
   run("build consumer" COMMAND "${CMAKE_COMMAND}" --build "${WORK_DIR}/build")
   run_consumer("${WORK_DIR}/build/consumer_c" STATIC "${own}")
   run_consumer("${WORK_DIR}/build/consumer_cxx" STATIC "${own}")
+  run_report_consumer("${WORK_DIR}/build/consumer_report")
 
 # ---------------------------------------------------------------------------
 elseif(MODE STREQUAL "deb")
