@@ -1,0 +1,38 @@
+"""libhunting for Python: nonlinear stability of railway wheelsets (and any
+smooth x' = f(x, p)) over the library's stable C ABI, with numpy results.
+
+    import hunting
+    ws = hunting.Wheelset(preset="lma-100k", K1x=3e6)
+    h = ws.hopf(vmin=5, vmax=200)       # every Hopf point, increasing speed
+    h[0].speed, h[0].l1, h[0].type
+
+The shared library is found through HUNTING_LIBRARY, next to the package,
+or the loader path (see hunting._lib); its major version must be the one
+this package is written for (``hunting.library_version``).
+"""
+
+from . import _lib
+from .errors import (HuntingError, NullError, HuntingMemoryError, NonFiniteError,
+                     HuntingRangeError, InvalidError, UnknownNameError, EmptyError,
+                     UnsortedError, HuntingIOError, ParseError, ConvergenceError,
+                     SingularError, LapackError, CallbackError, NotHopfError, DimensionError,
+                     BudgetError, CancelledError, error_class)
+from .results import (PendingError, HopfPoint, HopfPoints, SpecialPoint, Window,
+                      NonlinearCritical, CycleBranch, CurveSpecial, Curve, MapResult,
+                      Trajectory)
+from .core import (Vehicle, Conicity, Flange, System, Wheelset, RecoverableError)
+
+__version__ = "0.3.0.dev0"
+library_version = _lib.version
+library_path = _lib.path
+
+__all__ = [
+    "HuntingError", "NullError", "HuntingMemoryError", "NonFiniteError", "HuntingRangeError",
+    "InvalidError", "UnknownNameError", "EmptyError", "UnsortedError", "HuntingIOError",
+    "ParseError", "ConvergenceError", "SingularError", "LapackError", "CallbackError",
+    "NotHopfError", "DimensionError", "BudgetError", "CancelledError", "error_class",
+    "PendingError", "HopfPoint", "HopfPoints", "SpecialPoint", "Window", "NonlinearCritical",
+    "CycleBranch", "CurveSpecial", "Curve", "MapResult", "Trajectory",
+    "Vehicle", "Conicity", "Flange", "System", "Wheelset", "RecoverableError",
+    "library_version", "library_path",
+]

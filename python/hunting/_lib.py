@@ -1,0 +1,317 @@
+"""The one place where the C library is loaded and its prototypes are declared.
+
+Every C function the package calls is declared in ``_PROTOTYPES`` below, with
+its argument and result types as in ``include/hunting/*.h``.  Nothing else in
+the package names a C type or a library path: switching to new C names (the
+1.0 ABI) is an edit of this file.
+
+Library search order (the first that loads wins):
+
+1. ``HUNTING_LIBRARY``: a path to the shared library (e.g. the build tree's
+   ``build/lib/libhunting.so``); when it is set and fails to load, that is an
+   error (no silent fall-back to another copy);
+2. a copy next to the package (``hunting/libhunting.so.1`` or ``.so``);
+3. the dynamic loader's search path (``libhunting.so.1``, then the current
+   0.x SONAME while the 1.0 ABI is not released; ``LD_LIBRARY_PATH``,
+   ``ldconfig``);
+4. the build tree of a source checkout the package is imported from
+   (``<checkout>/build/lib``), for running the tests from the tree.
+"""
+
+import ctypes
+import ctypes.util
+import os
+
+# The library major version this package is written for.
+WRITTEN_FOR_MAJOR = 1
+# Pre-1.0 libraries have an unstable ABI: only the exact minor the prototypes
+# below were written against is accepted (0.3: the 0.3.0 headers).  Remove
+# when the package binds the 1.0 names.
+PRE_RELEASE_ACCEPTED = (0, 3)
+
+_SONAMES = ("libhunting.so.1", "libhunting.so.0")
+
+c_double_p = ctypes.POINTER(ctypes.c_double)
+c_int_p = ctypes.POINTER(ctypes.c_int)
+c_size_t_p = ctypes.POINTER(ctypes.c_size_t)
+c_long_p = ctypes.POINTER(ctypes.c_long)
+c_void_p = ctypes.c_void_p
+c_char_p = ctypes.c_char_p
+c_size_t = ctypes.c_size_t
+c_int = ctypes.c_int
+c_double = ctypes.c_double
+c_long = ctypes.c_long
+
+
+class LibraryNotFound(ImportError):
+    """No libhunting shared library could be loaded."""
+
+
+class VersionMismatch(ImportError):
+    """The loaded libhunting has a major version this package is not written for."""
+
+
+# --- callback types (system.h) ----------------------------------------------
+RHS_FN = ctypes.CFUNCTYPE(c_int, c_double_p, c_double_p, c_double_p, c_void_p)
+JACOBIAN_FN = ctypes.CFUNCTYPE(c_int, c_double_p, c_double_p, c_double_p, c_void_p)
+
+# --- prototypes: name -> (restype, argtypes) ---------------------------------
+P = c_void_p  # every opaque handle (hunting_system *, ...) and handle out-pointer target
+PP = ctypes.POINTER(c_void_p)
+
+_PROTOTYPES = {
+    # version.h, error.h
+    "hunting_version": (c_char_p, []),
+    "hunting_version_number": (c_int, []),
+    "hunting_strerror": (c_char_p, [c_int]),
+    "hunting_last_error": (c_char_p, []),
+    "hunting_clear_error": (None, []),
+    # vehicle.h
+    "hunting_vehicle_create": (c_int, [PP]),
+    "hunting_vehicle_copy": (c_int, [PP, P]),
+    "hunting_vehicle_free": (None, [P]),
+    "hunting_vehicle_set_by_name": (c_int, [P, c_char_p, c_double]),
+    "hunting_vehicle_get_by_name": (c_int, [P, c_char_p, c_double_p]),
+    "hunting_vehicle_param_name": (c_char_p, [c_int]),
+    # conicity.h
+    "hunting_conicity_create_constant": (c_int, [PP, c_double]),
+    "hunting_conicity_create_gaussian": (c_int, [PP, c_size_t, c_double_p, c_double_p,
+                                                 c_double_p]),
+    "hunting_conicity_create_spline": (c_int, [PP, c_size_t, c_double_p, c_double_p, c_int]),
+    "hunting_conicity_load_gaussian": (c_int, [PP, c_char_p]),
+    "hunting_conicity_load_table": (c_int, [PP, c_char_p, c_int]),
+    "hunting_conicity_create_preset": (c_int, [PP, c_char_p]),
+    "hunting_conicity_preset_count": (c_size_t, []),
+    "hunting_conicity_preset_name": (c_char_p, [c_size_t]),
+    "hunting_conicity_copy": (c_int, [PP, P]),
+    "hunting_conicity_free": (None, [P]),
+    "hunting_conicity_eval": (c_int, [P, c_double, c_double_p]),
+    # flange.h
+    "hunting_flange_create_exponential": (c_int, [PP, c_double, c_double]),
+    "hunting_flange_create_deadband": (c_int, [PP, c_double, c_double]),
+    "hunting_flange_create_smooth_deadband": (c_int, [PP, c_double, c_double, c_double]),
+    "hunting_flange_create_none": (c_int, [PP]),
+    "hunting_flange_create_by_name": (c_int, [PP, c_char_p]),
+    "hunting_flange_copy": (c_int, [PP, P]),
+    "hunting_flange_free": (None, [P]),
+    "hunting_flange_name": (c_char_p, [P]),
+    "hunting_flange_eval": (c_int, [P, c_double, c_double_p]),
+    # wheelset.h
+    "hunting_wheelset_create": (c_int, [PP, P, P, P, c_double]),
+    # system.h
+    "hunting_system_create": (c_int, [PP, c_size_t, c_size_t, ctypes.POINTER(c_char_p),
+                                      c_double_p, RHS_FN, c_void_p]),
+    "hunting_system_set_jacobian": (c_int, [P, JACOBIAN_FN]),
+    "hunting_system_copy": (c_int, [PP, P]),
+    "hunting_system_free": (None, [P]),
+    "hunting_system_dim": (c_size_t, [P]),
+    "hunting_system_nparams": (c_size_t, [P]),
+    "hunting_system_param_name": (c_char_p, [P, c_size_t]),
+    "hunting_system_param_index": (c_int, [P, c_char_p, c_size_t_p]),
+    "hunting_system_set_param": (c_int, [P, c_size_t, c_double]),
+    "hunting_system_get_param": (c_int, [P, c_size_t, c_double_p]),
+    "hunting_system_rhs": (c_int, [P, c_double_p, c_double_p]),
+    "hunting_system_jacobian": (c_int, [P, c_double_p, c_double_p]),
+    # stability.h
+    "hunting_eigenvalues": (c_int, [P, c_double_p, c_double_p, c_double_p]),
+    "hunting_equilibrium_solve": (c_int, [P, c_double_p]),
+    "hunting_equilibrium_folds": (c_int, [P, c_size_t, c_double, c_double_p, c_int, c_double,
+                                          c_double, c_size_t, c_double_p, c_double_p,
+                                          c_size_t_p]),
+    # hopf.h
+    "hunting_hopf_type_name": (c_char_p, [c_int]),
+    "hunting_hopf_find": (c_int, [P, c_size_t, c_double, c_double, c_double_p, c_size_t, PP]),
+    "hunting_hopf_list_free": (None, [P]),
+    "hunting_hopf_count": (c_size_t, [P]),
+    "hunting_hopf_param": (c_int, [P, c_size_t, c_double_p]),
+    "hunting_hopf_omega": (c_int, [P, c_size_t, c_double_p]),
+    "hunting_hopf_lyapunov": (c_int, [P, c_size_t, c_double_p, c_double_p]),
+    "hunting_hopf_type": (c_int, [P, c_size_t, c_int_p]),
+    "hunting_hopf_state": (c_int, [P, c_size_t, c_double_p]),
+    "hunting_hopf_transversality": (c_int, [P, c_size_t, c_double_p]),
+    "hunting_hopf_unstable_count": (c_int, [P, c_size_t, c_size_t_p]),
+    "hunting_hopf_amplitude": (c_int, [P, c_size_t, c_size_t, c_double_p, c_double_p]),
+    "hunting_lyapunov_first": (c_int, [P, c_double_p, c_double_p, c_double_p, c_double_p]),
+    # cycles.h
+    "hunting_cycle_options_create": (c_int, [PP]),
+    "hunting_cycle_options_free": (None, [P]),
+    "hunting_cycle_options_set": (c_int, [P, c_int, c_double]),
+    "hunting_cycle_options_get": (c_int, [P, c_int, c_double_p]),
+    "hunting_cycle_options_wheelset": (c_int, [P]),
+    "hunting_cycles_from_hopf": (c_int, [P, c_size_t, P, c_size_t, P, PP]),
+    "hunting_cycle_branch_free": (None, [P]),
+    "hunting_cycle_count": (c_size_t, [P]),
+    "hunting_cycle_stop_reason": (c_int, [P, c_int_p]),
+    "hunting_cycle_point": (c_int, [P, c_size_t, c_double_p, c_double_p, c_int_p]),
+    "hunting_cycle_extent": (c_int, [P, c_size_t, c_size_t, c_double_p, c_double_p]),
+    "hunting_cycle_state": (c_int, [P, c_size_t, c_double_p]),
+    "hunting_cycle_multipliers": (c_int, [P, c_size_t, c_double_p, c_double_p]),
+    "hunting_cycle_floquet_error": (c_int, [P, c_size_t, c_double_p]),
+    "hunting_cycle_evaluations": (c_int, [P, c_long_p, c_long_p, c_long_p]),
+    "hunting_cycle_special_count": (c_size_t, [P]),
+    "hunting_cycle_special": (c_int, [P, c_size_t, c_int_p, c_double_p, c_double_p,
+                                      c_double_p, c_size_t_p]),
+    "hunting_cycle_special_name": (c_char_p, [c_int]),
+    "hunting_cycle_window_count": (c_size_t, [P]),
+    "hunting_cycle_window": (c_int, [P, c_size_t, c_double_p, c_double_p, c_int_p, c_int_p]),
+    "hunting_cycle_branch_count": (c_size_t, [P]),
+    "hunting_cycle_secondary": (c_int, [P, c_size_t, PP]),
+    "hunting_cycle_origin": (c_int, [P, c_size_t_p, c_size_t_p, c_int_p, c_double_p]),
+    "hunting_cycle_nonlinear_critical_all": (c_int, [P, c_int_p, c_double_p, c_double_p,
+                                                     c_int_p, c_size_t_p]),
+    # twopar.h
+    "hunting_curve_special_name": (c_char_p, [c_int]),
+    "hunting_hopf_curve": (c_int, [P, c_size_t, c_size_t, c_double, c_double, c_double_p,
+                                   c_double, c_double, c_double, c_double, c_size_t, PP]),
+    "hunting_critical_line": (c_int, [P, c_size_t, c_size_t, c_size_t, c_double, c_double,
+                                      c_double_p, c_double, c_double, c_double, c_double,
+                                      c_double, c_size_t, PP]),
+    "hunting_fold_curve": (c_int, [P, c_size_t, c_size_t, c_double, c_double, c_double_p, P,
+                                   c_size_t, c_double, c_size_t, P, PP]),
+    "hunting_curve_amplitude": (c_int, [P, c_size_t, c_double_p]),
+    "hunting_curve_free": (None, [P]),
+    "hunting_curve_count": (c_size_t, [P]),
+    "hunting_curve_point": (c_int, [P, c_size_t, c_double_p, c_double_p, c_double_p,
+                                    c_double_p, c_double_p, c_double_p]),
+    "hunting_curve_special_count": (c_size_t, [P]),
+    "hunting_curve_special": (c_int, [P, c_size_t, c_int_p, c_double_p, c_double_p,
+                                      c_double_p, c_double_p, c_size_t_p]),
+    "hunting_map_status": (c_int, [P, c_size_t, c_size_t, c_size_t, c_double, c_double,
+                                   c_double_p, c_double, c_double, c_size_t, c_double,
+                                   c_double, c_size_t, c_size_t, c_double_p, c_double_p,
+                                   c_int_p]),
+    # integrate.h
+    "hunting_integrate": (c_int, [P, c_double_p, c_double, c_double, c_double, c_double,
+                                  c_size_t, PP]),
+    "hunting_trajectory_free": (None, [P]),
+    "hunting_trajectory_count": (c_size_t, [P]),
+    "hunting_trajectory_point": (c_int, [P, c_size_t, c_double_p, c_double_p]),
+    "hunting_trajectory_eval": (c_int, [P, c_double, c_double_p]),
+}
+
+# Status codes (error.h); values are ABI.  HUNTING_ECANCELLED is 1.0.
+STATUS = {
+    0: "HUNTING_OK", -1: "HUNTING_ENULL", -2: "HUNTING_ENOMEM", -3: "HUNTING_ENONFINITE",
+    -4: "HUNTING_ERANGE", -5: "HUNTING_EINVAL", -6: "HUNTING_EUNKNOWN", -7: "HUNTING_EEMPTY",
+    -8: "HUNTING_EUNSORTED", -9: "HUNTING_EIO", -10: "HUNTING_EPARSE", -11: "HUNTING_ECONVERGE",
+    -12: "HUNTING_ESINGULAR", -13: "HUNTING_ELAPACK", -14: "HUNTING_ECALLBACK",
+    -15: "HUNTING_ENOTHOPF", -16: "HUNTING_EDIM", -17: "HUNTING_EBUDGET",
+    -18: "HUNTING_ECANCELLED",
+}
+HUNTING_ECALLBACK = -14
+
+# Enumerations the package needs (values are ABI; names from the headers).
+WHEELSET_V = 0
+WHEELSET_Y = 0
+EXTRAPOLATE = {"linear": 0, "constant": 1}
+CYCLE_STOP = {0: "amplitude", 1: "param", 2: "points", 3: "period", 4: "failed", 5: "budget",
+              6: "joined"}
+# enum hunting_cycle_option: the names are the CLI's and the 1.0 option names.
+CYCLE_OPTIONS = {
+    "pmin": 0, "pmax": 1, "max_amplitude": 2, "amplitude_component": 3,
+    "amplitude_scale": 4, "param_scale": 5, "ds": 6, "ds_min": 7, "ds_max": 8,
+    "max_points": 9, "rtol": 11, "ntst": 12, "ncol": 13, "max_steps": 14,
+    "max_evals": 15, "pd_depth": 16,
+}
+
+
+def _candidates():
+    here = os.path.dirname(os.path.abspath(__file__))
+    for name in ("libhunting.so.1", "libhunting.so", "libhunting.so.0"):
+        path = os.path.join(here, name)
+        if os.path.exists(path):
+            yield path
+    for soname in _SONAMES:
+        yield soname
+    found = ctypes.util.find_library("hunting")
+    if found:
+        yield found
+    tree = os.path.join(os.path.dirname(os.path.dirname(here)), "build", "lib", "libhunting.so")
+    if os.path.exists(tree):
+        yield tree
+
+
+def _load():
+    env = os.environ.get("HUNTING_LIBRARY")
+    if env:
+        try:
+            return ctypes.CDLL(env), env
+        except OSError as e:
+            raise LibraryNotFound(f"HUNTING_LIBRARY={env!r} could not be loaded: {e}") from None
+    tried = []
+    for cand in _candidates():
+        try:
+            return ctypes.CDLL(cand), cand
+        except OSError as e:
+            tried.append(f"{cand}: {e}")
+    raise LibraryNotFound(
+        "libhunting was not found; install it (cmake --install), set HUNTING_LIBRARY to the "
+        "library's path, or put it next to the package. Tried:\n  " + "\n  ".join(tried))
+
+
+def _check_version(lib, path):
+    major_minor = lib.hunting_version_number()
+    major, minor = major_minor // 10000, (major_minor // 100) % 100
+    text = lib.hunting_version().decode()
+    if major == WRITTEN_FOR_MAJOR:
+        return text
+    if (major, minor) == PRE_RELEASE_ACCEPTED:
+        # Transitional: the prototypes of this module are the 0.3 headers'.
+        return text
+    raise VersionMismatch(
+        f"libhunting {text} loaded from {path}, but this Python package is written for "
+        f"libhunting {WRITTEN_FOR_MAJOR}.x (pre-release: {PRE_RELEASE_ACCEPTED[0]}."
+        f"{PRE_RELEASE_ACCEPTED[1]}); a different major version has a different ABI. "
+        f"Install a matching library or point HUNTING_LIBRARY at one.")
+
+
+def _declare(lib):
+    missing = []
+    for name, (res, args) in _PROTOTYPES.items():
+        try:
+            fn = getattr(lib, name)
+        except AttributeError:
+            missing.append(name)
+            continue
+        fn.restype = res
+        fn.argtypes = args
+    return missing
+
+
+lib, path = _load()
+lib.hunting_version.restype = c_char_p
+lib.hunting_version_number.restype = c_int
+version = _check_version(lib, path)
+_missing = _declare(lib)
+if _missing:
+    raise VersionMismatch(f"libhunting {version} at {path} lacks {', '.join(_missing)}")
+
+
+def bound_functions():
+    """The names of every C function this package binds (sorted)."""
+    return sorted(_PROTOTYPES)
+
+
+def last_error():
+    """hunting_last_error() of this thread, as text."""
+    return lib.hunting_last_error().decode(errors="replace")
+
+
+def strerror(status):
+    return lib.hunting_strerror(status).decode(errors="replace")
+
+
+def out_handle():
+    """A fresh handle out-pointer target (``ctypes.byref`` it)."""
+    return c_void_p()
+
+
+def dptr(arr):
+    """A double * to a C-contiguous float64 numpy array (None -> NULL)."""
+    if arr is None:
+        return None
+    return arr.ctypes.data_as(c_double_p)
+
+
+def iptr(arr):
+    return arr.ctypes.data_as(c_int_p)

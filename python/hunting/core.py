@@ -1,0 +1,862 @@
+"""Model objects over the library's opaque handles: Vehicle, Conicity,
+Flange, System (any smooth x' = f(x, p)), Wheelset (the built-in model).
+
+Every object owns one C handle: ``close()``, a ``with`` block or the garbage
+collector (a weakref finalizer) frees it, exactly once.  A closed object
+raises ValueError when used.
+"""
+
+import ctypes
+import weakref
+
+import numpy as np
+
+from . import _lib
+from ._lib import lib, c_double, c_int, c_size_t, c_long
+from .errors import HuntingError, make_error, check
+from .results import (HopfPoint, HopfPoints, SpecialPoint, Window, NonlinearCritical,
+                      CycleBranch, CurveSpecial, Curve, MapResult, Trajectory)
+
+_byref = ctypes.byref
+
+
+def _free_handle(free_fn, ptr, _keep):
+    # _keep: Python objects (ctypes callbacks, parent handles) that must live
+    # until the C handle is freed.
+    free_fn(ptr)
+
+
+class _Handle:
+    """Owner of one C handle."""
+
+    _free_name = None
+
+    def __init__(self, ptr, keep=()):
+        if not ptr:
+            raise ValueError("NULL handle")
+        self._ptr = ctypes.c_void_p(ptr)
+        self._finalizer = weakref.finalize(self, _free_handle, getattr(lib, self._free_name),
+                                           ptr, tuple(keep))
+
+    @property
+    def _h(self):
+        if not self._finalizer.alive:
+            raise ValueError(f"{type(self).__name__} is closed")
+        return self._ptr
+
+    def close(self):
+        """Free the C handle now (idempotent)."""
+        self._finalizer()
+
+    @property
+    def closed(self):
+        return not self._finalizer.alive
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+        return False
+
+
+def _create(fn_name, *args):
+    """Call a hunting_*_create(&out, ...) and return the new pointer value."""
+    out = ctypes.c_void_p()
+    check(getattr(lib, fn_name)(_byref(out), *args), fn_name)
+    return out.value
+
+
+def _vec(x, n=None, name="x"):
+    a = np.ascontiguousarray(np.asarray(x, dtype=np.float64).reshape(-1))
+    if n is not None and a.size != n:
+        raise ValueError(f"{name} must have {n} values, got {a.size}")
+    return a
+
+
+# --- Vehicle ------------------------------------------------------------------
+class Vehicle(_Handle):
+    """The ten wheelset parameters (vehicle.h), Table 1 defaults, SI units.
+
+    ``Vehicle(K1x=3e6)``; ``v["m"]``, ``v["m"] = 1800``; ``v.params`` (a dict).
+    """
+
+    _free_name = "hunting_vehicle_free"
+    NAMES = ("m", "J", "r0", "b", "b1", "K1x", "K1y", "f11", "f22", "W")
+
+    def __init__(self, **params):
+        super().__init__(_create("hunting_vehicle_create"))
+        for k, v in params.items():
+            self[k] = v
+
+    def __setitem__(self, name, value):
+        check(lib.hunting_vehicle_set_by_name(self._h, name.encode(), float(value)),
+              "hunting_vehicle_set_by_name")
+
+    def __getitem__(self, name):
+        v = c_double()
+        check(lib.hunting_vehicle_get_by_name(self._h, name.encode(), _byref(v)),
+              "hunting_vehicle_get_by_name")
+        return v.value
+
+    @property
+    def params(self):
+        return {k: self[k] for k in self.NAMES}
+
+
+# --- Conicity -----------------------------------------------------------------
+class Conicity(_Handle):
+    """An equivalent-conicity model lam(y) (conicity.h): y in metres, model data
+    in millimetres.  Constructors: ``Conicity.preset("lma-100k")``,
+    ``Conicity.constant(0.2)``, ``Conicity.gaussian(a, c_mm, s_mm)``,
+    ``Conicity.spline(y_mm, lam)``, ``Conicity.load_table(path)``,
+    ``Conicity.load_gaussian(path)``."""
+
+    _free_name = "hunting_conicity_free"
+
+    def __init__(self, _ptr, name=""):
+        super().__init__(_ptr)
+        self.name = name
+
+    @staticmethod
+    def presets():
+        return [lib.hunting_conicity_preset_name(i).decode()
+                for i in range(lib.hunting_conicity_preset_count())]
+
+    @classmethod
+    def preset(cls, name):
+        return cls(_create("hunting_conicity_create_preset", name.encode()), name)
+
+    @classmethod
+    def constant(cls, lam):
+        return cls(_create("hunting_conicity_create_constant", float(lam)), f"constant {lam}")
+
+    @classmethod
+    def gaussian(cls, a, c_mm, s_mm):
+        a, c, s = _vec(a, name="a"), _vec(c_mm, name="c_mm"), _vec(s_mm, name="s_mm")
+        if not a.size == c.size == s.size:
+            raise ValueError("a, c_mm and s_mm must have the same length")
+        return cls(_create("hunting_conicity_create_gaussian", a.size, _lib.dptr(a),
+                           _lib.dptr(c), _lib.dptr(s)), "gaussian")
+
+    @classmethod
+    def spline(cls, y_mm, lam, extrapolation="linear"):
+        y, l_ = _vec(y_mm, name="y_mm"), _vec(lam, name="lam")
+        if y.size != l_.size:
+            raise ValueError("y_mm and lam must have the same length")
+        return cls(_create("hunting_conicity_create_spline", y.size, _lib.dptr(y),
+                           _lib.dptr(l_), _lib.EXTRAPOLATE[extrapolation]), "spline")
+
+    @classmethod
+    def load_table(cls, path, extrapolation="linear"):
+        return cls(_create("hunting_conicity_load_table", str(path).encode(),
+                           _lib.EXTRAPOLATE[extrapolation]), str(path))
+
+    @classmethod
+    def load_gaussian(cls, path):
+        return cls(_create("hunting_conicity_load_gaussian", str(path).encode()), str(path))
+
+    def eval(self, y):
+        """lam and its first three derivatives at y [m]: an array (..., 4)."""
+        y = np.asarray(y, dtype=np.float64)
+        out = np.empty(y.shape + (4,))
+        d = np.empty(4)
+        for idx in np.ndindex(y.shape):
+            check(lib.hunting_conicity_eval(self._h, float(y[idx]), _lib.dptr(d)),
+                  "hunting_conicity_eval")
+            out[idx] = d
+        return out
+
+    def __call__(self, y):
+        """lam(y), y in metres (scalar or array)."""
+        return self.eval(y)[..., 0]
+
+
+# --- Flange -------------------------------------------------------------------
+class Flange(_Handle):
+    """A flange-force law Ft(y) (flange.h): ``Flange("exponential")`` (the
+    law's defaults by name: "exponential", "deadband", "smooth-deadband",
+    "none"), ``Flange.exponential(p1, q1)``, ``Flange.deadband(delta, k0)``,
+    ``Flange.smooth_deadband(delta, k0, eps)``."""
+
+    _free_name = "hunting_flange_free"
+
+    def __init__(self, name="exponential", _ptr=None):
+        if _ptr is None:
+            _ptr = _create("hunting_flange_create_by_name", name.encode())
+        super().__init__(_ptr)
+
+    @classmethod
+    def exponential(cls, p1, q1):
+        return cls(_ptr=_create("hunting_flange_create_exponential", float(p1), float(q1)))
+
+    @classmethod
+    def deadband(cls, delta, k0):
+        return cls(_ptr=_create("hunting_flange_create_deadband", float(delta), float(k0)))
+
+    @classmethod
+    def smooth_deadband(cls, delta, k0, eps):
+        return cls(_ptr=_create("hunting_flange_create_smooth_deadband", float(delta),
+                                float(k0), float(eps)))
+
+    @property
+    def name(self):
+        return lib.hunting_flange_name(self._h).decode()
+
+    def eval(self, y):
+        """Ft and its first three derivatives at y [m]: an array (..., 4)."""
+        y = np.asarray(y, dtype=np.float64)
+        out = np.empty(y.shape + (4,))
+        d = np.empty(4)
+        for idx in np.ndindex(y.shape):
+            check(lib.hunting_flange_eval(self._h, float(y[idx]), _lib.dptr(d)),
+                  "hunting_flange_eval")
+            out[idx] = d
+        return out
+
+    def __call__(self, y):
+        return self.eval(y)[..., 0]
+
+
+# --- Python callbacks ---------------------------------------------------------
+class RecoverableError(Exception):
+    """Raise from a Python model callback for a recoverable failure (e.g. a
+    state outside the model's domain): the callback returns > 0, the library
+    treats it as a failed step (retried smaller) instead of stopping."""
+
+
+class _Callbacks:
+    """ctypes callbacks around Python functions; exceptions are kept for the
+    caller (the first one of an analysis is re-raised after the C call)."""
+
+    def __init__(self, f, jac, n, npar):
+        self.n, self.npar = n, npar
+        self.pending = []
+        self.f, self.jac = f, jac
+        self.rhs_c = _lib.RHS_FN(self._rhs)
+        self.jac_c = _lib.JACOBIAN_FN(self._jac) if jac is not None else None
+
+    def _arrays(self, x, p):
+        xa = np.ctypeslib.as_array(x, shape=(self.n,)).copy()
+        pa = (np.ctypeslib.as_array(p, shape=(self.npar,)).copy() if self.npar
+              else np.empty(0))
+        return xa, pa
+
+    def _rhs(self, x, p, out, _user):
+        try:
+            xa, pa = self._arrays(x, p)
+            r = np.asarray(self.f(xa, pa), dtype=np.float64)
+            if r.shape != (self.n,):
+                raise ValueError(f"the right-hand side returned shape {r.shape}, "
+                                 f"expected ({self.n},)")
+            np.ctypeslib.as_array(out, shape=(self.n,))[:] = r
+            return 0
+        except RecoverableError:
+            return 1
+        except BaseException as e:  # noqa: B902 - every exception goes to the caller
+            self.pending.append(e)
+            return -1
+
+    def _jac(self, x, p, out, _user):
+        try:
+            xa, pa = self._arrays(x, p)
+            r = np.asarray(self.jac(xa, pa), dtype=np.float64)
+            n = self.n
+            if r.shape != (n, n):
+                raise ValueError(f"the Jacobian returned shape {r.shape}, expected ({n}, {n})")
+            # column-major: jac[i + n j] = df_i/dx_j
+            np.ctypeslib.as_array(out, shape=(n * n,))[:] = r.reshape(-1, order="F")
+            return 0
+        except RecoverableError:
+            return 1
+        except BaseException as e:  # noqa: B902
+            self.pending.append(e)
+            return -1
+
+
+def _param_index(system, p):
+    if isinstance(p, (int, np.integer)):
+        if not 0 <= p < system.nparams:
+            raise IndexError(f"parameter index {p} out of range 0..{system.nparams - 1}")
+        return int(p)
+    i = c_size_t()
+    check(lib.hunting_system_param_index(system._h, str(p).encode(), _byref(i)),
+          "hunting_system_param_index")
+    return i.value
+
+
+class _CycleOptions(_Handle):
+    """hunting_cycle_options with the names of _lib.CYCLE_OPTIONS."""
+
+    _free_name = "hunting_cycle_options_free"
+
+    def __init__(self, wheelset, options):
+        super().__init__(_create("hunting_cycle_options_create"))
+        if wheelset:
+            check(lib.hunting_cycle_options_wheelset(self._h), "hunting_cycle_options_wheelset")
+        for k, v in options.items():
+            if k not in _lib.CYCLE_OPTIONS:
+                raise TypeError(f"unknown cycle option {k!r}; known: "
+                                f"{', '.join(sorted(_lib.CYCLE_OPTIONS))}")
+            check(lib.hunting_cycle_options_set(self._h, _lib.CYCLE_OPTIONS[k], float(v)),
+                  "hunting_cycle_options_set")
+
+    def get(self, name):
+        v = c_double()
+        check(lib.hunting_cycle_options_get(self._h, _lib.CYCLE_OPTIONS[name], _byref(v)),
+              "hunting_cycle_options_get")
+        return v.value
+
+
+# --- System -------------------------------------------------------------------
+class System(_Handle):
+    """A smooth dynamical system x' = f(x, p) (system.h) and its analyses.
+
+    Build one with ``System.from_python(f, jac=None, params=..., dim=n)`` or
+    use the built-in ``Wheelset``.  Parameters: ``s["name"]``,
+    ``s["name"] = value``, ``s.params`` (dict), ``s.param_names``.
+    """
+
+    _free_name = "hunting_system_free"
+
+    def __init__(self, _ptr, _callbacks=None, _keep=()):
+        keep = tuple(_keep) + ((_callbacks,) if _callbacks is not None else ())
+        super().__init__(_ptr, keep)
+        self._callbacks = _callbacks
+
+    # construction
+    @classmethod
+    def from_python(cls, f, jac=None, params=None, dim=None):
+        """A system whose right-hand side (and optionally Jacobian) are Python.
+
+        ``f(x, p)`` returns dx/dt (n values) for state x and parameter vector p
+        (numpy arrays, copies); ``jac(x, p)`` returns the n x n matrix
+        J[i, j] = d f_i / d x_j.  ``params``: a dict {name: value} (or pairs),
+        in the order of p.  ``dim``: the state dimension n.  Higher
+        derivatives (and a missing Jacobian) use the library's documented
+        finite differences.  An exception raised in a callback stops the
+        analysis (the library's callback status) and is re-raised by the
+        analysis call with its traceback; ``RecoverableError`` instead asks
+        the library to retry with a smaller step.
+        """
+        if dim is None or int(dim) < 1:
+            raise ValueError("dim (the state dimension, >= 1) is required")
+        n = int(dim)
+        items = list(params.items()) if isinstance(params, dict) else list(params or [])
+        names = [str(k) for k, _ in items]
+        values = np.array([float(v) for _, v in items], dtype=np.float64)
+        cb = _Callbacks(f, jac, n, len(names))
+        cnames = (ctypes.c_char_p * max(1, len(names)))(*[s.encode() for s in names])
+        out = ctypes.c_void_p()
+        st = lib.hunting_system_create(_byref(out), n, len(names),
+                                       cnames if names else None,
+                                       _lib.dptr(values) if names else None, cb.rhs_c, None)
+        check(st, "hunting_system_create")
+        self = cls(out.value, cb)
+        if cb.jac_c is not None:
+            check(lib.hunting_system_set_jacobian(self._h, cb.jac_c),
+                  "hunting_system_set_jacobian")
+        return self
+
+    def copy(self):
+        return type(self)._from_copy(self)
+
+    @classmethod
+    def _from_copy(cls, src):
+        ptr = _create("hunting_system_copy", src._h)
+        obj = System.__new__(cls)
+        System.__init__(obj, ptr, src._callbacks)
+        return obj
+
+    # a C call that may run Python callbacks
+    def _call(self, name, *args):
+        cb = self._callbacks
+        if cb is not None:
+            cb.pending.clear()
+        st = getattr(lib, name)(*args)
+        if cb is not None and cb.pending:
+            exc = cb.pending[0]
+            cb.pending.clear()
+            return st, exc
+        return st, None
+
+    def _run(self, name, *args, partial=None):
+        """Call; raise the callback's exception, or the status's HuntingError
+        (with ``result`` = partial() when given and the handle exists)."""
+        st, exc = self._call(name, *args)
+        if exc is not None:
+            raise exc.with_traceback(exc.__traceback__)
+        if st != 0:
+            err = make_error(st, name)
+            if partial is not None:
+                err.result = partial()
+            raise err
+
+    # metadata and parameters
+    @property
+    def dim(self):
+        return lib.hunting_system_dim(self._h)
+
+    @property
+    def nparams(self):
+        return lib.hunting_system_nparams(self._h)
+
+    @property
+    def param_names(self):
+        return [lib.hunting_system_param_name(self._h, i).decode() for i in range(self.nparams)]
+
+    def param_index(self, name):
+        return _param_index(self, name)
+
+    def __getitem__(self, name):
+        v = c_double()
+        check(lib.hunting_system_get_param(self._h, _param_index(self, name), _byref(v)),
+              "hunting_system_get_param")
+        return v.value
+
+    def __setitem__(self, name, value):
+        check(lib.hunting_system_set_param(self._h, _param_index(self, name), float(value)),
+              "hunting_system_set_param")
+
+    @property
+    def params(self):
+        return {k: self[i] for i, k in enumerate(self.param_names)}
+
+    def set(self, **params):
+        for k, v in params.items():
+            self[k] = v
+        return self
+
+    # evaluation
+    def rhs(self, x):
+        x = _vec(x, self.dim)
+        f = np.empty(self.dim)
+        self._run("hunting_system_rhs", self._h, _lib.dptr(x), _lib.dptr(f))
+        return f
+
+    def jacobian(self, x):
+        """J[i, j] = d f_i / d x_j (analytic, or the library's finite differences)."""
+        n = self.dim
+        x = _vec(x, n)
+        j = np.empty(n * n)
+        self._run("hunting_system_jacobian", self._h, _lib.dptr(x), _lib.dptr(j))
+        return j.reshape((n, n), order="F")
+
+    def eigenvalues(self, x):
+        """Eigenvalues of the Jacobian at x, by decreasing real part (complex)."""
+        n = self.dim
+        x = _vec(x, n)
+        re, im = np.empty(n), np.empty(n)
+        self._run("hunting_eigenvalues", self._h, _lib.dptr(x), _lib.dptr(re), _lib.dptr(im))
+        return re + 1j * im
+
+    def equilibrium(self, x0=None):
+        """An equilibrium by Newton's method from the guess x0 (default 0)."""
+        x = _vec(np.zeros(self.dim) if x0 is None else x0, self.dim).copy()
+        self._run("hunting_equilibrium_solve", self._h, _lib.dptr(x))
+        return x
+
+    def lyapunov(self, x):
+        """(omega, l1, c1_real) at an equilibrium x with an imaginary pair."""
+        x = _vec(x, self.dim)
+        om, l1, c1 = c_double(), c_double(), c_double()
+        self._run("hunting_lyapunov_first", self._h, _lib.dptr(x), _byref(om), _byref(l1),
+                  _byref(c1))
+        return om.value, l1.value, c1.value
+
+    def equilibrium_folds(self, param, p0, pmin, pmax, x0=None, direction=+1, cap=64):
+        """Folds of the equilibrium branch: (p values, states (k, n))."""
+        ip, n = _param_index(self, param), self.dim
+        x0 = None if x0 is None else _vec(x0, n)
+        pf, xf, nf = np.empty(cap), np.empty(cap * n), c_size_t()
+        self._run("hunting_equilibrium_folds", self._h, ip, float(p0), _lib.dptr(x0),
+                  int(direction), float(pmin), float(pmax), cap, _lib.dptr(pf), _lib.dptr(xf),
+                  _byref(nf))
+        k = min(cap, nf.value)
+        return pf[:k].copy(), xf[:k * n].reshape(k, n).copy()
+
+    # analyses
+    def hopf(self, param, pmin, pmax, x0=None, ngrid=0):
+        """Every Hopf point of the equilibrium branch in ``param`` on
+        [pmin, pmax], followed from x0 (default: the origin) at pmin
+        (hunting_hopf_find).  Returns HopfPoints (empty when there is none)."""
+        ip = _param_index(self, param)
+        x0 = None if x0 is None else _vec(x0, self.dim)
+        out = ctypes.c_void_p()
+        self._run("hunting_hopf_find", self._h, ip, float(pmin), float(pmax), _lib.dptr(x0),
+                  int(ngrid), _byref(out))
+        handle = _HopfList(out.value)
+        return HopfPoints(self, ip, _read_hopf(handle, self.dim), handle)
+
+    def cycles(self, hopf, index=0, **options):
+        """The branch of limit cycles born at Hopf point ``index`` of ``hopf``
+        (HopfPoints of this system, or a HopfPoint of it), continued with the
+        cycle options given by name (pmin, pmax, max_amplitude,
+        amplitude_component, amplitude_scale, param_scale, ds, ds_min, ds_max,
+        max_points, rtol, ntst, ncol, max_steps, max_evals, pd_depth).  When
+        the continuation fails after the start, the HuntingError carries the
+        branch computed so far as ``result``."""
+        if isinstance(hopf, HopfPoint):
+            raise TypeError("pass the HopfPoints and the index: cycles(h, i)")
+        return self._cycles(hopf, index, False, options)
+
+    def _cycles(self, hopf, index, wheelset, options):
+        if hopf._system is not self and hopf._system._h.value != self._h.value:
+            raise ValueError("the Hopf points belong to another system")
+        if not 0 <= index < len(hopf):
+            raise IndexError(f"Hopf point {index} of {len(hopf)}")
+        opt = _CycleOptions(wheelset, options)
+        comp = int(opt.get("amplitude_component"))
+        out = ctypes.c_void_p()
+        with opt:
+            st, exc = self._call("hunting_cycles_from_hopf", self._h, hopf.param_index,
+                                 hopf._handle._h, index, opt._h, _byref(out))
+        if not out.value:
+            if exc is not None:
+                raise exc.with_traceback(exc.__traceback__)
+            check(st, "hunting_cycles_from_hopf")
+            raise HuntingError(-1, "hunting_cycles_from_hopf", "no branch returned")
+        try:
+            hp = hopf[index]
+            branch = _read_branch(out.value, self.dim, comp, hp.state, hp.param, primary=True)
+        finally:
+            lib.hunting_cycle_branch_free(out.value)
+        if exc is not None:
+            raise exc.with_traceback(exc.__traceback__)
+        if st != 0:
+            raise make_error(st, "hunting_cycles_from_hopf", branch)
+        return branch
+
+    def hopf_curve(self, p1, p2, p1min, p1max, p2_from, p2_to, x0=None, scale1=1.0,
+                   scale2=1.0, max_points=0):
+        """The Hopf curve in (p1, p2) from the lowest Hopf point in p1 on
+        [p1min, p1max] at p2 = p2_from towards p2_to (hunting_hopf_curve)."""
+        i1, i2 = _param_index(self, p1), _param_index(self, p2)
+        x0 = None if x0 is None else _vec(x0, self.dim)
+        out = ctypes.c_void_p()
+        keep = dict(i1=i1, i2=i2, p1min=float(p1min), p1max=float(p1max), x0=x0,
+                    p2_to=float(p2_to))
+        return self._curve("hunting_hopf_curve", "hopf", (self.param_names[i1],
+                           self.param_names[i2]), out, keep,
+                           self._h, i1, i2, float(p1min), float(p1max), _lib.dptr(x0),
+                           float(p2_from), float(p2_to), float(scale1), float(scale2),
+                           int(max_points), _byref(out))
+
+    def critical_line(self, p1, p2, p3, p1range, p2range, p3range, p3_from, x0=None,
+                      max_points=0):
+        """The critical line (generalised Hopf points) in (p2, p3), p1 solved in
+        p1range (hunting_critical_line); ranges are (min, max) pairs."""
+        i1, i2, i3 = (_param_index(self, p) for p in (p1, p2, p3))
+        x0 = None if x0 is None else _vec(x0, self.dim)
+        out = ctypes.c_void_p()
+        names = tuple(self.param_names[i] for i in (i1, i2, i3))
+        return self._curve("hunting_critical_line", "critical-line", names, out, False,
+                           self._h, i1, i2, i3, float(p1range[0]), float(p1range[1]),
+                           _lib.dptr(x0), float(p2range[0]), float(p2range[1]),
+                           float(p3range[0]), float(p3range[1]), float(p3_from),
+                           int(max_points), _byref(out))
+
+    def fold_curve(self, hopf_curve, gh=0, p2_to=None, npts=8, **options):
+        """The curve of folds of cycles (hunting_fold_curve) from generalised
+        Hopf point ``gh`` (its number among the GH points) of ``hopf_curve``
+        (a Curve from this system's hopf_curve), towards p2_to (default: the
+        Hopf curve's p2_to) at npts values of p2; cycle options by name as in
+        cycles() (pmin/pmax are replaced by the Hopf curve's p1 range)."""
+        if hopf_curve.kind != "hopf" or hopf_curve._handle is None:
+            raise ValueError("fold_curve needs a Curve returned by hopf_curve()")
+        hc, a = hopf_curve._handle, hopf_curve._args
+        gh_index = [j for j, sp in enumerate(hopf_curve.specials) if sp.type == "GH"]
+        if not 0 <= gh < len(gh_index):
+            raise ValueError(f"the Hopf curve has {len(gh_index)} GH point(s), asked for "
+                             f"number {gh}")
+        opt = _CycleOptions(self._is_wheelset, options)
+        out = ctypes.c_void_p()
+        with opt:
+            return self._curve("hunting_fold_curve", "fold", hopf_curve.names, out, False,
+                               self._h, a["i1"], a["i2"], a["p1min"], a["p1max"],
+                               _lib.dptr(a["x0"]), hc._h, gh_index[gh],
+                               float(a["p2_to"] if p2_to is None else p2_to), int(npts),
+                               opt._h, _byref(out))
+
+    _is_wheelset = False
+
+    def _curve(self, name, kind, names, out, keep, *args):
+        st, exc = self._call(name, *args)
+        curve = None
+        if out.value:
+            if keep is not False:
+                handle = _CurveHandle(out.value)
+                curve = _read_curve(handle._h, kind, names)
+                curve._handle, curve._args = handle, keep
+            else:
+                try:
+                    curve = _read_curve(out.value, kind, names)
+                finally:
+                    lib.hunting_curve_free(out.value)
+        if exc is not None:
+            raise exc.with_traceback(exc.__traceback__)
+        if st != 0:
+            raise make_error(st, name, curve)
+        return curve
+
+    def map(self, p1, p2, p3, p1range, p2grid, p3grid, x0=None, threads=0):
+        """The lowest Hopf point in p1 on p1range = (min, max) over the grid
+        p2grid = (a, b, n2) x p3grid = (a, b, n3) (hunting_map_status), on
+        ``threads`` threads (0: all cores).  Failed cells: see
+        MapResult.status; when any cell failed a HuntingError is raised with
+        the MapResult as ``result``."""
+        i1, i2, i3 = (_param_index(self, p) for p in (p1, p2, p3))
+        x0 = None if x0 is None else _vec(x0, self.dim)
+        (a2, b2, n2), (a3, b3, n3) = p2grid, p3grid
+        n2, n3 = int(n2), int(n3)
+        p1o, l1o = np.empty(n2 * n3), np.empty(n2 * n3)
+        so = np.zeros(n2 * n3, dtype=np.intc)
+        names = tuple(self.param_names[i] for i in (i1, i2, i3))
+
+        def result():
+            g2 = np.array([a2]) if n2 == 1 else np.linspace(a2, b2, n2)
+            g3 = np.array([a3]) if n3 == 1 else np.linspace(a3, b3, n3)
+            return MapResult(names, g2, g3, p1o.reshape(n3, n2), l1o.reshape(n3, n2),
+                             so.reshape(n3, n2))
+
+        self._run("hunting_map_status", self._h, i1, i2, i3, float(p1range[0]),
+                  float(p1range[1]), _lib.dptr(x0), float(a2), float(b2), n2, float(a3),
+                  float(b3), n3, int(threads), _lib.dptr(p1o), _lib.dptr(l1o), _lib.iptr(so),
+                  partial=result)
+        return result()
+
+    def simulate(self, x0, t1, t0=0.0, rtol=1e-9, atol=1e-12, max_steps=0, samples=None):
+        """Integrate from x0 at t0 to t1 (hunting_integrate, Dormand-Prince 5(4)).
+
+        Returns a Trajectory at every accepted step, or at ``samples`` equally
+        spaced times (dense output).  A run that stops early (step budget,
+        step size) raises the HuntingError with the part computed as
+        ``result``."""
+        x0 = _vec(x0, self.dim)
+        out = ctypes.c_void_p()
+        st, exc = self._call("hunting_integrate", self._h, _lib.dptr(x0), float(t0), float(t1),
+                             float(rtol), float(atol), int(max_steps), _byref(out))
+        traj = None
+        if out.value:
+            try:
+                traj = _read_trajectory(out.value, self.dim, samples, t0, t1, st)
+            finally:
+                lib.hunting_trajectory_free(out.value)
+        if exc is not None:
+            raise exc.with_traceback(exc.__traceback__)
+        if st != 0:
+            raise make_error(st, "hunting_integrate", traj)
+        return traj
+
+
+class Wheelset(System):
+    """The built-in single wheelset (wheelset.h): state (y, y', psi, psi').
+
+    ``Wheelset(preset="lma-100k", K1x=3e6)``: the Table 1 vehicle, the
+    preset's conicity fit (or ``conicity=`` a Conicity), the flange law
+    (``flange=`` a Flange or a law name; default "exponential"), any system
+    parameter by name (the speed "v", the vehicle's "m" ... "W",
+    "lam_scale").  Speeds in m/s, lengths in m.
+    """
+
+    _is_wheelset = True
+
+    def __init__(self, preset="lma-100k", conicity=None, flange="exponential", vehicle=None,
+                 speed=5.0, **params):
+        own = []
+        if vehicle is None:
+            vehicle = Vehicle()
+            own.append(vehicle)
+        if conicity is None:
+            conicity = Conicity.preset(preset)
+            own.append(conicity)
+        if not isinstance(flange, Flange):
+            flange = Flange(flange)
+            own.append(flange)
+        try:
+            ptr = _create("hunting_wheelset_create", vehicle._h, conicity._h, flange._h,
+                          float(speed))
+        finally:
+            for o in own:
+                o.close()
+        super().__init__(ptr)
+        self.preset = preset if conicity is None else getattr(conicity, "name", preset)
+        self.set(**params)
+
+    @classmethod
+    def _from_copy(cls, src):
+        ptr = _create("hunting_system_copy", src._h)
+        obj = cls.__new__(cls)
+        System.__init__(obj, ptr)
+        obj.preset = src.preset
+        return obj
+
+    def hopf(self, vmin=5.0, vmax=200.0, param="v", x0=None, ngrid=0):
+        """Hopf points in ``param`` (the speed by default) on [vmin, vmax]."""
+        return System.hopf(self, param, vmin, vmax, x0=x0, ngrid=ngrid)
+
+    def cycles(self, hopf=None, index=None, **options):
+        """Cycles born at Hopf point ``index`` of ``hopf`` with the wheelset's
+        cycle options (hunting_cycle_options_wheelset: 5..200 m/s, 15 mm of
+        y, 1 mm / 1 m/s scales), overridden by name.  ``ws.cycles()`` with
+        no Hopf points runs the library's report (1.0: hunting_report_run),
+        PENDING until that is bound."""
+        if hopf is None or index is None:
+            from .results import PendingError
+            raise PendingError(
+                "Wheelset.cycles() without a Hopf point needs the libhunting 1.0 report "
+                "layer (hunting_report_run / hunting_report_critical); not bound yet. "
+                "Pass the HopfPoints and the index: ws.cycles(h, i).")
+        return self._cycles(hopf, index, True, options)
+
+
+# --- result readers -------------------------------------------------------------
+class _HopfList(_Handle):
+    _free_name = "hunting_hopf_list_free"
+
+
+class _CurveHandle(_Handle):
+    _free_name = "hunting_curve_free"
+
+
+def _read_hopf(handle, n):
+    h = handle._h
+    pts = []
+    for i in range(lib.hunting_hopf_count(h)):
+        p, om, l1, c1, dmu = c_double(), c_double(), c_double(), c_double(), c_double()
+        t, cnt = c_int(), c_size_t()
+        check(lib.hunting_hopf_param(h, i, _byref(p)), "hunting_hopf_param")
+        check(lib.hunting_hopf_omega(h, i, _byref(om)), "hunting_hopf_omega")
+        check(lib.hunting_hopf_lyapunov(h, i, _byref(l1), _byref(c1)), "hunting_hopf_lyapunov")
+        check(lib.hunting_hopf_type(h, i, _byref(t)), "hunting_hopf_type")
+        check(lib.hunting_hopf_transversality(h, i, _byref(dmu)), "hunting_hopf_transversality")
+        check(lib.hunting_hopf_unstable_count(h, i, _byref(cnt)), "hunting_hopf_unstable_count")
+        x = np.empty(n)
+        check(lib.hunting_hopf_state(h, i, _lib.dptr(x)), "hunting_hopf_state")
+        coeff = np.empty(n)
+        side = 0
+        for k in range(n):
+            a, s = c_double(), c_double()
+            check(lib.hunting_hopf_amplitude(h, i, k, _byref(a), _byref(s)),
+                  "hunting_hopf_amplitude")
+            coeff[k], side = a.value, int(s.value)
+        tn = lib.hunting_hopf_type_name(t.value)
+        pts.append(HopfPoint(i, p.value, om.value, l1.value, c1.value,
+                             tn.decode() if tn else f"type {t.value}", x, dmu.value, cnt.value,
+                             coeff, side))
+    return pts
+
+
+def _special_name(fn, t):
+    s = fn(t)
+    return s.decode() if s else f"type {t}"
+
+
+def _read_branch(b, n, comp, x_hopf, p_hopf, primary):
+    m = lib.hunting_cycle_count(b)
+    param, period = np.empty(m), np.empty(m)
+    stable, ferr = np.zeros(m, dtype=bool), np.empty(m)
+    xmin, xmax, state = np.empty((m, n)), np.empty((m, n)), np.empty((m, n))
+    mult = np.empty((m, n), dtype=complex)
+    re, im, row = np.empty(n), np.empty(n), np.empty(n)
+    for i in range(m):
+        p, T, s, e = c_double(), c_double(), c_int(), c_double()
+        check(lib.hunting_cycle_point(b, i, _byref(p), _byref(T), _byref(s)),
+              "hunting_cycle_point")
+        param[i], period[i], stable[i] = p.value, T.value, bool(s.value)
+        check(lib.hunting_cycle_floquet_error(b, i, _byref(e)), "hunting_cycle_floquet_error")
+        ferr[i] = e.value
+        for k in range(n):
+            lo, hi = c_double(), c_double()
+            check(lib.hunting_cycle_extent(b, i, k, _byref(lo), _byref(hi)),
+                  "hunting_cycle_extent")
+            xmin[i, k], xmax[i, k] = lo.value, hi.value
+        check(lib.hunting_cycle_state(b, i, _lib.dptr(row)), "hunting_cycle_state")
+        state[i] = row
+        check(lib.hunting_cycle_multipliers(b, i, _lib.dptr(re), _lib.dptr(im)),
+              "hunting_cycle_multipliers")
+        mult[i] = re + 1j * im
+    amp = np.maximum(np.abs(xmax[:, comp] - x_hopf[comp]), np.abs(xmin[:, comp] - x_hopf[comp]))
+    specials = []
+    for j in range(lib.hunting_cycle_special_count(b)):
+        t, p, T, a, after = c_int(), c_double(), c_double(), c_double(), c_size_t()
+        check(lib.hunting_cycle_special(b, j, _byref(t), _byref(p), _byref(T), _byref(a),
+                                        _byref(after)), "hunting_cycle_special")
+        specials.append(SpecialPoint(_special_name(lib.hunting_cycle_special_name, t.value),
+                                     p.value, T.value, a.value, after.value))
+    windows = []
+    for j in range(lib.hunting_cycle_window_count(b)):
+        f, to, ft, tt = c_double(), c_double(), c_int(), c_int()
+        check(lib.hunting_cycle_window(b, j, _byref(f), _byref(to), _byref(ft), _byref(tt)),
+              "hunting_cycle_window")
+        windows.append(Window(f.value, to.value,
+                              _special_name(lib.hunting_cycle_special_name, ft.value),
+                              _special_name(lib.hunting_cycle_special_name, tt.value)))
+    r = c_int()
+    check(lib.hunting_cycle_stop_reason(b, _byref(r)), "hunting_cycle_stop_reason")
+    rhs, jac, steps = c_long(), c_long(), c_long()
+    check(lib.hunting_cycle_evaluations(b, _byref(rhs), _byref(jac), _byref(steps)),
+          "hunting_cycle_evaluations")
+    mul, par, ot, op = c_size_t(), c_size_t(), c_int(), c_double()
+    check(lib.hunting_cycle_origin(b, _byref(mul), _byref(par), _byref(ot), _byref(op)),
+          "hunting_cycle_origin")
+    found, vp, va, fold, br = c_int(), c_double(), c_double(), c_int(), c_size_t()
+    check(lib.hunting_cycle_nonlinear_critical_all(b, _byref(found), _byref(vp), _byref(va),
+                                                   _byref(fold), _byref(br)),
+          "hunting_cycle_nonlinear_critical_all")
+    nc = NonlinearCritical(bool(found.value), vp.value if found.value else None,
+                           va.value if found.value else None, bool(fold.value), br.value)
+    secondary = []
+    if primary:
+        for k in range(lib.hunting_cycle_branch_count(b)):
+            sub = ctypes.c_void_p()
+            check(lib.hunting_cycle_secondary(b, k, _byref(sub)), "hunting_cycle_secondary")
+            secondary.append(_read_branch(sub.value, n, comp, x_hopf, p_hopf, primary=False))
+    return CycleBranch(param, period, stable, ferr, xmin, xmax, state, mult, amp, comp,
+                       specials, windows, _lib.CYCLE_STOP.get(r.value, str(r.value)),
+                       mul.value, (_special_name(lib.hunting_cycle_special_name, ot.value),
+                                   op.value),
+                       (rhs.value, jac.value, steps.value), nc, secondary, p_hopf)
+
+
+def _curve_special(c, j):
+    t, p1, p2, l2, c2, after = (c_int(), c_double(), c_double(), c_double(), c_double(),
+                                c_size_t())
+    check(lib.hunting_curve_special(c, j, _byref(t), _byref(p1), _byref(p2), _byref(l2),
+                                    _byref(c2), _byref(after)), "hunting_curve_special")
+    return CurveSpecial(_special_name(lib.hunting_curve_special_name, t.value), p1.value,
+                        p2.value, l2.value, c2.value, after.value)
+
+
+def _read_curve(c, kind, names):
+    m = lib.hunting_curve_count(c)
+    cols = np.empty((7, m))
+    vals = [c_double() for _ in range(7)]
+    for i in range(m):
+        check(lib.hunting_curve_point(c, i, *[_byref(v) for v in vals[:6]]),
+              "hunting_curve_point")
+        check(lib.hunting_curve_amplitude(c, i, _byref(vals[6])), "hunting_curve_amplitude")
+        cols[:, i] = [v.value for v in vals]
+    specials = [_curve_special(c, j) for j in range(lib.hunting_curve_special_count(c))]
+    return Curve(kind, names, *cols, specials)
+
+
+def _read_trajectory(tr, n, samples, t0, t1, st):
+    m = lib.hunting_trajectory_count(tr)
+    x, tt = np.empty(n), c_double()
+    if samples is None or st != 0:
+        ts, xs = np.empty(m), np.empty((m, n))
+        for i in range(m):
+            check(lib.hunting_trajectory_point(tr, i, _byref(tt), _lib.dptr(x)),
+                  "hunting_trajectory_point")
+            ts[i], xs[i] = tt.value, x
+    else:
+        ts = np.linspace(t0, t1, int(samples))
+        xs = np.empty((ts.size, n))
+        for i, t in enumerate(ts):
+            check(lib.hunting_trajectory_eval(tr, float(t), _lib.dptr(x)),
+                  "hunting_trajectory_eval")
+            xs[i] = x
+    return Trajectory(ts, xs, st)
+
+

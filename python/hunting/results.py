@@ -1,0 +1,278 @@
+"""Results of the analyses: dataclasses whose array fields are numpy arrays.
+
+Every value is copied out of the library's result handle when the result is
+built; the handle itself is kept only where a later analysis needs it (a Hopf
+list, for the cycles born at one of its points) and freed with the result.
+"""
+
+from dataclasses import dataclass, field
+from typing import List, Optional, Tuple
+
+import numpy as np
+
+
+class PendingError(NotImplementedError):
+    """A feature that waits for the libhunting 1.0 C API (named in the message)."""
+
+
+@dataclass(frozen=True)
+class HopfPoint:
+    """One Hopf point of an equilibrium branch (hopf.h conventions).
+
+    ``param``: the parameter value p_H (``speed`` is the same, for the
+    wheelset's speed); ``omega`` [rad per time unit]; ``l1`` (Kuznetsov /
+    AUTO-07p) and ``c1_real`` (MatCont) first Lyapunov coefficients; ``type``
+    "supercritical", "degenerate" or "subcritical"; ``state`` the equilibrium;
+    ``transversality`` mu' = d Re(lambda)/dp; ``unstable_count`` eigenvalues
+    with positive real part besides the critical pair; ``amplitude_coeff`` a_k
+    for every state component and ``amplitude_side`` (+1: the cycle exists for
+    p > p_H, -1 below, 0 at a degenerate point) of the normal-form amplitude
+    prediction a_k sqrt(|p - p_H|).
+    """
+    index: int
+    param: float
+    omega: float
+    l1: float
+    c1_real: float
+    type: str
+    state: np.ndarray
+    transversality: float
+    unstable_count: int
+    amplitude_coeff: np.ndarray
+    amplitude_side: int
+
+    @property
+    def speed(self):
+        return self.param
+
+    @property
+    def frequency(self):
+        """omega / (2 pi) [cycles per time unit: Hz for the wheelset]."""
+        return self.omega / (2.0 * np.pi)
+
+
+class HopfPoints:
+    """The Hopf points found on [pmin, pmax], in increasing parameter order.
+
+    A sequence of HopfPoint (``len``, indexing, iteration) with the columns
+    as arrays (``param``, ``omega``, ``l1``, ``c1_real``, ``type``) and
+    ``critical``: the point where the equilibrium loses stability, by the
+    library's rule (the 1.0 report layer, hunting_report_critical).
+    """
+
+    def __init__(self, system, param_index, points, handle, critical=None):
+        self._system = system
+        self.param_index = param_index
+        self.param_name = system.param_names[param_index]
+        self.points = list(points)
+        self._handle = handle  # owns the C list (freed with this object)
+        self._critical = critical
+
+    def __len__(self):
+        return len(self.points)
+
+    def __getitem__(self, i):
+        return self.points[i]
+
+    def __iter__(self):
+        return iter(self.points)
+
+    def __repr__(self):
+        body = ", ".join(f"{p.param:.6g} ({p.type})" for p in self.points)
+        return f"<HopfPoints in {self.param_name}: [{body}]>"
+
+    def _column(self, name, dtype=float):
+        return np.array([getattr(p, name) for p in self.points], dtype=dtype)
+
+    @property
+    def param(self):
+        return self._column("param")
+
+    @property
+    def omega(self):
+        return self._column("omega")
+
+    @property
+    def l1(self):
+        return self._column("l1")
+
+    @property
+    def c1_real(self):
+        return self._column("c1_real")
+
+    @property
+    def type(self):
+        return [p.type for p in self.points]
+
+    @property
+    def critical(self):
+        """The first loss of stability, by the library's documented rule.
+
+        PENDING: the rule is the 1.0 report layer's hunting_report_critical
+        (include/hunting/report.h), not yet in the loaded library; this
+        package does not decide it in Python.
+        """
+        if self._critical is None:
+            raise PendingError(
+                "HopfPoints.critical needs the libhunting 1.0 report layer "
+                "(hunting_report_critical); not bound yet. Choose a point yourself "
+                "(e.g. by unstable_count) meanwhile.")
+        return self._critical
+
+
+@dataclass(frozen=True)
+class SpecialPoint:
+    """A special point of a cycle branch: ``type`` "LPC", "PD", "NS", "BP"
+    (window edges also "HOPF", "range"); ``param``, ``period``, ``amplitude``
+    (max |x_k - x_eq,k| of the amplitude component) and ``after`` (index of
+    the branch point that follows it)."""
+    type: str
+    param: float
+    period: float
+    amplitude: float
+    after: int
+
+
+@dataclass(frozen=True)
+class Window:
+    """A stable window [start, end] of a cycle branch and the types of its edges."""
+    start: float
+    end: float
+    start_type: str
+    end_type: str
+
+
+@dataclass(frozen=True)
+class NonlinearCritical:
+    """V_N (hunting_cycle_nonlinear_critical): ``found``; ``param`` (the lowest
+    edge of a stable window below the Hopf point), ``amplitude``,
+    ``at_fold`` (V_N is a located fold of cycles), ``branch`` (0 the primary,
+    k + 1 secondary branch k)."""
+    found: bool
+    param: Optional[float]
+    amplitude: Optional[float]
+    at_fold: bool
+    branch: int
+
+
+@dataclass
+class CycleBranch:
+    """A branch of limit cycles (cycles.h), a record of arrays over its points.
+
+    ``param``, ``period``, ``stable`` (bool), ``floquet_error`` (|mu_trivial -
+    1|): one value per point; ``xmin``, ``xmax``: (points, n) ranges of every
+    state component over the cycle; ``state``: (points, n) the state at time
+    0; ``multipliers``: (points, n) complex Floquet multipliers;
+    ``amplitude``: max |x_k - x_H,k| of the amplitude component k over the
+    cycle, x_H the Hopf point's equilibrium (for the wheelset: max |y|).
+    ``specials``, ``windows``, ``secondary`` (the period-doubled branches),
+    ``multiple`` (period multiple) and ``origin`` (type, parameter) of the
+    branch start, ``stop_reason``, ``evaluations`` (rhs, jac, steps).
+    ``nonlinear_critical`` (on a primary branch: over every followed branch)
+    and ``nonlinear_critical_speed`` (its parameter, None when not found).
+    """
+    param: np.ndarray
+    period: np.ndarray
+    stable: np.ndarray
+    floquet_error: np.ndarray
+    xmin: np.ndarray
+    xmax: np.ndarray
+    state: np.ndarray
+    multipliers: np.ndarray
+    amplitude: np.ndarray
+    amplitude_component: int
+    specials: List[SpecialPoint]
+    windows: List[Window]
+    stop_reason: str
+    multiple: int
+    origin: Tuple[str, float]
+    evaluations: Tuple[int, int, int]
+    nonlinear_critical: NonlinearCritical
+    secondary: List["CycleBranch"] = field(default_factory=list)
+    hopf_param: float = float("nan")
+
+    def __len__(self):
+        return len(self.param)
+
+    @property
+    def nonlinear_critical_speed(self):
+        nc = self.nonlinear_critical
+        return nc.param if nc.found else None
+
+    @property
+    def hysteresis(self):
+        """(V_N, V_H) when stable cycles exist below the Hopf point, else None."""
+        nc = self.nonlinear_critical
+        if not nc.found or not nc.param < self.hopf_param:
+            return None
+        return (nc.param, self.hopf_param)
+
+
+@dataclass(frozen=True)
+class CurveSpecial:
+    """A special point of a curve: ``type`` "GH", "BT", "ZH", "HH", "end";
+    ``p1``, ``p2``, ``l2``, ``c2_real`` (GH points; NaN otherwise), ``after``."""
+    type: str
+    p1: float
+    p2: float
+    l2: float
+    c2_real: float
+    after: int
+
+
+@dataclass
+class Curve:
+    """A two-parameter curve (twopar.h): a Hopf curve, a critical line or a
+    fold curve, as arrays along the curve: ``p1`` (the Hopf or fold value,
+    e.g. the speed), ``p2``, ``p3`` (critical lines; 0 otherwise), ``omega``,
+    ``l1``, ``c1_real``, ``amplitude`` (fold curves; NaN otherwise); the
+    parameter names ``names`` (p1, p2[, p3]); ``specials``; ``kind``."""
+    kind: str
+    names: Tuple[str, ...]
+    p1: np.ndarray
+    p2: np.ndarray
+    p3: np.ndarray
+    omega: np.ndarray
+    l1: np.ndarray
+    c1_real: np.ndarray
+    amplitude: np.ndarray
+    specials: List[CurveSpecial]
+    # a Hopf curve keeps its C handle for fold_curve()
+    _handle: object = field(default=None, repr=False, compare=False)
+    _args: object = field(default=None, repr=False, compare=False)
+
+    def __len__(self):
+        return len(self.p1)
+
+    def special(self, type_):
+        """The special points of one type ("GH", ...)."""
+        return [s for s in self.specials if s.type == type_]
+
+
+@dataclass
+class MapResult:
+    """The lowest Hopf point in p1 over a grid of (p2, p3) (hunting_map).
+
+    ``p2`` (n2 values) and ``p3`` (n3 values) the grid; ``p1`` and ``l1``
+    arrays of shape (n3, n2) (row j = p3[j], as an image), NaN where no Hopf
+    point lies in [p1min, p1max] or the cell failed; ``status`` the cell
+    statuses (0 = computed); ``names`` (p1, p2, p3)."""
+    names: Tuple[str, str, str]
+    p2: np.ndarray
+    p3: np.ndarray
+    p1: np.ndarray
+    l1: np.ndarray
+    status: np.ndarray
+
+    @property
+    def failed(self):
+        return int(np.count_nonzero(self.status))
+
+
+@dataclass
+class Trajectory:
+    """A time integration (integrate.h): ``t`` (points) and ``x`` (points, n)
+    at every accepted step; ``status`` 0 or the status of an early stop."""
+    t: np.ndarray
+    x: np.ndarray
+    status: int = 0
