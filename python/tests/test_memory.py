@@ -1,0 +1,40 @@
+"""Handles are freed: resident memory grows by less than 1 MB over 10,000
+create/free cycles (context managers, close() and the garbage collector)."""
+
+import gc
+import os
+
+import numpy as np
+
+import hunting
+
+
+def _rss():
+    with open("/proc/self/statm") as f:
+        return int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE")
+
+
+def _cycle(k):
+    if k % 2:
+        with hunting.Wheelset(preset="lma-200k", K1x=2.5e6) as ws:
+            ws["v"] = 30.0
+    else:
+        ws = hunting.Wheelset(preset="lma-50k")   # freed by its finalizer
+        del ws
+    s = hunting.System.from_python(lambda x, p: -p[0] * x, params={"k": 1.0}, dim=2)
+    s.rhs(np.ones(2))
+    c = hunting.Conicity.constant(0.1)
+    c.close()
+
+
+def test_rss_growth_below_1mb():
+    for k in range(500):       # warm-up: allocator pools, numpy caches
+        _cycle(k)
+    gc.collect()
+    before = _rss()
+    for k in range(10000):
+        _cycle(k)
+    gc.collect()
+    grown = _rss() - before
+    print(f"RSS growth over 10,000 cycles: {grown / 1024:.0f} KiB")
+    assert grown < 1 << 20
