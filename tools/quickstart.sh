@@ -69,6 +69,7 @@ ensure_packages() {
         say "no dpkg-query: not a Debian system; assuming a C/C++ compiler, make, cmake,"
         say "pkg-config, LAPACKE, OpenBLAS, cmocka and cairo (with the DejaVu fonts) are"
         say "installed; the picture tests also use pdfinfo and rsvg-convert when present,"
+        say "the Python package's tests python3 with numpy, matplotlib and pytest,"
         say "the ABI test abidw and abidiff (libabigail)"
         return 0
     fi
@@ -93,8 +94,10 @@ ensure_packages() {
         fi
     done
     # poppler-utils (pdfinfo) and librsvg2-bin (rsvg-convert): the tests that
-    # parse the PDF and SVG pictures (skipped without them).
-    for pkg in poppler-utils librsvg2-bin; do
+    # parse the PDF and SVG pictures (skipped without them); python3-numpy,
+    # python3-matplotlib, python3-pytest: the Python package's tests (the
+    # ctest "python", skipped without numpy and pytest).
+    for pkg in poppler-utils librsvg2-bin python3-numpy python3-matplotlib python3-pytest; do
         if ! installed "$pkg"; then
             optional="$optional $pkg"
         fi

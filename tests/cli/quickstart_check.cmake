@@ -42,7 +42,7 @@ execute_process(COMMAND ${CMAKE_COMMAND} -E env "PATH=${stubs}:$ENV{PATH}" HUNTI
 if(NOT code EQUAL 0)
   message(FATAL_ERROR "deps with the stubs: exit ${code}\n${out}${err}")
 endif()
-if(NOT out MATCHES "will install these Debian packages with apt-get .HUNTING_NO_INSTALL=1 to install\n==> nothing.: build-essential [^\n]*abigail-tools poppler-utils librsvg2-bin\n.*apt-get install -y --no-install-recommends")
+if(NOT out MATCHES "will install these Debian packages with apt-get .HUNTING_NO_INSTALL=1 to install\n==> nothing.: build-essential [^\n]*abigail-tools poppler-utils librsvg2-bin python3-numpy python3-matplotlib python3-pytest\n.*apt-get install -y --no-install-recommends")
   message(FATAL_ERROR "the packages are not announced before apt-get:\n${out}")
 endif()
 if(NOT EXISTS "${stubs}/ran")
