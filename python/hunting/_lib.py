@@ -52,8 +52,11 @@ class VersionMismatch(ImportError):
 
 
 # --- callback types (system.h) ----------------------------------------------
-RHS_FN = ctypes.CFUNCTYPE(c_int, c_double_p, c_double_p, c_double_p, c_void_p)
-JACOBIAN_FN = ctypes.CFUNCTYPE(c_int, c_double_p, c_double_p, c_double_p, c_void_p)
+# The double * arguments arrive as plain addresses (c_void_p: the same ABI),
+# which the package reads and writes with ctypes.string_at / memmove: several
+# times faster per call than building ctypes pointer objects.
+RHS_FN = ctypes.CFUNCTYPE(c_int, c_void_p, c_void_p, c_void_p, c_void_p)
+JACOBIAN_FN = ctypes.CFUNCTYPE(c_int, c_void_p, c_void_p, c_void_p, c_void_p)
 
 # --- prototypes: name -> (restype, argtypes) ---------------------------------
 P = c_void_p  # every opaque handle (hunting_system *, ...) and handle out-pointer target

@@ -237,8 +237,9 @@ class _Callbacks:
         self.jac_c = _lib.JACOBIAN_FN(self._jac) if jac is not None else None
 
     def _arrays(self, x, p):
-        xa = np.ctypeslib.as_array(x, shape=(self.n,)).copy()
-        pa = (np.ctypeslib.as_array(p, shape=(self.npar,)).copy() if self.npar
+        # fresh writable copies of the library's x and p (addresses)
+        xa = np.frombuffer(bytearray(ctypes.string_at(x, 8 * self.n)))
+        pa = (np.frombuffer(bytearray(ctypes.string_at(p, 8 * self.npar))) if self.npar
               else np.empty(0))
         return xa, pa
 
@@ -249,7 +250,7 @@ class _Callbacks:
             if r.shape != (self.n,):
                 raise ValueError(f"the right-hand side returned shape {r.shape}, "
                                  f"expected ({self.n},)")
-            np.ctypeslib.as_array(out, shape=(self.n,))[:] = r
+            ctypes.memmove(out, r.tobytes(), 8 * self.n)
             return 0
         except RecoverableError:
             return 1
@@ -265,7 +266,7 @@ class _Callbacks:
             if r.shape != (n, n):
                 raise ValueError(f"the Jacobian returned shape {r.shape}, expected ({n}, {n})")
             # column-major: jac[i + n j] = df_i/dx_j
-            np.ctypeslib.as_array(out, shape=(n * n,))[:] = r.reshape(-1, order="F")
+            ctypes.memmove(out, r.tobytes(order="F"), 8 * n * n)
             return 0
         except RecoverableError:
             return 1
