@@ -20,7 +20,8 @@ from .errors import (HuntingError, NullError, HuntingMemoryError, NonFiniteError
 from .results import (PendingError, HopfPoint, HopfPoints, SpecialPoint, Window,
                       NonlinearCritical, CycleBranch, CurveSpecial, Curve, MapResult,
                       Trajectory)
-from .core import (Vehicle, Conicity, Flange, System, Wheelset, RecoverableError)
+from .core import (Vehicle, Conicity, Flange, System, Wheelset, RecoverableError,
+                   equivalent_conicity, nonlinearity_parameter)
 
 __version__ = "0.3.0.dev0"
 library_version = _lib.version
@@ -34,5 +35,5 @@ __all__ = [
     "PendingError", "HopfPoint", "HopfPoints", "SpecialPoint", "Window", "NonlinearCritical",
     "CycleBranch", "CurveSpecial", "Curve", "MapResult", "Trajectory",
     "Vehicle", "Conicity", "Flange", "System", "Wheelset", "RecoverableError",
-    "library_version", "library_path",
+    "equivalent_conicity", "nonlinearity_parameter", "library_version", "library_path",
 ]

@@ -89,6 +89,13 @@ _PROTOTYPES = {
     "hunting_conicity_copy": (c_int, [PP, P]),
     "hunting_conicity_free": (None, [P]),
     "hunting_conicity_eval": (c_int, [P, c_double, c_double_p]),
+    # contact.h (conicity tools from a Delta r table)
+    "hunting_equivalent_conicity": (c_int, [c_size_t, c_double_p, c_double_p, c_int, c_size_t,
+                                            c_double_p, c_double_p]),
+    "hunting_nonlinearity_parameter": (c_int, [c_size_t, c_double_p, c_double_p, c_int,
+                                               c_double_p]),
+    "hunting_conicity_create_from_delta_r": (c_int, [PP, c_size_t, c_double_p, c_double_p,
+                                                     c_int, c_double, c_double]),
     # flange.h
     "hunting_flange_create_exponential": (c_int, [PP, c_double, c_double]),
     "hunting_flange_create_deadband": (c_int, [PP, c_double, c_double]),
@@ -207,6 +214,7 @@ HUNTING_ECALLBACK = -14
 WHEELSET_V = 0
 WHEELSET_Y = 0
 EXTRAPOLATE = {"linear": 0, "constant": 1}
+EQCON_METHOD = {"klingel": 0, "regression": 1, "harmonic": 2}
 CYCLE_STOP = {0: "amplitude", 1: "param", 2: "points", 3: "period", 4: "failed", 5: "budget",
               6: "joined"}
 # enum hunting_cycle_option: the names are the CLI's and the 1.0 option names.

@@ -156,6 +156,20 @@ class Conicity(_Handle):
     def load_gaussian(cls, path):
         return cls(_create("hunting_conicity_load_gaussian", str(path).encode()), str(path))
 
+    @classmethod
+    def from_delta_r(cls, y_mm, delta_r_mm, method="klingel", max_amplitude_mm=10.0,
+                     step_mm=0.25):
+        """The paper's way from a rolling-radius difference table Delta r(y)
+        (mm, mm): lam(y) = tan gamma_e(|y|) of the half-wave on y's side
+        (hunting_conicity_create_from_delta_r); method "klingel",
+        "regression" or "harmonic" (EN 15302)."""
+        y, d = _vec(y_mm, name="y_mm"), _vec(delta_r_mm, name="delta_r_mm")
+        if y.size != d.size:
+            raise ValueError("y_mm and delta_r_mm must have the same length")
+        return cls(_create("hunting_conicity_create_from_delta_r", y.size, _lib.dptr(y),
+                           _lib.dptr(d), _lib.EQCON_METHOD[method], float(max_amplitude_mm),
+                           float(step_mm)), f"delta-r ({method})")
+
     def eval(self, y):
         """lam and its first three derivatives at y [m]: an array (..., 4)."""
         y = np.asarray(y, dtype=np.float64)
@@ -170,6 +184,34 @@ class Conicity(_Handle):
     def __call__(self, y):
         """lam(y), y in metres (scalar or array)."""
         return self.eval(y)[..., 0]
+
+
+def equivalent_conicity(y_mm, delta_r_mm, amplitudes_mm, method="klingel"):
+    """tan gamma_e at the given amplitudes [mm] from a Delta r table (y and
+    Delta r in mm; linear between points) by an EN 15302 method: "klingel",
+    "regression" or "harmonic" (hunting_equivalent_conicity)."""
+    y, d = _vec(y_mm, name="y_mm"), _vec(delta_r_mm, name="delta_r_mm")
+    if y.size != d.size:
+        raise ValueError("y_mm and delta_r_mm must have the same length")
+    a = _vec(amplitudes_mm, name="amplitudes_mm")
+    out = np.empty(a.size)
+    check(lib.hunting_equivalent_conicity(y.size, _lib.dptr(y), _lib.dptr(d),
+                                          _lib.EQCON_METHOD[method], a.size, _lib.dptr(a),
+                                          _lib.dptr(out)), "hunting_equivalent_conicity")
+    return out
+
+
+def nonlinearity_parameter(y_mm, delta_r_mm, method="klingel"):
+    """Polach's nonlinearity parameter (tan gamma_e(4 mm) - tan gamma_e(2 mm))
+    / 2 mm, in 1/mm (hunting_nonlinearity_parameter)."""
+    y, d = _vec(y_mm, name="y_mm"), _vec(delta_r_mm, name="delta_r_mm")
+    if y.size != d.size:
+        raise ValueError("y_mm and delta_r_mm must have the same length")
+    v = c_double()
+    check(lib.hunting_nonlinearity_parameter(y.size, _lib.dptr(y), _lib.dptr(d),
+                                             _lib.EQCON_METHOD[method], _byref(v)),
+          "hunting_nonlinearity_parameter")
+    return v.value
 
 
 # --- Flange -------------------------------------------------------------------

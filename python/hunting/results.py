@@ -194,6 +194,16 @@ class CycleBranch:
     def __len__(self):
         return len(self.param)
 
+    def records(self):
+        """The points as a numpy structured array with fields param, period,
+        stable, amplitude, floquet_error (one record per point)."""
+        rec = np.empty(len(self.param), dtype=[("param", "f8"), ("period", "f8"),
+                                               ("stable", "?"), ("amplitude", "f8"),
+                                               ("floquet_error", "f8")])
+        for name in rec.dtype.names:
+            rec[name] = getattr(self, name)
+        return rec
+
     @property
     def nonlinear_critical_speed(self):
         nc = self.nonlinear_critical

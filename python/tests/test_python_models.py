@@ -132,6 +132,8 @@ def test_stuart_landau_cycles_radius():
     np.testing.assert_allclose(br.xmax[1:, 0], np.sqrt(-mu / a), rtol=1e-8)
     np.testing.assert_allclose(br.period[1:], 2 * np.pi / (w0 - b * mu / a), rtol=1e-8)
     assert br.stable[1:].all()
+    rec = br.records()
+    assert rec.shape == (len(br),) and (rec["param"] == br.param).all() and rec["stable"].all()
     assert not br.nonlinear_critical.found      # supercritical: no cycle below mu = 0
 
 
