@@ -74,6 +74,18 @@ def _vec(x, n=None, name="x"):
     return a
 
 
+def _eval4(fn_name, handle, y):
+    """d[0..3] of a hunting_*_eval(handle, y, d) at every y: an array (..., 4)."""
+    fn = getattr(lib, fn_name)
+    y = np.asarray(y, dtype=np.float64)
+    out = np.empty(y.shape + (4,))
+    d = np.empty(4)
+    for idx in np.ndindex(y.shape):
+        check(fn(handle, float(y[idx]), _lib.dptr(d)), fn_name)
+        out[idx] = d
+    return out
+
+
 # --- Vehicle ------------------------------------------------------------------
 class Vehicle(_Handle):
     """The ten wheelset parameters (vehicle.h), Table 1 defaults, SI units.
@@ -172,14 +184,7 @@ class Conicity(_Handle):
 
     def eval(self, y):
         """lam and its first three derivatives at y [m]: an array (..., 4)."""
-        y = np.asarray(y, dtype=np.float64)
-        out = np.empty(y.shape + (4,))
-        d = np.empty(4)
-        for idx in np.ndindex(y.shape):
-            check(lib.hunting_conicity_eval(self._h, float(y[idx]), _lib.dptr(d)),
-                  "hunting_conicity_eval")
-            out[idx] = d
-        return out
+        return _eval4("hunting_conicity_eval", self._h, y)
 
     def __call__(self, y):
         """lam(y), y in metres (scalar or array)."""
@@ -247,14 +252,7 @@ class Flange(_Handle):
 
     def eval(self, y):
         """Ft and its first three derivatives at y [m]: an array (..., 4)."""
-        y = np.asarray(y, dtype=np.float64)
-        out = np.empty(y.shape + (4,))
-        d = np.empty(4)
-        for idx in np.ndindex(y.shape):
-            check(lib.hunting_flange_eval(self._h, float(y[idx]), _lib.dptr(d)),
-                  "hunting_flange_eval")
-            out[idx] = d
-        return out
+        return _eval4("hunting_flange_eval", self._h, y)
 
     def __call__(self, y):
         return self.eval(y)[..., 0]
