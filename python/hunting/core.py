@@ -548,25 +548,13 @@ class System(_Handle):
             raise IndexError(f"Hopf point {index} of {len(hopf)}")
         opt = _CycleOptions(wheelset, options)
         comp = int(opt.get("amplitude_component"))
-        out = ctypes.c_void_p()
+        hp = hopf[index]
         with opt:
-            st, exc = self._call("hunting_cycles_from_hopf", self._h, hopf.param_index,
-                                 hopf._handle._h, index, opt._h, _byref(out))
-        if not out.value:
-            if exc is not None:
-                raise exc.with_traceback(exc.__traceback__)
-            check(st, "hunting_cycles_from_hopf")
-            raise HuntingError(-1, "hunting_cycles_from_hopf", "no branch returned")
-        try:
-            hp = hopf[index]
-            branch = _read_branch(out.value, self.dim, comp, hp.state, hp.param, primary=True)
-        finally:
-            lib.hunting_cycle_branch_free(out.value)
-        if exc is not None:
-            raise exc.with_traceback(exc.__traceback__)
-        if st != 0:
-            raise make_error(st, "hunting_cycles_from_hopf", branch)
-        return branch
+            return self._run_partial(
+                "hunting_cycles_from_hopf",
+                (self._h, hopf.param_index, hopf._handle._h, index, opt._h),
+                lambda ptr: _read_branch(ptr, self.dim, comp, hp.state, hp.param, primary=True),
+                "hunting_cycle_branch_free")
 
     def hopf_curve(self, p1, p2, p1min, p1max, p2_from, p2_to, x0=None, scale1=1.0,
                    scale2=1.0, max_points=0):
@@ -574,14 +562,13 @@ class System(_Handle):
         [p1min, p1max] at p2 = p2_from towards p2_to (hunting_hopf_curve)."""
         i1, i2 = _param_index(self, p1), _param_index(self, p2)
         x0 = None if x0 is None else _vec(x0, self.dim)
-        out = ctypes.c_void_p()
         keep = dict(i1=i1, i2=i2, p1min=float(p1min), p1max=float(p1max), x0=x0,
                     p2_to=float(p2_to))
         return self._curve("hunting_hopf_curve", "hopf", (self.param_names[i1],
-                           self.param_names[i2]), out, keep,
+                           self.param_names[i2]), keep,
                            self._h, i1, i2, float(p1min), float(p1max), _lib.dptr(x0),
                            float(p2_from), float(p2_to), float(scale1), float(scale2),
-                           int(max_points), _byref(out))
+                           int(max_points))
 
     def critical_line(self, p1, p2, p3, p1range, p2range, p3range, p3_from, x0=None,
                       max_points=0):
@@ -589,13 +576,12 @@ class System(_Handle):
         p1range (hunting_critical_line); ranges are (min, max) pairs."""
         i1, i2, i3 = (_param_index(self, p) for p in (p1, p2, p3))
         x0 = None if x0 is None else _vec(x0, self.dim)
-        out = ctypes.c_void_p()
         names = tuple(self.param_names[i] for i in (i1, i2, i3))
-        return self._curve("hunting_critical_line", "critical-line", names, out, False,
+        return self._curve("hunting_critical_line", "critical-line", names, False,
                            self._h, i1, i2, i3, float(p1range[0]), float(p1range[1]),
                            _lib.dptr(x0), float(p2range[0]), float(p2range[1]),
                            float(p3range[0]), float(p3range[1]), float(p3_from),
-                           int(max_points), _byref(out))
+                           int(max_points))
 
     def fold_curve(self, hopf_curve, gh=0, p2_to=None, npts=8, **options):
         """The curve of folds of cycles (hunting_fold_curve) from generalised
@@ -611,34 +597,45 @@ class System(_Handle):
             raise ValueError(f"the Hopf curve has {len(gh_index)} GH point(s), asked for "
                              f"number {gh}")
         opt = _CycleOptions(self._is_wheelset, options)
-        out = ctypes.c_void_p()
         with opt:
-            return self._curve("hunting_fold_curve", "fold", hopf_curve.names, out, False,
+            return self._curve("hunting_fold_curve", "fold", hopf_curve.names, False,
                                self._h, a["i1"], a["i2"], a["p1min"], a["p1max"],
                                _lib.dptr(a["x0"]), hc._h, gh_index[gh],
                                float(a["p2_to"] if p2_to is None else p2_to), int(npts),
-                               opt._h, _byref(out))
+                               opt._h)
 
     _is_wheelset = False
 
-    def _curve(self, name, kind, names, out, keep, *args):
-        st, exc = self._call(name, *args)
-        curve = None
+    def _curve(self, name, kind, names, keep, *args):
+        def read(ptr):
+            if keep is False:
+                return _read_curve(ptr, kind, names)
+            handle = _CurveHandle(ptr)      # a Hopf curve keeps its handle for fold_curve
+            curve = _read_curve(handle._h, kind, names)
+            curve._handle, curve._args = handle, keep
+            return curve
+        return self._run_partial(name, args, read, "hunting_curve_free" if keep is False else None)
+
+    def _run_partial(self, name, args, read, free):
+        """Call ``name(*args, &out)`` of a function that returns a partial
+        result in *out with some failures: read(ptr) it, free it with the C
+        function ``free`` (None: ``read`` took ownership), then raise the
+        callback's exception or the status's HuntingError (``result`` = the
+        partial result), or return the result."""
+        out = ctypes.c_void_p()
+        st, exc = self._call(name, *args, _byref(out))
+        result = None
         if out.value:
-            if keep is not False:
-                handle = _CurveHandle(out.value)
-                curve = _read_curve(handle._h, kind, names)
-                curve._handle, curve._args = handle, keep
-            else:
-                try:
-                    curve = _read_curve(out.value, kind, names)
-                finally:
-                    lib.hunting_curve_free(out.value)
+            try:
+                result = read(out.value)
+            finally:
+                if free is not None:
+                    getattr(lib, free)(out.value)
         if exc is not None:
             raise exc.with_traceback(exc.__traceback__)
         if st != 0:
-            raise make_error(st, name, curve)
-        return curve
+            raise make_error(st, name, result)
+        return result
 
     def map(self, p1, p2, p3, p1range, p2grid, p3grid, x0=None, threads=0):
         """The lowest Hopf point in p1 on p1range = (min, max) over the grid
@@ -674,20 +671,11 @@ class System(_Handle):
         step size) raises the HuntingError with the part computed as
         ``result``."""
         x0 = _vec(x0, self.dim)
-        out = ctypes.c_void_p()
-        st, exc = self._call("hunting_integrate", self._h, _lib.dptr(x0), float(t0), float(t1),
-                             float(rtol), float(atol), int(max_steps), _byref(out))
-        traj = None
-        if out.value:
-            try:
-                traj = _read_trajectory(out.value, self.dim, samples, t0, t1, st)
-            finally:
-                lib.hunting_trajectory_free(out.value)
-        if exc is not None:
-            raise exc.with_traceback(exc.__traceback__)
-        if st != 0:
-            raise make_error(st, "hunting_integrate", traj)
-        return traj
+        return self._run_partial(
+            "hunting_integrate", (self._h, _lib.dptr(x0), float(t0), float(t1), float(rtol),
+                                  float(atol), int(max_steps)),
+            lambda ptr: _read_trajectory(ptr, self.dim, samples, t0, t1),
+            "hunting_trajectory_free")
 
 
 class Wheelset(System):
@@ -882,10 +870,13 @@ def _read_curve(c, kind, names):
     return Curve(kind, names, *cols, specials)
 
 
-def _read_trajectory(tr, n, samples, t0, t1, st):
+def _read_trajectory(tr, n, samples, t0, t1):
     m = lib.hunting_trajectory_count(tr)
     x, tt = np.empty(n), c_double()
-    if samples is None or st != 0:
+    t_end = c_double()
+    check(lib.hunting_trajectory_point(tr, m - 1, _byref(t_end), _lib.dptr(x)),
+          "hunting_trajectory_point")
+    if samples is None or t_end.value < t1:   # every step (also of a run stopped early)
         ts, xs = np.empty(m), np.empty((m, n))
         for i in range(m):
             check(lib.hunting_trajectory_point(tr, i, _byref(tt), _lib.dptr(x)),
@@ -898,6 +889,6 @@ def _read_trajectory(tr, n, samples, t0, t1, st):
             check(lib.hunting_trajectory_eval(tr, float(t), _lib.dptr(x)),
                   "hunting_trajectory_eval")
             xs[i] = x
-    return Trajectory(ts, xs, st)
+    return Trajectory(ts, xs)
 
 

@@ -132,3 +132,18 @@ def test_bound_functions_are_library_symbols():
     assert "hunting_hopf_find" in names and len(names) > 80
     for n in names:
         assert hasattr(_lib.lib, n)
+
+
+def test_partial_results_ride_on_the_error():
+    ws = hunting.Wheelset(preset="lma-100k")
+    h = ws.hopf()
+    with pytest.raises(hunting.BudgetError) as ei:
+        ws.cycles(h, 0, max_steps=5)
+    b = ei.value.result
+    assert isinstance(b, hunting.CycleBranch) and b.stop_reason == "budget"
+    assert 2 <= len(b) <= 10 and b.param[0] == h[0].speed   # the full branch has > 100
+    ws["v"] = 40.0
+    with pytest.raises(hunting.ConvergenceError) as ei:
+        ws.simulate([1e-3, 0, 0, 0], t1=10.0, max_steps=20)
+    tr = ei.value.result
+    assert isinstance(tr, hunting.Trajectory) and len(tr.t) == 21 and tr.t[-1] < 10.0
