@@ -145,3 +145,26 @@ def test_simulate_python_model():
     np.testing.assert_allclose(tr.t, np.linspace(0, 2, 11))
     np.testing.assert_allclose(tr.x[:, 0], np.exp(-tr.t), rtol=1e-8)
     np.testing.assert_allclose(tr.x[:, 1], 0.5 * np.exp(-tr.t), rtol=1e-8)
+
+
+def test_map_of_python_model_on_threads():
+    """hunting_map calls the Python callbacks from its worker threads: the
+    Stuart-Landau map over (w0, a) has its Hopf point at mu = 0 and
+    l1 = 2 a / w0 in every cell; a callback exception in a worker surfaces."""
+    s = hunting.System.from_python(stuart_landau, jac=stuart_landau_jac,
+                                   params={"mu": -0.3, "w0": 1.0, "a": -1.0, "b": 0.2}, dim=2)
+    m = s.map("mu", "w0", "a", (-0.3, 0.4), (0.5, 2.0, 4), (-1.0, -0.2, 3), threads=2)
+    assert m.failed == 0 and m.p1.shape == (3, 4)
+    np.testing.assert_allclose(m.p1, 0.0, atol=1e-12)
+    w0, a = np.meshgrid(m.p2, m.p3)
+    np.testing.assert_allclose(m.l1, 2 * a / w0, rtol=1e-5)
+
+    def bad(x, p):
+        if p[1] > 1.9:
+            raise FloatingPointError("w0 too large")
+        return stuart_landau(x, p)
+
+    s2 = hunting.System.from_python(bad, params={"mu": -0.3, "w0": 1.0, "a": -1.0, "b": 0.2},
+                                    dim=2)
+    with pytest.raises(FloatingPointError, match="w0 too large"):
+        s2.map("mu", "w0", "a", (-0.3, 0.4), (0.5, 2.0, 4), (-1.0, -0.2, 3), threads=2)
