@@ -20,7 +20,7 @@ from .errors import (HuntingError, NullError, HuntingMemoryError, NonFiniteError
 from .results import (PendingError, HopfPoint, HopfPoints, SpecialPoint, Window,
                       NonlinearCritical, CycleBranch, CurveSpecial, Curve, MapResult,
                       Trajectory)
-from .core import (Vehicle, Conicity, Flange, System, Wheelset, RecoverableError,
+from .core import (Vehicle, Conicity, Flange, System, Wheelset, RecoverableError, Options,
                    equivalent_conicity, nonlinearity_parameter)
 
 __version__ = "0.3.0.dev0"
@@ -34,6 +34,6 @@ __all__ = [
     "NotHopfError", "DimensionError", "BudgetError", "CancelledError", "error_class",
     "PendingError", "HopfPoint", "HopfPoints", "SpecialPoint", "Window", "NonlinearCritical",
     "CycleBranch", "CurveSpecial", "Curve", "MapResult", "Trajectory",
-    "Vehicle", "Conicity", "Flange", "System", "Wheelset", "RecoverableError",
+    "Vehicle", "Conicity", "Flange", "System", "Wheelset", "RecoverableError", "Options",
     "equivalent_conicity", "nonlinearity_parameter", "library_version", "library_path",
 ]

@@ -34,13 +34,13 @@ _SONAMES = ("libhunting.so.1", "libhunting.so.0")
 c_double_p = ctypes.POINTER(ctypes.c_double)
 c_int_p = ctypes.POINTER(ctypes.c_int)
 c_size_t_p = ctypes.POINTER(ctypes.c_size_t)
-c_long_p = ctypes.POINTER(ctypes.c_long)
+c_longlong_p = ctypes.POINTER(ctypes.c_longlong)
 c_void_p = ctypes.c_void_p
 c_char_p = ctypes.c_char_p
 c_size_t = ctypes.c_size_t
 c_int = ctypes.c_int
 c_double = ctypes.c_double
-c_long = ctypes.c_long
+c_longlong = ctypes.c_longlong
 
 
 class LibraryNotFound(ImportError):
@@ -57,6 +57,8 @@ class VersionMismatch(ImportError):
 # times faster per call than building ctypes pointer objects.
 RHS_FN = ctypes.CFUNCTYPE(c_int, c_void_p, c_void_p, c_void_p, c_void_p)
 JACOBIAN_FN = ctypes.CFUNCTYPE(c_int, c_void_p, c_void_p, c_void_p, c_void_p)
+# options.h: int (*)(int analysis, double fraction, size_t points, void *user)
+PROGRESS_FN = ctypes.CFUNCTYPE(c_int, c_int, c_double, c_size_t, c_void_p)
 
 # --- prototypes: name -> (restype, argtypes) ---------------------------------
 P = c_void_p  # every opaque handle (hunting_system *, ...) and handle out-pointer target
@@ -130,7 +132,8 @@ _PROTOTYPES = {
                                           c_size_t_p]),
     # hopf.h
     "hunting_hopf_type_name": (c_char_p, [c_int]),
-    "hunting_hopf_find": (c_int, [P, c_size_t, c_double, c_double, c_double_p, c_size_t, PP]),
+    "hunting_hopf_find": (c_int, [P, c_size_t, c_double, c_double, c_double_p, P, PP]),
+    "hunting_hopf_evaluations": (c_int, [P, c_longlong_p, c_longlong_p, c_longlong_p]),
     "hunting_hopf_list_free": (None, [P]),
     "hunting_hopf_count": (c_size_t, [P]),
     "hunting_hopf_param": (c_int, [P, c_size_t, c_double_p]),
@@ -142,12 +145,26 @@ _PROTOTYPES = {
     "hunting_hopf_unstable_count": (c_int, [P, c_size_t, c_size_t_p]),
     "hunting_hopf_amplitude": (c_int, [P, c_size_t, c_size_t, c_double_p, c_double_p]),
     "hunting_lyapunov_first": (c_int, [P, c_double_p, c_double_p, c_double_p, c_double_p]),
+    # options.h (1.0: the one options pattern)
+    "hunting_analysis_name": (c_char_p, [c_int]),
+    "hunting_option_type_name": (c_char_p, [c_int]),
+    "hunting_options_create": (c_int, [PP, c_int]),
+    "hunting_options_free": (None, [P]),
+    "hunting_options_wheelset": (c_int, [P]),
+    "hunting_options_count": (c_size_t, [P]),
+    "hunting_options_id": (c_int, [P, c_char_p, c_int_p]),
+    "hunting_options_name": (c_char_p, [P, c_int]),
+    "hunting_options_unit": (c_char_p, [P, c_int]),
+    "hunting_options_description": (c_char_p, [P, c_int]),
+    "hunting_options_type": (c_int, [P, c_int, c_int_p]),
+    "hunting_options_bounds": (c_int, [P, c_int, c_double_p, c_double_p]),
+    "hunting_options_default": (c_int, [P, c_int, c_double_p]),
+    "hunting_options_set_double": (c_int, [P, c_int, c_double]),
+    "hunting_options_get_double": (c_int, [P, c_int, c_double_p]),
+    "hunting_options_set_int": (c_int, [P, c_int, c_longlong]),
+    "hunting_options_get_int": (c_int, [P, c_int, c_longlong_p]),
+    "hunting_options_set_progress": (c_int, [P, PROGRESS_FN, c_void_p]),
     # cycles.h
-    "hunting_cycle_options_create": (c_int, [PP]),
-    "hunting_cycle_options_free": (None, [P]),
-    "hunting_cycle_options_set": (c_int, [P, c_int, c_double]),
-    "hunting_cycle_options_get": (c_int, [P, c_int, c_double_p]),
-    "hunting_cycle_options_wheelset": (c_int, [P]),
     "hunting_cycles_from_hopf": (c_int, [P, c_size_t, P, c_size_t, P, PP]),
     "hunting_cycle_branch_free": (None, [P]),
     "hunting_cycle_count": (c_size_t, [P]),
@@ -157,7 +174,7 @@ _PROTOTYPES = {
     "hunting_cycle_state": (c_int, [P, c_size_t, c_double_p]),
     "hunting_cycle_multipliers": (c_int, [P, c_size_t, c_double_p, c_double_p]),
     "hunting_cycle_floquet_error": (c_int, [P, c_size_t, c_double_p]),
-    "hunting_cycle_evaluations": (c_int, [P, c_long_p, c_long_p, c_long_p]),
+    "hunting_cycle_evaluations": (c_int, [P, c_longlong_p, c_longlong_p, c_longlong_p]),
     "hunting_cycle_special_count": (c_size_t, [P]),
     "hunting_cycle_special": (c_int, [P, c_size_t, c_int_p, c_double_p, c_double_p,
                                       c_double_p, c_size_t_p]),
@@ -172,12 +189,12 @@ _PROTOTYPES = {
     # twopar.h
     "hunting_curve_special_name": (c_char_p, [c_int]),
     "hunting_hopf_curve": (c_int, [P, c_size_t, c_size_t, c_double, c_double, c_double_p,
-                                   c_double, c_double, c_double, c_double, c_size_t, PP]),
+                                   c_double, c_double, P, PP]),
     "hunting_critical_line": (c_int, [P, c_size_t, c_size_t, c_size_t, c_double, c_double,
-                                      c_double_p, c_double, c_double, c_double, c_double,
-                                      c_double, c_size_t, PP]),
-    "hunting_fold_curve": (c_int, [P, c_size_t, c_size_t, c_double, c_double, c_double_p, P,
-                                   c_size_t, c_double, c_size_t, P, PP]),
+                                      c_double_p, P, PP]),
+    "hunting_fold_curve": (c_int, [P, P, c_size_t, c_double, P, PP]),
+    "hunting_curve_start": (c_int, [P, c_size_t_p]),
+    "hunting_curve_evaluations": (c_int, [P, c_longlong_p, c_longlong_p, c_longlong_p]),
     "hunting_curve_amplitude": (c_int, [P, c_size_t, c_double_p]),
     "hunting_curve_free": (None, [P]),
     "hunting_curve_count": (c_size_t, [P]),
@@ -186,10 +203,13 @@ _PROTOTYPES = {
     "hunting_curve_special_count": (c_size_t, [P]),
     "hunting_curve_special": (c_int, [P, c_size_t, c_int_p, c_double_p, c_double_p,
                                       c_double_p, c_double_p, c_size_t_p]),
-    "hunting_map_status": (c_int, [P, c_size_t, c_size_t, c_size_t, c_double, c_double,
-                                   c_double_p, c_double, c_double, c_size_t, c_double,
-                                   c_double, c_size_t, c_size_t, c_double_p, c_double_p,
-                                   c_int_p]),
+    "hunting_map": (c_int, [P, c_size_t, c_size_t, c_size_t, c_double, c_double, c_double_p, P,
+                            PP]),
+    "hunting_map_result_free": (None, [P]),
+    "hunting_map_size": (c_int, [P, c_size_t_p, c_size_t_p]),
+    "hunting_map_cell": (c_int, [P, c_size_t, c_size_t, c_double_p, c_double_p, c_double_p,
+                                 c_double_p, c_int_p]),
+    "hunting_map_evaluations": (c_int, [P, c_longlong_p, c_longlong_p, c_longlong_p]),
     # integrate.h
     "hunting_integrate": (c_int, [P, c_double_p, c_double, c_double, c_double, c_double,
                                   c_size_t, PP]),
@@ -217,13 +237,10 @@ EXTRAPOLATE = {"linear": 0, "constant": 1}
 EQCON_METHOD = {"klingel": 0, "regression": 1, "harmonic": 2}
 CYCLE_STOP = {0: "amplitude", 1: "param", 2: "points", 3: "period", 4: "failed", 5: "budget",
               6: "joined"}
-# enum hunting_cycle_option: the names are the CLI's and the 1.0 option names.
-CYCLE_OPTIONS = {
-    "pmin": 0, "pmax": 1, "max_amplitude": 2, "amplitude_component": 3,
-    "amplitude_scale": 4, "param_scale": 5, "ds": 6, "ds_min": 7, "ds_max": 8,
-    "max_points": 9, "rtol": 11, "ntst": 12, "ncol": 13, "max_steps": 14,
-    "max_evals": 15, "pd_depth": 16,
-}
+# enum hunting_analysis (options.h); option names come from the library
+ANALYSIS = {"hopf": 0, "cycles": 1, "hopf-curve": 2, "critical-line": 3, "fold-curve": 4,
+            "map": 5}
+OPTION_INT = 1
 
 
 def _candidates():

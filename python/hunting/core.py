@@ -12,10 +12,10 @@ import weakref
 import numpy as np
 
 from . import _lib
-from ._lib import lib, c_double, c_int, c_size_t, c_long
+from ._lib import lib, c_double, c_int, c_size_t, c_longlong
 from .errors import HuntingError, make_error, check
 from .results import (HopfPoint, HopfPoints, SpecialPoint, Window, NonlinearCritical,
-                      CycleBranch, CurveSpecial, Curve, MapResult, Trajectory)
+                      CycleBranch, CurveSpecial, Curve, MapResult, Trajectory, PendingError)
 
 _byref = ctypes.byref
 
@@ -326,27 +326,110 @@ def _param_index(system, p):
     return i.value
 
 
-class _CycleOptions(_Handle):
-    """hunting_cycle_options with the names of _lib.CYCLE_OPTIONS."""
+class Options(_Handle):
+    """The options of one analysis (options.h): every tuning knob by the
+    library's own name, type, unit, bounds and default.
 
-    _free_name = "hunting_cycle_options_free"
+    ``Options("cycles", ntst=40, rtol=1e-11)``; ``Options("cycles",
+    wheelset=True)`` starts from the wheelset's defaults; ``o["ntst"]``,
+    ``o["ntst"] = 80``; ``o.describe()`` lists every option.  Analyses take
+    the same names as keyword arguments.  ``progress``: a callable
+    ``progress(fraction, points)`` called after every accepted point
+    (fraction in [0, 1], or -1 when unknown); returning False stops the
+    analysis (hunting.CancelledError, with the partial result as
+    ``result``), an exception raised in it stops it and is re-raised.
+    """
 
-    def __init__(self, wheelset, options):
-        super().__init__(_create("hunting_cycle_options_create"))
+    _free_name = "hunting_options_free"
+
+    def __init__(self, analysis, wheelset=False, progress=None, **values):
+        if analysis not in _lib.ANALYSIS:
+            raise ValueError(f"unknown analysis {analysis!r}; known: {', '.join(_lib.ANALYSIS)}")
+        self._progress_c = None
+        self.pending = []
+        super().__init__(_create("hunting_options_create", _lib.ANALYSIS[analysis]))
+        self.analysis = analysis
         if wheelset:
-            check(lib.hunting_cycle_options_wheelset(self._h), "hunting_cycle_options_wheelset")
-        for k, v in options.items():
-            if k not in _lib.CYCLE_OPTIONS:
-                raise TypeError(f"unknown cycle option {k!r}; known: "
-                                f"{', '.join(sorted(_lib.CYCLE_OPTIONS))}")
-            check(lib.hunting_cycle_options_set(self._h, _lib.CYCLE_OPTIONS[k], float(v)),
-                  "hunting_cycle_options_set")
+            check(lib.hunting_options_wheelset(self._h), "hunting_options_wheelset")
+        for k, v in values.items():
+            self[k] = v
+        if progress is not None:
+            self.set_progress(progress)
 
-    def get(self, name):
-        v = c_double()
-        check(lib.hunting_cycle_options_get(self._h, _lib.CYCLE_OPTIONS[name], _byref(v)),
-              "hunting_cycle_options_get")
+    def _id(self, name):
+        i = c_int()
+        st = lib.hunting_options_id(self._h, str(name).encode(), _byref(i))
+        if st != 0:
+            raise make_error(st, "hunting_options_id")
+        t = c_int()
+        check(lib.hunting_options_type(self._h, i.value, _byref(t)), "hunting_options_type")
+        return i.value, t.value == _lib.OPTION_INT
+
+    def __setitem__(self, name, value):
+        i, is_int = self._id(name)
+        if is_int:
+            if float(value) != int(value):
+                raise ValueError(f"option {name!r} is an integer, got {value!r}")
+            check(lib.hunting_options_set_int(self._h, i, int(value)), "hunting_options_set_int")
+        else:
+            check(lib.hunting_options_set_double(self._h, i, float(value)),
+                  "hunting_options_set_double")
+
+    def __getitem__(self, name):
+        i, is_int = self._id(name)
+        if is_int:
+            v = ctypes.c_longlong()
+            check(lib.hunting_options_get_int(self._h, i, _byref(v)), "hunting_options_get_int")
+        else:
+            v = c_double()
+            check(lib.hunting_options_get_double(self._h, i, _byref(v)),
+                  "hunting_options_get_double")
         return v.value
+
+    def names(self):
+        return [lib.hunting_options_name(self._h, i).decode()
+                for i in range(lib.hunting_options_count(self._h))]
+
+    def describe(self):
+        """Every option as a dict: name, type, unit, min, max, default, value,
+        description (the library's table)."""
+        rows = []
+        for i in range(lib.hunting_options_count(self._h)):
+            t, lo, hi, d = c_int(), c_double(), c_double(), c_double()
+            check(lib.hunting_options_type(self._h, i, _byref(t)), "hunting_options_type")
+            check(lib.hunting_options_bounds(self._h, i, _byref(lo), _byref(hi)),
+                  "hunting_options_bounds")
+            check(lib.hunting_options_default(self._h, i, _byref(d)), "hunting_options_default")
+            name = lib.hunting_options_name(self._h, i).decode()
+            rows.append(dict(name=name, type=lib.hunting_option_type_name(t.value).decode(),
+                             unit=lib.hunting_options_unit(self._h, i).decode(),
+                             min=lo.value, max=hi.value, default=d.value, value=self[name],
+                             description=lib.hunting_options_description(self._h, i).decode()))
+        return rows
+
+    def set_progress(self, progress):
+        def tramp(_analysis, fraction, points, _user):
+            try:
+                return 0 if progress(fraction, points) is not False else 1
+            except BaseException as e:  # noqa: B902 - re-raised by the analysis
+                self.pending.append(e)
+                return -1
+        self._progress_c = _lib.PROGRESS_FN(tramp)
+        check(lib.hunting_options_set_progress(self._h, self._progress_c, None),
+              "hunting_options_set_progress")
+
+
+def _options(analysis, wheelset, values):
+    """(Options, owned) for an analysis from keyword arguments, or the
+    Options passed as ``options=`` (not owned: the caller closes it)."""
+    given = values.pop("options", None)
+    if given is not None:
+        if given.analysis != analysis:
+            raise ValueError(f"options made for {given.analysis!r}, not {analysis!r}")
+        if values:
+            raise TypeError("pass either options= or keyword options, not both")
+        return given, False
+    return Options(analysis, wheelset=wheelset, **values), True
 
 
 # --- System -------------------------------------------------------------------
@@ -409,21 +492,23 @@ class System(_Handle):
         System.__init__(obj, ptr, src._callbacks)
         return obj
 
-    # a C call that may run Python callbacks
-    def _call(self, name, *args):
-        cb = self._callbacks
-        if cb is not None:
-            cb.pending.clear()
+    # a C call that may run Python callbacks (the model's, the progress's)
+    def _call(self, name, *args, opts=None):
+        sources = [c for c in (self._callbacks, opts) if c is not None]
+        for c in sources:
+            c.pending.clear()
         st = getattr(lib, name)(*args)
-        if cb is not None and cb.pending:
-            exc = cb.pending[0]
-            cb.pending.clear()
-            return st, exc
+        for c in sources:
+            if c.pending:
+                exc = c.pending[0]
+                for d in sources:
+                    d.pending.clear()
+                return st, exc
         return st, None
 
     def _run(self, name, *args, partial=None):
         """Call; raise the callback's exception, or the status's HuntingError
-        (with ``result`` = partial() when given and the handle exists)."""
+        (with ``result`` = partial() when given)."""
         st, exc = self._call(name, *args)
         if exc is not None:
             raise exc.with_traceback(exc.__traceback__)
@@ -432,6 +517,41 @@ class System(_Handle):
             if partial is not None:
                 err.result = partial()
             raise err
+
+    def _run_partial(self, name, args, read, free, opts=None):
+        """Call ``name(*args, &out)`` of a function that returns a partial
+        result in *out with some failures: read(ptr) it, free it with the C
+        function ``free`` (None: ``read`` took ownership), then raise the
+        callback's exception or the status's HuntingError (``result`` = the
+        partial result; HUNTING_ECANCELLED when a progress callback stopped
+        it), or return the result."""
+        out = ctypes.c_void_p()
+        st, exc = self._call(name, *args, _byref(out), opts=opts)
+        result = None
+        if out.value:
+            try:
+                result = read(out.value)
+            finally:
+                if free is not None:
+                    getattr(lib, free)(out.value)
+        if exc is not None:
+            raise exc.with_traceback(exc.__traceback__)
+        if st != 0:
+            raise make_error(st, name, result)
+        return result
+
+    def _analysis(self, analysis, name, args, read, free, options, ip1=None, opts_ready=None):
+        """_run_partial with the analysis's Options made from ``options``:
+        from the wheelset's defaults (hunting_options_wheelset) on a
+        Wheelset in its speed (ip1 = the continuation parameter)."""
+        opts, owned = _options(analysis, self._is_wheelset and ip1 == _lib.WHEELSET_V, options)
+        if opts_ready is not None:
+            opts_ready(opts)
+        try:
+            return self._run_partial(name, args + (opts._h,), read, free, opts)
+        finally:
+            if owned:
+                opts.close()
 
     # metadata and parameters
     @property
@@ -516,152 +636,121 @@ class System(_Handle):
         k = min(cap, nf.value)
         return pf[:k].copy(), xf[:k * n].reshape(k, n).copy()
 
-    # analyses
-    def hopf(self, param, pmin, pmax, x0=None, ngrid=0):
+    # analyses (keyword options: the library's option names, see Options)
+    def hopf(self, param, pmin, pmax, x0=None, **options):
         """Every Hopf point of the equilibrium branch in ``param`` on
         [pmin, pmax], followed from x0 (default: the origin) at pmin
-        (hunting_hopf_find).  Returns HopfPoints (empty when there is none)."""
+        (hunting_hopf_find; options "ngrid", "max_points", "max_steps",
+        progress).  Returns HopfPoints (empty when there is none)."""
         ip = _param_index(self, param)
         x0 = None if x0 is None else _vec(x0, self.dim)
-        out = ctypes.c_void_p()
-        self._run("hunting_hopf_find", self._h, ip, float(pmin), float(pmax), _lib.dptr(x0),
-                  int(ngrid), _byref(out))
-        handle = _HopfList(out.value)
-        return HopfPoints(self, ip, _read_hopf(handle, self.dim), handle)
+        snapshot = self.copy()        # the system as it was, for h.critical
+
+        def read(ptr):
+            handle = _HopfList(ptr)
+            return HopfPoints(self, ip, _read_hopf(handle, self.dim), handle,
+                              study=(snapshot, float(pmin), float(pmax), x0))
+        return self._analysis("hopf", "hunting_hopf_find",
+                              (self._h, ip, float(pmin), float(pmax), _lib.dptr(x0)), read, None,
+                              options, ip)
 
     def cycles(self, hopf, index=0, **options):
         """The branch of limit cycles born at Hopf point ``index`` of ``hopf``
-        (HopfPoints of this system, or a HopfPoint of it), continued with the
-        cycle options given by name (pmin, pmax, max_amplitude,
-        amplitude_component, amplitude_scale, param_scale, ds, ds_min, ds_max,
-        max_points, rtol, ntst, ncol, max_steps, max_evals, pd_depth).  When
-        the continuation fails after the start, the HuntingError carries the
-        branch computed so far as ``result``."""
+        (HopfPoints of this system), with the "cycles" options by name (pmin,
+        pmax, max_amplitude, amplitude_component, amplitude_scale,
+        param_scale, ds, ds_min, ds_max, max_points, rtol, ntst, ncol,
+        max_steps, max_evals, pd_depth; progress).  When the continuation
+        fails after the start, the HuntingError carries the branch computed
+        so far as ``result``."""
         if isinstance(hopf, HopfPoint):
             raise TypeError("pass the HopfPoints and the index: cycles(h, i)")
-        return self._cycles(hopf, index, False, options)
-
-    def _cycles(self, hopf, index, wheelset, options):
         if hopf._system is not self and hopf._system._h.value != self._h.value:
             raise ValueError("the Hopf points belong to another system")
         if not 0 <= index < len(hopf):
             raise IndexError(f"Hopf point {index} of {len(hopf)}")
-        opt = _CycleOptions(wheelset, options)
-        comp = int(opt.get("amplitude_component"))
         hp = hopf[index]
-        with opt:
-            return self._run_partial(
-                "hunting_cycles_from_hopf",
-                (self._h, hopf.param_index, hopf._handle._h, index, opt._h),
-                lambda ptr: _read_branch(ptr, self.dim, comp, hp.state, hp.param, primary=True),
-                "hunting_cycle_branch_free")
+        comp = []
 
-    def hopf_curve(self, p1, p2, p1min, p1max, p2_from, p2_to, x0=None, scale1=1.0,
-                   scale2=1.0, max_points=0):
+        def read(ptr):
+            return _read_branch(ptr, self.dim, comp[0], hp.state, hp.param, primary=True)
+        return self._analysis("cycles", "hunting_cycles_from_hopf",
+                              (self._h, hopf.param_index, hopf._handle._h, index), read,
+                              "hunting_cycle_branch_free", options, hopf.param_index,
+                              lambda o: comp.append(int(o["amplitude_component"])))
+
+    def hopf_curve(self, p1, p2, p1min, p1max, p2_from, p2_to, x0=None, **options):
         """The Hopf curve in (p1, p2) from the lowest Hopf point in p1 on
-        [p1min, p1max] at p2 = p2_from towards p2_to (hunting_hopf_curve)."""
+        [p1min, p1max] at p2 = p2_from towards p2_to (hunting_hopf_curve;
+        options "scale1", "scale2", "max_points", "ds", "ds_min", "ds_max",
+        progress)."""
         i1, i2 = _param_index(self, p1), _param_index(self, p2)
         x0 = None if x0 is None else _vec(x0, self.dim)
-        keep = dict(i1=i1, i2=i2, p1min=float(p1min), p1max=float(p1max), x0=x0,
-                    p2_to=float(p2_to))
-        return self._curve("hunting_hopf_curve", "hopf", (self.param_names[i1],
-                           self.param_names[i2]), keep,
-                           self._h, i1, i2, float(p1min), float(p1max), _lib.dptr(x0),
-                           float(p2_from), float(p2_to), float(scale1), float(scale2),
-                           int(max_points))
+        names = (self.param_names[i1], self.param_names[i2])
 
-    def critical_line(self, p1, p2, p3, p1range, p2range, p3range, p3_from, x0=None,
-                      max_points=0):
-        """The critical line (generalised Hopf points) in (p2, p3), p1 solved in
-        p1range (hunting_critical_line); ranges are (min, max) pairs."""
+        def read(ptr):
+            handle = _CurveHandle(ptr)      # kept for fold_curve
+            curve = _read_curve(handle._h, "hopf", names)
+            curve._handle, curve._args = handle, dict(p2_to=float(p2_to), ip1=i1)
+            return curve
+        return self._analysis("hopf-curve", "hunting_hopf_curve",
+                              (self._h, i1, i2, float(p1min), float(p1max), _lib.dptr(x0),
+                               float(p2_from), float(p2_to)), read, None, options, i1)
+
+    def critical_line(self, p1, p2, p3, p1range, p2range, p3range, x0=None, **options):
+        """The critical line (generalised Hopf points) in (p2, p3) on the
+        rectangle p2range x p3range ((min, max) pairs), p1 solved in p1range
+        (hunting_critical_line: started from the GH point of the Hopf curve
+        at the system's current p3, or at the library's other slices; options
+        "slices", "max_points", progress).  An empty Curve when the plane has
+        no critical line."""
         i1, i2, i3 = (_param_index(self, p) for p in (p1, p2, p3))
         x0 = None if x0 is None else _vec(x0, self.dim)
         names = tuple(self.param_names[i] for i in (i1, i2, i3))
-        return self._curve("hunting_critical_line", "critical-line", names, False,
-                           self._h, i1, i2, i3, float(p1range[0]), float(p1range[1]),
-                           _lib.dptr(x0), float(p2range[0]), float(p2range[1]),
-                           float(p3range[0]), float(p3range[1]), float(p3_from),
-                           int(max_points))
+        options = dict(options, p2_min=p2range[0], p2_max=p2range[1], p3_min=p3range[0],
+                       p3_max=p3range[1])
+        return self._analysis("critical-line", "hunting_critical_line",
+                              (self._h, i1, i2, i3, float(p1range[0]), float(p1range[1]),
+                               _lib.dptr(x0)),
+                              lambda ptr: _read_curve(ptr, "critical-line", names),
+                              "hunting_curve_free", options, i1)
 
-    def fold_curve(self, hopf_curve, gh=0, p2_to=None, npts=8, **options):
+    def fold_curve(self, hopf_curve, gh=0, p2_to=None, **options):
         """The curve of folds of cycles (hunting_fold_curve) from generalised
         Hopf point ``gh`` (its number among the GH points) of ``hopf_curve``
-        (a Curve from this system's hopf_curve), towards p2_to (default: the
-        Hopf curve's p2_to) at npts values of p2; cycle options by name as in
-        cycles() (pmin/pmax are replaced by the Hopf curve's p1 range)."""
+        (a Curve from this system's hopf_curve) towards p2_to (default: the
+        Hopf curve's p2_to); options "npts" (values of p2) and the cycle
+        branches' knobs by name as in cycles(), progress."""
         if hopf_curve.kind != "hopf" or hopf_curve._handle is None:
             raise ValueError("fold_curve needs a Curve returned by hopf_curve()")
-        hc, a = hopf_curve._handle, hopf_curve._args
         gh_index = [j for j, sp in enumerate(hopf_curve.specials) if sp.type == "GH"]
         if not 0 <= gh < len(gh_index):
             raise ValueError(f"the Hopf curve has {len(gh_index)} GH point(s), asked for "
                              f"number {gh}")
-        opt = _CycleOptions(self._is_wheelset, options)
-        with opt:
-            return self._curve("hunting_fold_curve", "fold", hopf_curve.names, False,
-                               self._h, a["i1"], a["i2"], a["p1min"], a["p1max"],
-                               _lib.dptr(a["x0"]), hc._h, gh_index[gh],
-                               float(a["p2_to"] if p2_to is None else p2_to), int(npts),
-                               opt._h)
+        p2_to = hopf_curve._args["p2_to"] if p2_to is None else float(p2_to)
+        return self._analysis("fold-curve", "hunting_fold_curve",
+                              (self._h, hopf_curve._handle._h, gh_index[gh], p2_to),
+                              lambda ptr: _read_curve(ptr, "fold", hopf_curve.names),
+                              "hunting_curve_free", options, hopf_curve._args["ip1"])
 
     _is_wheelset = False
 
-    def _curve(self, name, kind, names, keep, *args):
-        def read(ptr):
-            if keep is False:
-                return _read_curve(ptr, kind, names)
-            handle = _CurveHandle(ptr)      # a Hopf curve keeps its handle for fold_curve
-            curve = _read_curve(handle._h, kind, names)
-            curve._handle, curve._args = handle, keep
-            return curve
-        return self._run_partial(name, args, read, "hunting_curve_free" if keep is False else None)
-
-    def _run_partial(self, name, args, read, free):
-        """Call ``name(*args, &out)`` of a function that returns a partial
-        result in *out with some failures: read(ptr) it, free it with the C
-        function ``free`` (None: ``read`` took ownership), then raise the
-        callback's exception or the status's HuntingError (``result`` = the
-        partial result), or return the result."""
-        out = ctypes.c_void_p()
-        st, exc = self._call(name, *args, _byref(out))
-        result = None
-        if out.value:
-            try:
-                result = read(out.value)
-            finally:
-                if free is not None:
-                    getattr(lib, free)(out.value)
-        if exc is not None:
-            raise exc.with_traceback(exc.__traceback__)
-        if st != 0:
-            raise make_error(st, name, result)
-        return result
-
-    def map(self, p1, p2, p3, p1range, p2grid, p3grid, x0=None, threads=0):
+    def map(self, p1, p2, p3, p1range, p2grid, p3grid, x0=None, threads=0, **options):
         """The lowest Hopf point in p1 on p1range = (min, max) over the grid
-        p2grid = (a, b, n2) x p3grid = (a, b, n3) (hunting_map_status), on
-        ``threads`` threads (0: all cores).  Failed cells: see
-        MapResult.status; when any cell failed a HuntingError is raised with
-        the MapResult as ``result``."""
+        p2grid = (a, b, n2) x p3grid = (a, b, n3) (hunting_map), on
+        ``threads`` threads (0: all cores); options "ngrid", progress.
+        Failed cells: MapResult.status; when any cell failed a HuntingError
+        is raised with the MapResult as ``result``."""
         i1, i2, i3 = (_param_index(self, p) for p in (p1, p2, p3))
         x0 = None if x0 is None else _vec(x0, self.dim)
         (a2, b2, n2), (a3, b3, n3) = p2grid, p3grid
-        n2, n3 = int(n2), int(n3)
-        p1o, l1o = np.empty(n2 * n3), np.empty(n2 * n3)
-        so = np.zeros(n2 * n3, dtype=np.intc)
         names = tuple(self.param_names[i] for i in (i1, i2, i3))
-
-        def result():
-            g2 = np.array([a2]) if n2 == 1 else np.linspace(a2, b2, n2)
-            g3 = np.array([a3]) if n3 == 1 else np.linspace(a3, b3, n3)
-            return MapResult(names, g2, g3, p1o.reshape(n3, n2), l1o.reshape(n3, n2),
-                             so.reshape(n3, n2))
-
-        self._run("hunting_map_status", self._h, i1, i2, i3, float(p1range[0]),
-                  float(p1range[1]), _lib.dptr(x0), float(a2), float(b2), n2, float(a3),
-                  float(b3), n3, int(threads), _lib.dptr(p1o), _lib.dptr(l1o), _lib.iptr(so),
-                  partial=result)
-        return result()
+        options = dict(options, p2_min=a2, p2_max=b2, n2=n2, p3_min=a3, p3_max=b3, n3=n3,
+                       threads=threads)
+        return self._analysis("map", "hunting_map",
+                              (self._h, i1, i2, i3, float(p1range[0]), float(p1range[1]),
+                               _lib.dptr(x0)),
+                              lambda ptr: _read_map(ptr, names), "hunting_map_result_free",
+                              options, i1)
 
     def simulate(self, x0, t1, t0=0.0, rtol=1e-9, atol=1e-12, max_steps=0, samples=None):
         """Integrate from x0 at t0 to t1 (hunting_integrate, Dormand-Prince 5(4)).
@@ -720,23 +809,23 @@ class Wheelset(System):
         obj.preset = src.preset
         return obj
 
-    def hopf(self, vmin=5.0, vmax=200.0, param="v", x0=None, ngrid=0):
+    def hopf(self, vmin=5.0, vmax=200.0, param="v", x0=None, **options):
         """Hopf points in ``param`` (the speed by default) on [vmin, vmax]."""
-        return System.hopf(self, param, vmin, vmax, x0=x0, ngrid=ngrid)
+        return System.hopf(self, param, vmin, vmax, x0=x0, **options)
 
     def cycles(self, hopf=None, index=None, **options):
-        """Cycles born at Hopf point ``index`` of ``hopf`` with the wheelset's
-        cycle options (hunting_cycle_options_wheelset: 5..200 m/s, 15 mm of
-        y, 1 mm / 1 m/s scales), overridden by name.  ``ws.cycles()`` with
-        no Hopf points runs the library's report (1.0: hunting_report_run),
-        PENDING until that is bound."""
-        if hopf is None or index is None:
-            from .results import PendingError
+        """Cycles born at Hopf point ``index`` of ``hopf``, from the wheelset's
+        cycle options (hunting_options_wheelset: 5..200 m/s, 15 mm of y,
+        1 mm / 1 m/s scales) overridden by name.  ``ws.cycles()`` with no
+        Hopf points: the cycles born at the critical Hopf point on
+        [5, 200] m/s by the library's report layer (the branch of
+        ``ws.report()``)."""
+        if hopf is None and index is None:
             raise PendingError(
                 "Wheelset.cycles() without a Hopf point needs the libhunting 1.0 report "
-                "layer (hunting_report_run / hunting_report_critical); not bound yet. "
-                "Pass the HopfPoints and the index: ws.cycles(h, i).")
-        return self._cycles(hopf, index, True, options)
+                "layer (hunting_report_run); not bound yet. Pass the HopfPoints and the "
+                "index: ws.cycles(h, i).")
+        return System.cycles(self, hopf, 0 if index is None else index, **options)
 
 
 # --- result readers -------------------------------------------------------------
@@ -823,7 +912,7 @@ def _read_branch(b, n, comp, x_hopf, p_hopf, primary):
                               _special_name(lib.hunting_cycle_special_name, tt.value)))
     r = c_int()
     check(lib.hunting_cycle_stop_reason(b, _byref(r)), "hunting_cycle_stop_reason")
-    rhs, jac, steps = c_long(), c_long(), c_long()
+    rhs, jac, steps = c_longlong(), c_longlong(), c_longlong()
     check(lib.hunting_cycle_evaluations(b, _byref(rhs), _byref(jac), _byref(steps)),
           "hunting_cycle_evaluations")
     mul, par, ot, op = c_size_t(), c_size_t(), c_int(), c_double()
@@ -848,6 +937,30 @@ def _read_branch(b, n, comp, x_hopf, p_hopf, primary):
                        (rhs.value, jac.value, steps.value), nc, secondary, p_hopf)
 
 
+def _read_map(m, names):
+    n2, n3 = c_size_t(), c_size_t()
+    check(lib.hunting_map_size(m, _byref(n2), _byref(n3)), "hunting_map_size")
+    n2, n3 = n2.value, n3.value
+    g2, g3 = np.empty(n2), np.empty(n3)
+    p1, l1 = np.empty((n3, n2)), np.empty((n3, n2))
+    status = np.empty((n3, n2), dtype=np.intc)
+    v = [c_double() for _ in range(4)]
+    st = c_int()
+    for j in range(n3):
+        for i in range(n2):
+            check(lib.hunting_map_cell(m, i, j, *[_byref(x) for x in v], _byref(st)),
+                  "hunting_map_cell")
+            g2[i], g3[j], p1[j, i], l1[j, i] = (x.value for x in v)
+            status[j, i] = st.value
+    return MapResult(names, g2, g3, p1, l1, status, _evaluations(lib.hunting_map_evaluations, m))
+
+
+def _evaluations(fn, h):
+    r, j, s = c_longlong(), c_longlong(), c_longlong()
+    check(fn(h, _byref(r), _byref(j), _byref(s)), fn.__name__)
+    return (r.value, j.value, s.value)
+
+
 def _curve_special(c, j):
     t, p1, p2, l2, c2, after = (c_int(), c_double(), c_double(), c_double(), c_double(),
                                 c_size_t())
@@ -867,7 +980,10 @@ def _read_curve(c, kind, names):
         check(lib.hunting_curve_amplitude(c, i, _byref(vals[6])), "hunting_curve_amplitude")
         cols[:, i] = [v.value for v in vals]
     specials = [_curve_special(c, j) for j in range(lib.hunting_curve_special_count(c))]
-    return Curve(kind, names, *cols, specials)
+    start = c_size_t()
+    check(lib.hunting_curve_start(c, _byref(start)), "hunting_curve_start")
+    return Curve(kind, names, *cols, specials, start.value,
+                 _evaluations(lib.hunting_curve_evaluations, c))
 
 
 def _read_trajectory(tr, n, samples, t0, t1):

@@ -60,13 +60,14 @@ class HopfPoints:
     library's rule (the 1.0 report layer, hunting_report_critical).
     """
 
-    def __init__(self, system, param_index, points, handle, critical=None):
+    def __init__(self, system, param_index, points, handle, study=None):
         self._system = system
         self.param_index = param_index
         self.param_name = system.param_names[param_index]
         self.points = list(points)
         self._handle = handle  # owns the C list (freed with this object)
-        self._critical = critical
+        self._study = study    # (system copy, pmin, pmax, x0): for critical
+        self._critical = None
 
     def __len__(self):
         return len(self.points)
@@ -247,6 +248,8 @@ class Curve:
     c1_real: np.ndarray
     amplitude: np.ndarray
     specials: List[CurveSpecial]
+    start: int = 0
+    evaluations: Tuple[int, int, int] = (0, 0, 0)
     # a Hopf curve keeps its C handle for fold_curve()
     _handle: object = field(default=None, repr=False, compare=False)
     _args: object = field(default=None, repr=False, compare=False)
@@ -273,6 +276,7 @@ class MapResult:
     p1: np.ndarray
     l1: np.ndarray
     status: np.ndarray
+    evaluations: Tuple[int, int, int] = (0, 0, 0)
 
     @property
     def failed(self):

@@ -64,7 +64,7 @@ def test_hopf_curve_and_map(tmp_path):
 
 def test_critical_line_and_conicity(tmp_path):
     ws = hunting.Wheelset(preset="lma-100k")
-    cl = ws.critical_line("v", "K1x", "K1y", (5, 300), (0.5e6, 8e6), (0.5e6, 8e6), 2e6)
+    cl = ws.critical_line("v", "K1x", "K1y", (5, 300), (0.5e6, 8e6), (0.5e6, 8e6))
     fig, axes = plt.subplots(1, 2, figsize=(9, 4))
     assert hp.hopf_curves(cl, ax=axes[0]) is axes[0]
     cons = {n: hunting.Conicity.preset(n) for n in hunting.Conicity.presets()}

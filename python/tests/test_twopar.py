@@ -70,7 +70,8 @@ def test_critical_line_equal_cli(cli):
     lo1, hi1 = ref["ranges"]["K1x"]
     lo2, hi2 = ref["ranges"]["K1y"]
     ws = hunting.Wheelset(preset="lma-100k")
-    c = ws.critical_line("v", "K1x", "K1y", (5, 300), (lo1, hi1), (lo2, hi2), ref["from"])
+    ws["K1y"] = ref["from"]         # the line starts at the system's K1y (hunting_critical_line)
+    c = ws.critical_line("v", "K1x", "K1y", (5, 300), (lo1, hi1), (lo2, hi2))
     assert c.kind == "critical-line" and c.names == ("v", "K1x", "K1y")
     pts = ref["points"]
     assert len(pts) >= 5 and len(c) >= len(pts)
