@@ -17,7 +17,7 @@ from .errors import (HuntingError, NullError, HuntingMemoryError, NonFiniteError
                      UnsortedError, HuntingIOError, ParseError, ConvergenceError,
                      SingularError, LapackError, CallbackError, NotHopfError, DimensionError,
                      BudgetError, CancelledError, error_class)
-from .results import (PendingError, HopfPoint, HopfPoints, SpecialPoint, Window,
+from .results import (Report, HopfPoint, HopfPoints, SpecialPoint, Window,
                       NonlinearCritical, CycleBranch, CurveSpecial, Curve, MapResult,
                       Trajectory)
 from .core import (Vehicle, Conicity, Flange, System, Wheelset, RecoverableError, Options,
@@ -32,7 +32,7 @@ __all__ = [
     "InvalidError", "UnknownNameError", "EmptyError", "UnsortedError", "HuntingIOError",
     "ParseError", "ConvergenceError", "SingularError", "LapackError", "CallbackError",
     "NotHopfError", "DimensionError", "BudgetError", "CancelledError", "error_class",
-    "PendingError", "HopfPoint", "HopfPoints", "SpecialPoint", "Window", "NonlinearCritical",
+    "Report", "HopfPoint", "HopfPoints", "SpecialPoint", "Window", "NonlinearCritical",
     "CycleBranch", "CurveSpecial", "Curve", "MapResult", "Trajectory",
     "Vehicle", "Conicity", "Flange", "System", "Wheelset", "RecoverableError", "Options",
     "equivalent_conicity", "nonlinearity_parameter", "library_version", "library_path",

@@ -13,9 +13,9 @@ import numpy as np
 
 from . import _lib
 from ._lib import lib, c_double, c_int, c_size_t, c_longlong
-from .errors import HuntingError, make_error, check
+from .errors import HuntingError, NotHopfError, make_error, check
 from .results import (HopfPoint, HopfPoints, SpecialPoint, Window, NonlinearCritical,
-                      CycleBranch, CurveSpecial, Curve, MapResult, Trajectory, PendingError)
+                      CycleBranch, CurveSpecial, Curve, MapResult, Trajectory, Report)
 
 _byref = ctypes.byref
 
@@ -494,7 +494,8 @@ class System(_Handle):
 
     # a C call that may run Python callbacks (the model's, the progress's)
     def _call(self, name, *args, opts=None):
-        sources = [c for c in (self._callbacks, opts) if c is not None]
+        extra = list(opts) if isinstance(opts, (list, tuple)) else [opts]
+        sources = [c for c in [self._callbacks] + extra if c is not None]
         for c in sources:
             c.pending.clear()
         st = getattr(lib, name)(*args)
@@ -734,6 +735,40 @@ class System(_Handle):
 
     _is_wheelset = False
 
+    def report(self, param, pmin, pmax, x0=None, hopf_options=None, cycle_options=None):
+        """The stability study of the library's report layer
+        (hunting_report_run): every Hopf point on [pmin, pmax], the critical
+        one by the library's documented rule (the first loss of stability),
+        the cycles born there, V_N with its reason and the hysteresis window.
+        ``hopf_options``, ``cycle_options``: dicts of option values by name
+        (or Options).  Returns a Report; "not found" is a Report with None
+        fields, a failure inside raises its HuntingError with the Report as
+        ``result``."""
+        ip = _param_index(self, param)
+        x0 = None if x0 is None else _vec(x0, self.dim)
+        wheelset = self._is_wheelset and ip == _lib.WHEELSET_V
+        made = []
+
+        def opts(analysis, given):
+            if isinstance(given, Options):
+                return given
+            if given is None and analysis == "cycles" and wheelset:
+                return None      # the report's own wheelset defaults
+            o = Options(analysis, wheelset=wheelset and analysis == "cycles", **(given or {}))
+            made.append(o)
+            return o
+        try:
+            ho, co = opts("hopf", hopf_options), opts("cycles", cycle_options)
+            sources = [o for o in (ho, co) if o is not None]
+            return self._run_partial(
+                "hunting_report_run",
+                (self._h, ip, float(pmin), float(pmax), _lib.dptr(x0),
+                 ho._h if ho is not None else None, co._h if co is not None else None),
+                lambda ptr: _read_report(self, ip, _Report(ptr), x0), None, sources)
+        finally:
+            for o in made:
+                o.close()
+
     def map(self, p1, p2, p3, p1range, p2grid, p3grid, x0=None, threads=0, **options):
         """The lowest Hopf point in p1 on p1range = (min, max) over the grid
         p2grid = (a, b, n2) x p3grid = (a, b, n3) (hunting_map), on
@@ -813,19 +848,35 @@ class Wheelset(System):
         """Hopf points in ``param`` (the speed by default) on [vmin, vmax]."""
         return System.hopf(self, param, vmin, vmax, x0=x0, **options)
 
+    def report(self, vmin=5.0, vmax=200.0, param="v", x0=None, hopf_options=None,
+               cycle_options=None):
+        """The library's report on [vmin, vmax] in ``param`` (the speed by
+        default; System.report)."""
+        return System.report(self, param, vmin, vmax, x0, hopf_options, cycle_options)
+
     def cycles(self, hopf=None, index=None, **options):
         """Cycles born at Hopf point ``index`` of ``hopf``, from the wheelset's
         cycle options (hunting_options_wheelset: 5..200 m/s, 15 mm of y,
-        1 mm / 1 m/s scales) overridden by name.  ``ws.cycles()`` with no
-        Hopf points: the cycles born at the critical Hopf point on
-        [5, 200] m/s by the library's report layer (the branch of
-        ``ws.report()``)."""
-        if hopf is None and index is None:
-            raise PendingError(
-                "Wheelset.cycles() without a Hopf point needs the libhunting 1.0 report "
-                "layer (hunting_report_run); not bound yet. Pass the HopfPoints and the "
-                "index: ws.cycles(h, i).")
-        return System.cycles(self, hopf, 0 if index is None else index, **options)
+        1 mm / 1 m/s scales) overridden by name.  ``ws.cycles()`` without
+        Hopf points: the branch born at the critical Hopf point on
+        [pmin, pmax] (default 5..200 m/s) by the library's report layer
+        (hunting_report_run); ``hopf`` HopfPoints without ``index``: at their
+        critical point (HopfPoints.critical)."""
+        if hopf is None:
+            rep = self.report(options.pop("pmin", 5.0), options.pop("pmax", 200.0),
+                              cycle_options=options or None)
+            if rep.branch is None:
+                raise NotHopfError(-15, "hunting_report_run",
+                                   "no loss of stability at a Hopf point in the range: no "
+                                   "cycles are born there", rep)
+            return rep.branch
+        if index is None:
+            crit = hopf.critical
+            if crit is None:
+                raise NotHopfError(-15, "hunting_report_critical",
+                                   "no critical Hopf point among these", None)
+            index = crit.index
+        return System.cycles(self, hopf, index, **options)
 
 
 # --- result readers -------------------------------------------------------------
@@ -918,12 +969,7 @@ def _read_branch(b, n, comp, x_hopf, p_hopf, primary):
     mul, par, ot, op = c_size_t(), c_size_t(), c_int(), c_double()
     check(lib.hunting_cycle_origin(b, _byref(mul), _byref(par), _byref(ot), _byref(op)),
           "hunting_cycle_origin")
-    found, vp, va, fold, br = c_int(), c_double(), c_double(), c_int(), c_size_t()
-    check(lib.hunting_cycle_nonlinear_critical_all(b, _byref(found), _byref(vp), _byref(va),
-                                                   _byref(fold), _byref(br)),
-          "hunting_cycle_nonlinear_critical_all")
-    nc = NonlinearCritical(bool(found.value), vp.value if found.value else None,
-                           va.value if found.value else None, bool(fold.value), br.value)
+    nc = _nonlinear_critical(lib.hunting_cycle_nonlinear_critical, b)
     secondary = []
     if primary:
         for k in range(lib.hunting_cycle_branch_count(b)):
@@ -935,6 +981,65 @@ def _read_branch(b, n, comp, x_hopf, p_hopf, primary):
                        mul.value, (_special_name(lib.hunting_cycle_special_name, ot.value),
                                    op.value),
                        (rhs.value, jac.value, steps.value), nc, secondary, p_hopf)
+
+
+def _nonlinear_critical(fn, h):
+    """V_N from hunting_cycle_nonlinear_critical or hunting_report_nonlinear_critical."""
+    found, vp, va, reason, br = c_int(), c_double(), c_double(), c_int(), c_size_t()
+    check(fn(h, _byref(found), _byref(vp), _byref(va), _byref(reason), _byref(br)), fn.__name__)
+    name = lib.hunting_vn_reason_name(reason.value)
+    return NonlinearCritical(bool(found.value), vp.value if found.value else None,
+                             va.value if found.value else None,
+                             name.decode() if name else f"reason {reason.value}", br.value)
+
+
+class _Report(_Handle):
+    _free_name = "hunting_report_free"
+
+
+class _Borrowed:
+    """A handle owned by another (e.g. the report's Hopf list): usable while
+    the owner lives (it is kept referenced here)."""
+
+    def __init__(self, owner, ptr):
+        self._owner, self._ptr = owner, ctypes.c_void_p(ptr)
+
+    @property
+    def _h(self):
+        self._owner._h          # raises when the owner is closed
+        return self._ptr
+
+
+def _read_report(system, ip, rep, x0):
+    """A Report from a hunting_report handle (kept alive by its HopfPoints)."""
+    h = rep._h
+    hl = ctypes.c_void_p()
+    check(lib.hunting_report_hopf_list(h, _byref(hl)), "hunting_report_hopf_list")
+    handle = _Borrowed(rep, hl.value)
+    hopf = HopfPoints(system, ip, _read_hopf(handle, system.dim), handle)
+    found, idx = c_int(), c_size_t()
+    check(lib.hunting_report_critical(h, _byref(found), _byref(idx)), "hunting_report_critical")
+    critical = hopf[idx.value] if found.value else None
+    hopf._critical = (critical,)
+    branch, failure = None, None
+    br = ctypes.c_void_p()
+    if critical is not None and lib.hunting_report_branch(h, _byref(br)) == 0 and br.value:
+        o = Options("cycles", wheelset=system._is_wheelset and ip == _lib.WHEELSET_V)
+        with o:
+            comp = int(o["amplitude_component"])
+        branch = _read_branch(br.value, system.dim, comp, critical.state, critical.param,
+                              primary=True)
+    nc, hyst = None, None
+    try:
+        nc = _nonlinear_critical(lib.hunting_report_nonlinear_critical, h)
+        f, lo, hi = c_int(), c_double(), c_double()
+        check(lib.hunting_report_hysteresis(h, _byref(f), _byref(lo), _byref(hi)),
+              "hunting_report_hysteresis")
+        hyst = (lo.value, hi.value) if f.value else None
+    except HuntingError as e:        # the continuation failed: no V_N, say why
+        failure = e
+    return Report(hopf, critical, branch, nc, hyst,
+                  _evaluations(lib.hunting_report_evaluations, h), failure)
 
 
 def _read_map(m, names):

@@ -11,10 +11,6 @@ from typing import List, Optional, Tuple
 import numpy as np
 
 
-class PendingError(NotImplementedError):
-    """A feature that waits for the libhunting 1.0 C API (named in the message)."""
-
-
 @dataclass(frozen=True)
 class HopfPoint:
     """One Hopf point of an equilibrium branch (hopf.h conventions).
@@ -57,7 +53,7 @@ class HopfPoints:
     A sequence of HopfPoint (``len``, indexing, iteration) with the columns
     as arrays (``param``, ``omega``, ``l1``, ``c1_real``, ``type``) and
     ``critical``: the point where the equilibrium loses stability, by the
-    library's rule (the 1.0 report layer, hunting_report_critical).
+    library's documented rule (report.h, hunting_report_critical), or None.
     """
 
     def __init__(self, system, param_index, points, handle, study=None):
@@ -107,18 +103,23 @@ class HopfPoints:
 
     @property
     def critical(self):
-        """The first loss of stability, by the library's documented rule.
-
-        PENDING: the rule is the 1.0 report layer's hunting_report_critical
-        (include/hunting/report.h), not yet in the loaded library; this
-        package does not decide it in Python.
-        """
+        """The first loss of stability by the library's documented rule
+        (report.h: no other unstable eigenvalue and d Re(lambda)/dp > 0), or
+        None.  Decided by the library's report layer (hunting_report_run on
+        the same system and range, which also continues the cycles born
+        there), on first access; the point is one of these (the same values
+        bit for bit)."""
         if self._critical is None:
-            raise PendingError(
-                "HopfPoints.critical needs the libhunting 1.0 report layer "
-                "(hunting_report_critical); not bound yet. Choose a point yourself "
-                "(e.g. by unstable_count) meanwhile.")
-        return self._critical
+            system, pmin, pmax, x0 = self._study
+            rep = system.report(self.param_name, pmin, pmax, x0=x0)
+            c = rep.critical
+            if c is not None:
+                mine = self.points[c.index]
+                if (mine.param, mine.l1) != (c.param, c.l1):
+                    raise RuntimeError("the report's Hopf points differ from these")
+                c = mine
+            self._critical = (c,)
+        return self._critical[0]
 
 
 @dataclass(frozen=True)
@@ -146,14 +147,20 @@ class Window:
 @dataclass(frozen=True)
 class NonlinearCritical:
     """V_N (hunting_cycle_nonlinear_critical): ``found``; ``param`` (the lowest
-    edge of a stable window below the Hopf point), ``amplitude``,
-    ``at_fold`` (V_N is a located fold of cycles), ``branch`` (0 the primary,
-    k + 1 secondary branch k)."""
+    edge of a stable window below the Hopf point, or V_H for cycles born
+    stable), ``amplitude``; ``reason`` the library's name of why
+    ("fold", "period-doubling", "neimark-sacker", "branch-point", "hopf",
+    "range": an upper bound only, "no-stable-cycle", "no-hopf");
+    ``branch`` (0 the primary, k + 1 secondary branch k)."""
     found: bool
     param: Optional[float]
     amplitude: Optional[float]
-    at_fold: bool
+    reason: str
     branch: int
+
+    @property
+    def at_fold(self):
+        return self.reason == "fold"
 
 
 @dataclass
@@ -217,6 +224,31 @@ class CycleBranch:
         if not nc.found or not nc.param < self.hopf_param:
             return None
         return (nc.param, self.hopf_param)
+
+
+@dataclass
+class Report:
+    """The library's stability study (report.h, hunting_report_run):
+    ``hopf`` every Hopf point in the range (HopfPoints, ``critical`` set);
+    ``critical`` the first loss of stability by the library's rule (a
+    HopfPoint, or None); ``branch`` the cycles born there (CycleBranch, or
+    None); ``nonlinear_critical`` V_N with its reason; ``hysteresis``
+    (V_N, V_H) where a stable cycle coexists with the stable equilibrium,
+    else None; ``evaluations`` (rhs, jac, steps) of the cycle continuation;
+    ``failure`` the HuntingError of a continuation that failed part way
+    (then no V_N), else None."""
+    hopf: HopfPoints
+    critical: Optional[HopfPoint]
+    branch: Optional["CycleBranch"]
+    nonlinear_critical: Optional[NonlinearCritical]
+    hysteresis: Optional[Tuple[float, float]]
+    evaluations: Tuple[int, int, int]
+    failure: Optional[Exception] = None
+
+    @property
+    def nonlinear_critical_speed(self):
+        nc = self.nonlinear_critical
+        return nc.param if nc is not None and nc.found else None
 
 
 @dataclass(frozen=True)
