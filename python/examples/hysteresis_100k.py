@@ -19,13 +19,12 @@ import hunting
 
 def main(picture="bifurcation-100k.png"):
     ws = hunting.Wheelset(preset="lma-100k")
-    h = ws.hopf(vmin=5, vmax=200)
-    hopf = next(p for p in h if p.unstable_count == 0)   # examples/table2.c, step 3
-    b = ws.cycles(h, hopf.index)
+    rep = ws.report(vmin=5, vmax=200)          # the library's study of the speed
+    hopf, b = rep.critical, rep.branch
     print(f"V_H = {hopf.speed:.4f} m/s ({hopf.type}, l1 = {hopf.l1:.4e})")
     for sp in b.specials:
         print(f"{sp.type} at {sp.param:.4f} m/s, amplitude {sp.amplitude * 1e3:.3f} mm")
-    hyst = b.hysteresis
+    hyst = rep.hysteresis
     if hyst is None:
         print("no hysteresis: no stable cycle below V_H")
         return

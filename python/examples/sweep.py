@@ -23,17 +23,16 @@ def main(argv):
     print(f"{'K1x MN/m':>9} {'V_H m/s':>9} {'l1':>12} {'type':<14} {'V_N m/s':>9}")
     for k1x in k1x_values:
         with hunting.Wheelset(preset="lma-200k", K1x=k1x) as ws:
-            h = ws.hopf(vmin=5, vmax=200)
-            crit = [p for p in h if p.unstable_count == 0]   # examples/table2.c, step 3
-            if not crit:
-                print(f"{k1x / 1e6:9.3f}  no loss of stability below 200 m/s")
-                continue
-            p = crit[0]
             try:
-                vn = ws.cycles(h, p.index).nonlinear_critical_speed
+                rep = ws.report(vmin=5, vmax=200)
             except hunting.HuntingError as e:      # keep the sweep going, say why
-                print(f"{k1x / 1e6:9.3f}  cycles failed: {e}")
-                vn = None
+                print(f"{k1x / 1e6:9.3f}  failed: {e}")
+                continue
+        p = rep.critical
+        if p is None:
+            print(f"{k1x / 1e6:9.3f}  no loss of stability below 200 m/s")
+            continue
+        vn = rep.nonlinear_critical_speed
         vn_text = f"{vn:9.4f}" if vn is not None else f"{'-':>9}"
         print(f"{k1x / 1e6:9.3f} {p.speed:9.4f} {p.l1:12.4e} {p.type:<14} {vn_text}")
         rows.append((k1x, p.speed, p.l1, p.type, vn))

@@ -22,32 +22,21 @@ PAPER = {  # V_H [m/s], l1, type, V_N [m/s] (None: "-")
 }
 
 
-def critical_point(h):
-    """The Hopf point where straight running loses stability."""
-    try:
-        return h.critical                      # the library's rule (1.0 report layer)
-    except hunting.PendingError:
-        # Until the report layer is bound: the rule of the C tutorial
-        # examples/table2.c, step 3 - the first point (increasing speed) with
-        # no other unstable eigenvalue.
-        return next(p for p in h if p.unstable_count == 0)
-
-
 def main(presets=None):
     presets = presets or list(PAPER)
     print(f"{'wear state':<10} {'V_H m/s':>9} {'f Hz':>7} {'l1':>12} {'type':<14} "
-          f"{'V_N m/s':>9}   paper: V_H, l1, type, V_N")
+          f"{'V_N m/s':>9} {'V_N is':<16} paper: V_H, l1, type, V_N")
     for preset in presets:
         p_vh, p_l1, p_type, p_vn = PAPER[preset]
         with hunting.Wheelset(preset=preset) as ws:
-            h = ws.hopf(vmin=5, vmax=200)
-            c = critical_point(h)
-            b = ws.cycles(h, c.index)
-            vn = b.nonlinear_critical_speed
-        vn_text = f"{vn:9.4f}" if vn is not None and vn < c.speed else f"{'-':>9}"
+            # the library's study: every Hopf point, the critical one by its
+            # rule (the first loss of stability), the cycles born there, V_N
+            rep = ws.report(vmin=5, vmax=200)
+        c, vn = rep.critical, rep.nonlinear_critical
+        vn_text = f"{vn.param:9.4f}" if vn.found else f"{'-':>9}"
         paper_vn = "-" if p_vn is None else f"{p_vn:.2f}"
         print(f"{preset:<10} {c.speed:9.4f} {c.frequency:7.3f} {c.l1:12.4e} {c.type:<14} "
-              f"{vn_text}   {p_vh:.2f}, {p_l1:+.2f}, {p_type}, {paper_vn}")
+              f"{vn_text} {vn.reason:<16} {p_vh:.2f}, {p_l1:+.2f}, {p_type}, {paper_vn}")
 
 
 if __name__ == "__main__":

@@ -51,7 +51,7 @@ def test_cycles_fold_speeds_equal_cli(cli, preset):
     lpc = [s.param for s in b.specials if s.type == "LPC"]
     assert lpc, "the 100k and 200k branches fold"
     assert b.nonlinear_critical_speed == ref["nonlinear_critical_speed"]
-    assert b.nonlinear_critical.at_fold == ref["nonlinear_critical_at_fold"]
+    assert b.nonlinear_critical.reason == ref["nonlinear_critical_reason"]
     assert b.nonlinear_critical.branch == ref["nonlinear_critical_branch"]
     assert b.nonlinear_critical_speed in lpc
     # the CLI's amplitude is max|y| in mm: the package's amplitude in m

@@ -26,15 +26,17 @@ def run(name, *args, cwd=None):
 def test_table2(cli):
     out = run("table2.py", "lma-100k", "lma-200k")
     for preset in ("lma-100k", "lma-200k"):
-        row = re.search(rf"^{preset} +([0-9.]+) +([0-9.]+) +(\S+) +(\w+) +([0-9.]+)", out, re.M)
+        row = re.search(rf"^{preset} +([0-9.]+) +([0-9.]+) +(\S+) +(\w+) +([0-9.]+) +(\S+)",
+                        out, re.M)
         assert row, out
-        h = cli("hopf", "--preset", preset)["hopf"][0]
         cyc = cli("cycles", "--preset", preset)
+        h = cyc["hopf"][cyc["hopf_index"]]
         assert row.group(1) == f"{h['speed']:.4f}"
         assert row.group(2) == f"{h['frequency_hz']:.3f}"
         assert float(row.group(3)) == pytest.approx(h["l1"], rel=1e-4)
         assert row.group(4) == h["type"]
         assert row.group(5) == f"{cyc['nonlinear_critical_speed']:.4f}"
+        assert row.group(6) == cyc["nonlinear_critical_reason"]
     assert "paper:" in out and "45.37, +0.52, subcritical, 44.75" in out
 
 
@@ -42,7 +44,7 @@ def test_hysteresis_100k(cli, tmp_path):
     pic = tmp_path / "bif.png"
     out = run("hysteresis_100k.py", str(pic))
     cyc = cli("cycles", "--preset", "lma-100k")
-    vh = cyc["hopf"][0]["speed"]
+    vh = cyc["hopf"][cyc["hopf_index"]]["speed"]
     vn = cyc["nonlinear_critical_speed"]
     assert f"V_H = {vh:.4f} m/s" in out
     assert f"V_N = {vn:.4f} m/s: hysteresis between {vn:.4f} and {vh:.4f} m/s" in out
@@ -80,12 +82,11 @@ def test_sweep(cli, tmp_path):
         rows = list(csv.DictReader(f))
     assert [float(r["K1x"]) for r in rows] == [1.5e6, 2.5e6, 3.5e6]
     for r in rows:
-        ref = cli("hopf", "--preset", "lma-200k", "--set", f"K1x={float(r['K1x']):.17g}")["hopf"]
-        first = next(p for p in ref if p["unstable_count"] == 0)
-        assert float(r["V_H"]) == first["speed"]
-        assert float(r["l1"]) == first["l1"]
-        assert r["type"] == first["type"]
-        assert f"{float(r['K1x']) / 1e6:9.3f} {first['speed']:9.4f}" in out
-    k25 = rows[1]
-    ref = cli("cycles", "--preset", "lma-200k", "--set", "K1x=2500000")
-    assert float(k25["V_N"]) == ref["nonlinear_critical_speed"]
+        ref = cli("cycles", "--preset", "lma-200k", "--set", f"K1x={float(r['K1x']):.17g}")
+        crit = ref["hopf"][ref["hopf_index"]]
+        assert float(r["V_H"]) == crit["speed"]
+        assert float(r["l1"]) == crit["l1"]
+        assert r["type"] == crit["type"]
+        assert f"{float(r['K1x']) / 1e6:9.3f} {crit['speed']:9.4f}" in out
+        vn = ref["nonlinear_critical_speed"]
+        assert (r["V_N"] == "" and vn is None) or float(r["V_N"]) == vn
