@@ -111,7 +111,8 @@ class HopfPoints:
         bit for bit)."""
         if self._critical is None:
             system, pmin, pmax, x0 = self._study
-            rep = system.report(self.param_name, pmin, pmax, x0=x0)
+            from .core import System
+            rep = System.report(system, self.param_name, pmin, pmax, x0=x0)
             c = rep.critical
             if c is not None:
                 mine = self.points[c.index]

@@ -18,7 +18,6 @@ def test_python_conicity_equals_builtin(nder):
     law = hunting.Conicity.from_python(_law(fit, nder), nder=nder)
     np.testing.assert_array_equal(law.eval(2e-3)[: nder + 1], fit.eval(2e-3)[: nder + 1])
     ws = hunting.Wheelset(conicity=law)
-    fit.close()                       # the wheelset holds its own copy
     p = ws.hopf()[0]
     # V_H needs lam(0) alone: the same bits; l1 needs lam'(0), lam''(0):
     # exact with nder >= 2, finite differences otherwise (conicity.h: 5e-12

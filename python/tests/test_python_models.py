@@ -134,7 +134,10 @@ def test_stuart_landau_cycles_radius():
     assert br.stable[1:].all()
     rec = br.records()
     assert rec.shape == (len(br),) and (rec["param"] == br.param).all() and rec["stable"].all()
-    assert not br.nonlinear_critical.found      # supercritical: no cycle below mu = 0
+    # supercritical: no cycle below mu = 0, stable cycles from the Hopf point on
+    nc = br.nonlinear_critical
+    assert nc.found and nc.reason == "hopf" and nc.param == h[0].param and nc.amplitude == 0
+    assert br.hysteresis is None
 
 
 def test_simulate_python_model():
