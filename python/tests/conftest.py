@@ -27,8 +27,8 @@ def _cli_path():
 def cli():
     """run(*args) -> the parsed JSON output of the hunting CLI."""
     path = _cli_path()
-    if path is None:
-        pytest.skip("no hunting CLI (set HUNTING_CLI)")
+    if path is None or not os.path.exists(path):
+        pytest.skip(f"no hunting CLI (set HUNTING_CLI; {path!r} does not exist)")
 
     def run(*args):
         out = subprocess.run([path, *args, "--format", "json"], check=True,
