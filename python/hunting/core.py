@@ -545,9 +545,9 @@ class System(_Handle):
         from the wheelset's defaults (hunting_options_wheelset) on a
         Wheelset in its speed (ip1 = the continuation parameter)."""
         opts, owned = _options(analysis, self._is_wheelset and ip1 == _lib.WHEELSET_V, options)
-        if opts_ready is not None:
-            opts_ready(opts)
         try:
+            if opts_ready is not None:
+                opts_ready(opts)
             return self._run_partial(name, args + (opts._h,), read, free, opts)
         finally:
             if owned:
