@@ -25,6 +25,11 @@ def _cycle(k):
     s.rhs(np.ones(2))
     c = hunting.Conicity.constant(0.1)
     c.close()
+    o = hunting.Options("cycles", wheelset=True, ntst=40, progress=lambda f, n: None)
+    del o
+    if k % 10 == 0:     # a result handle (the Hopf list) and the system copy it keeps
+        h = hunting.Wheelset(preset="lma-100k").hopf(vmin=40, vmax=50)
+        assert len(h) == 1
 
 
 def test_rss_growth_below_1mb():
