@@ -122,8 +122,13 @@ def error_class(status):
 
 
 def make_error(status, function, result=None):
-    """The exception for a failed call (reads hunting_last_error now)."""
-    return error_class(status)(status, function, _lib.last_error(), result)
+    """The exception for a failed call (reads hunting_last_error now; a
+    CallbackError or CancelledError also carries hunting_last_callback_status
+    as ``callback_status``)."""
+    err = error_class(status)(status, function, _lib.last_error(), result)
+    if status in (-14, -18):
+        err.callback_status = _lib.lib.hunting_last_callback_status()
+    return err
 
 
 def check(status, function):

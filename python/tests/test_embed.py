@@ -62,3 +62,11 @@ def test_param_units():
     s = hunting.System.from_python(lambda x, p: -x, params={"k": 1.0, "c": 2.0}, dim=1,
                                    units={"k": "1/s"})
     assert s.param_units == {"k": "1/s", "c": ""}
+
+
+def test_callback_status_of_a_cancel():
+    ws = hunting.Wheelset(preset="lma-100k")
+    h = ws.hopf()
+    with pytest.raises(hunting.CancelledError) as ei:
+        ws.cycles(h, 0, progress=lambda f, n: n < 3)
+    assert ei.value.callback_status == 1    # the value the package's progress trampoline returned
