@@ -19,6 +19,8 @@ set(HUNTING_SOURCES
   profiles/profile.c
   profiles/contact.c
   profiles/eqconicity.c
+  profiles/geometry.c
+  profiles/life.c
   analyses/equilibrium.c
   analyses/eigen.c
   analyses/hopf.c
@@ -28,6 +30,7 @@ set(HUNTING_SOURCES
   cycles/colloc.c
   cycles/cycles.c
   cycles/cyclestate.c
+  report/report.c
   analyses/lyapunov2.c
   analyses/curve.c
   analyses/hcpoint.c

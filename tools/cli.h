@@ -36,7 +36,7 @@
 
 enum cli_command {
     CMD_HOPF, CMD_EIG, CMD_CYCLES, CMD_SIMULATE, CMD_HOPF_CURVE, CMD_CRITICAL_LINE, CMD_MAP,
-    CMD_CONICITY
+    CMD_CONICITY, CMD_LIFE
 };
 enum cli_format { FMT_TEXT, FMT_JSON, FMT_CSV };
 enum cli_conicity { CON_PRESET, CON_CONSTANT, CON_TABLE, CON_GAUSSIAN, CON_DELTA_R, CON_PROFILES };
@@ -106,6 +106,14 @@ struct cli_options {
     struct cli_con_options con;          /* conicity */
     const char **con_opts;               /* --conicity-option KEY=VALUE, in order */
     size_t ncon_opts;
+    int flange_given;                    /* --flange given */
+    hunting_geometry *geometry;          /* delta-r: and profiles: (prepare_geometry), owned */
+    int way;                             /* its enum hunting_way (--conicity-option way=) */
+    const char *flange_note;             /* why the flange law was set to none, or NULL */
+    const char **series;                 /* life --series MILEAGE_KM:SOURCE, in order */
+    size_t nseries;
+    double operating_speed, margin;      /* life --operating-speed, --margin [m/s] */
+    int operating_speed_given, margin_given;
 };
 
 /* ---------------------------------------------- cli_model.c: parsing */
@@ -131,6 +139,9 @@ int parse_whole(const char *option, const char *text, double lo, const char *lo_
 void print_presets(FILE *out);
 void conicity_description(const struct cli_options *o, char *buf, size_t size);
 /* Each of these returns an exit code (CLI_EXIT_*). */
+/* The model's conicity lam(y) of the source (a geometry's lam for delta-r:
+ * and profiles:, after prepare_geometry). */
+int model_conicity(const struct cli_options *o, hunting_conicity **con);
 int build_system(const struct cli_options *o, double speed, hunting_system **sys);
 int check_speed_range(const struct cli_options *o);
 int build_speed_system(const struct cli_options *o, hunting_system **sys);
@@ -179,6 +190,16 @@ void json_hopf_array(const struct hopf_row *rows, size_t n);
 int run_hopf(const struct cli_options *o);
 int run_eig(const struct cli_options *o);
 int run_cycles(const struct cli_options *o);     /* cli_cycles.c */
+/* The cycles command's V_H (the report's critical Hopf point), l1, type and V_N of sys. */
+struct cycles_summary {
+    int have_hopf, type, vn_found, failed;
+    double vh, l1, vn;
+    char note[600]; /* why V_N is what it is, or the continuation's failure */
+};
+int cycles_summary(const struct cli_options *o, const hunting_system *sys,
+                   struct cycles_summary *s);
+int run_life(const struct cli_options *o);       /* cli_life.c */
+void print_life_help(FILE *out);
 int run_simulate(const struct cli_options *o);   /* cli_simulate.c */
 int run_hopf_curve(const struct cli_options *o); /* cli_twopar.c */
 int run_critical_line(const struct cli_options *o);
@@ -189,9 +210,15 @@ int run_conicity(const struct cli_options *o);   /* cli_conicity.c */
 void print_conicity_help(FILE *out);
 void conicity_defaults(struct cli_con_options *c);
 int parse_conicity_option(struct cli_con_options *c, const char *name, const char *value);
-/* The model's conicity from a Delta r file (delta-r:FILE) or a profile pair
- * (profiles:WHEEL,RAIL), the paper's way (Klingel); r0_mm is the rolling
- * radius of the model.  Returns an exit code. */
-int conicity_from_source(const struct cli_options *o, double r0_mm, hunting_conicity **con);
+/* For a Delta r file (delta-r:FILE) or a profile pair (profiles:WHEEL,RAIL):
+ * the geometry into o->geometry (by the --conicity-option list: way, smoothing,
+ * method, track geometry; the model's r0 unless r0= is given) and, when it
+ * covers flange contact and --flange was not given, the flange law "none"
+ * with o->flange_note saying why.  Nothing for other sources.  Returns an
+ * exit code. */
+int prepare_geometry(struct cli_options *o);
+/* "direct way, smoothing length 0.5 mm, flange law none: ..." ("" without a
+ * geometry). */
+void geometry_description(const struct cli_options *o, char *buf, size_t size);
 
 #endif
