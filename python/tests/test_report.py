@@ -6,20 +6,7 @@ import numpy as np
 import pytest
 
 import hunting
-
-
-def bautin(x, p):
-    b1, b2, s = p
-    r2 = x[0] ** 2 + x[1] ** 2
-    g = b1 + b2 * r2 + s * r2 * r2
-    return np.array([g * x[0] - x[1], x[0] + g * x[1]])
-
-
-def bautin_jac(x, p):
-    b1, b2, s = p
-    r2 = x[0] ** 2 + x[1] ** 2
-    g = b1 + b2 * r2 + s * r2 * r2
-    return np.array([[g, -1.0], [1.0, g]]) + np.outer(x, (2 * b2 + 4 * s * r2) * x)
+from models import bautin, bautin_jac
 
 
 def test_readme_entry_equals_cli(cli):
