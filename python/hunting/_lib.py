@@ -71,6 +71,7 @@ _PROTOTYPES = {
     "hunting_strerror": (c_char_p, [c_int]),
     "hunting_last_error": (c_char_p, []),
     "hunting_clear_error": (None, []),
+    "hunting_last_callback_status": (c_int, []),
     # vehicle.h
     "hunting_vehicle_create": (c_int, [PP]),
     "hunting_vehicle_copy": (c_int, [PP, P]),
