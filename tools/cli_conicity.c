@@ -16,7 +16,6 @@
 #define CON_MAX_AMPLITUDES 10000.0
 #define CON_DY_STEP 0.01 /* mm, the Delta r table from profiles */
 
-static const char *const con_method_names[3] = {"klingel", "regression", "harmonic"};
 
 void print_conicity_help(FILE *out)
 {
@@ -149,8 +148,8 @@ int parse_conicity_option(struct cli_con_options *c, const char *name, const cha
     else if (strcmp(name, "roll-free") == 0) c->roll_free = 1;
     else if (strcmp(name, "amplitudes") == 0) return parse_amplitudes(c, value);
     else if (strcmp(name, "method") == 0) {
-        for (int m = 0; m < 3; m++)
-            if (strcmp(value, con_method_names[m]) == 0) {
+        for (int m = 0; hunting_eqcon_method_name(m) != NULL; m++)
+            if (strcmp(value, hunting_eqcon_method_name(m)) == 0) {
                 c->method = m;
                 return 0;
             }
@@ -205,9 +204,10 @@ static int load_profile(const char *spec, int kind, const char *opt, hunting_pro
     for (size_t i = 0; i < hunting_profile_builtin_count(); i++) {
         if (strcmp(spec, hunting_profile_builtin_name(i)) == 0) {
             st = hunting_profile_create_builtin(out, spec);
-            if (st == HUNTING_OK && hunting_profile_kind(*out) != kind) {
+            int got = -1;
+            if (st == HUNTING_OK && (hunting_profile_kind(*out, &got) != HUNTING_OK || got != kind)) {
                 fprintf(stderr, "hunting: %s: \"%s\" is a %s profile\n", opt, spec,
-                        kind == HUNTING_PROFILE_WHEEL ? "rail" : "wheel");
+                        hunting_profile_kind_name(got));
                 hunting_profile_free(*out);
                 *out = NULL;
                 return CLI_EXIT_USAGE;
@@ -365,7 +365,7 @@ static int compute(const struct cli_options *o, struct con_result *res)
         res->dr = res->y + res->n;
         hunting_contact_table_column(t, HUNTING_CONTACT_Y_MM, res->n, res->y);
         hunting_contact_table_column(t, HUNTING_CONTACT_DELTA_R_MM, res->n, res->dr);
-        for (size_t i = 0; i < res->n; i++) res->flags[i] = hunting_contact_table_flags(t, i);
+        for (size_t i = 0; i < res->n; i++) hunting_contact_table_flags(t, i, &res->flags[i]);
         hunting_contact_table_free(t);
     }
     res->namp = (size_t)floor((c->amp_to - c->amp_from) / c->amp_step + 1e-9) + 1;
@@ -412,7 +412,7 @@ static void print_json(const struct cli_options *o, const struct con_result *r)
 {
     const struct cli_con_options *c = &o->con;
     fputs("{\n  \"method\": ", stdout);
-    cli_json_string(stdout, con_method_names[c->method]);
+    cli_json_string(stdout, hunting_eqcon_method_name(c->method));
     fputs(",\n  \"source\": ", stdout);
     cli_json_string(stdout, c->delta_r != NULL ? "delta-r" : "profiles");
     fputs(",\n  \"equivalent_conicity\": [", stdout);
@@ -452,7 +452,7 @@ static void print_text(const struct cli_options *o, const struct con_result *r)
                c->wheel[1] ? " / " : "", c->wheel[1] ? c->wheel[1] : "", c->rail[0],
                c->rail[1] ? " / " : "", c->rail[1] ? c->rail[1] : "",
                c->roll_free ? ", roll-free" : "");
-    printf("method: %s\n\n  amplitude [mm]   tan gamma_e\n", con_method_names[c->method]);
+    printf("method: %s\n\n  amplitude [mm]   tan gamma_e\n", hunting_eqcon_method_name(c->method));
     for (size_t k = 0; k < r->namp; k++) printf("  %14.3f   %11.5f\n", r->amp[k], r->tg[k]);
     if (r->have3) printf("\ntan gamma_e at 3 mm: %.5f\n", r->at3);
     if (r->havenp) printf("nonlinearity parameter (slope 2-4 mm): %.5f 1/mm\n", r->np);
@@ -525,7 +525,7 @@ static int conicity_plot(FILE *out, const struct cli_options *o, const struct co
     else
         snprintf(title, sizeof title, "Equivalent conicity: wheel %s, rail %s", c->wheel[0],
                  c->rail[0]);
-    snprintf(sub, sizeof sub, "method %s%s", con_method_names[c->method],
+    snprintf(sub, sizeof sub, "method %s%s", hunting_eqcon_method_name(c->method),
              c->roll_free ? ", roll-free" : "");
     return plot_two_curves(out, o, title, sub, &tc);
 }

@@ -29,6 +29,10 @@ struct ws_model {
 };
 
 enum { P_V, P_M, P_J, P_R0, P_B, P_B1, P_K1X, P_K1Y, P_F11, P_F22, P_W, P_S };
+_Static_assert((int)P_S == (int)HUNTING_WHEELSET_LAM_SCALE, "wheelset parameter order");
+_Static_assert((int)P_W == (int)HUNTING_WHEELSET_W &&
+                   (int)HUNTING_VEHICLE_W + 1 == (int)HUNTING_WHEELSET_W,
+               "wheelset parameters are the vehicle's shifted by one");
 
 /* Coefficients of the nonlinear terms at lateral displacement y. */
 struct ws_local {
@@ -43,11 +47,15 @@ struct ws_local {
  * NaN at its centre) is a recoverable callback failure (the message recorded
  * by the evaluator names y and the derivative), never a NaN in f or its
  * derivatives. */
+/* A user law's callback that fails (HUNTING_ECALLBACK) is fatal: -1, which the
+ * evaluation layer reports as HUNTING_ECALLBACK (the law recorded the
+ * callback's value for hunting_last_callback_status). */
 static int ws_local_eval(const struct ws_model *md, const double *p, double y, struct ws_local *o)
 {
     double lam[4], g[4], d[4];
-    if (hunting_conicity_eval(md->con, y, lam) != HUNTING_OK) return 1;
-    if (hunting_flange_eval(md->fl, y, o->ft) != HUNTING_OK) return 1;
+    int rc = hunting_conicity_eval(md->con, y, lam);
+    if (rc == HUNTING_OK) rc = hunting_flange_eval(md->fl, y, o->ft);
+    if (rc != HUNTING_OK) return rc == HUNTING_ECALLBACK ? -1 : 1;
     double s = p[P_S];
     for (int k = 0; k < 4; k++) o->L[k] = s * lam[k];
     g[0] = o->L[0] * y; /* g = L y */
@@ -72,7 +80,8 @@ static int ws_local_eval(const struct ws_model *md, const double *p, double y, s
 static int ws_rhs(const double *x, const double *p, double *f, void *user)
 {
     struct ws_local c;
-    if (ws_local_eval(user, p, x[0], &c)) return 1;
+    int rc = ws_local_eval(user, p, x[0], &c);
+    if (rc) return rc;
     double v = p[P_V], b = p[P_B];
     f[0] = x[1];
     f[1] = -(2.0 * p[P_F22] / v * x[1] + p[P_K1Y] * x[0] + p[P_W] * c.G[0] -
@@ -86,7 +95,8 @@ static int ws_rhs(const double *x, const double *p, double *f, void *user)
 static int ws_jac(const double *x, const double *p, double *jac, void *user)
 {
     struct ws_local c;
-    if (ws_local_eval(user, p, x[0], &c)) return 1;
+    int rc = ws_local_eval(user, p, x[0], &c);
+    if (rc) return rc;
     double v = p[P_V], b = p[P_B], m = p[P_M], J = p[P_J];
     memset(jac, 0, 16 * sizeof *jac);
 #define A(i, j) jac[(i) + 4 * (j)]
@@ -106,7 +116,8 @@ static int ws_d2(const double *x, const double *p, const double *u, const double
                  void *user)
 {
     struct ws_local c;
-    if (ws_local_eval(user, p, x[0], &c)) return 1;
+    int rc = ws_local_eval(user, p, x[0], &c);
+    if (rc) return rc;
     double b = p[P_B];
     out[0] = 0.0;
     out[2] = 0.0;
@@ -120,7 +131,8 @@ static int ws_d3(const double *x, const double *p, const double *u, const double
                  const double *w, double *out, void *user)
 {
     struct ws_local c;
-    if (ws_local_eval(user, p, x[0], &c)) return 1;
+    int rc = ws_local_eval(user, p, x[0], &c);
+    if (rc) return rc;
     double b = p[P_B];
     double uvw = u[0] * v[0] * w[0];
     out[0] = 0.0;
@@ -172,7 +184,39 @@ static void *ws_copy(const void *user)
     return md;
 }
 
-static const struct hx_system_ops ws_ops = {ws_check_param, ws_copy, ws_free};
+#define WS_NPARAMS 12
+#define WS_DIM 4
+static const char *const ws_names[WS_NPARAMS] = {
+    "v", "m", "J", "r0", "b", "b1", "K1x", "K1y", "f11", "f22", "W", "lam_scale"};
+static const char *const ws_states[WS_DIM] = {"y", "dy", "psi", "dpsi"};
+
+static const char *ws_param_unit(size_t i)
+{
+    if (i == P_V) return "m/s";
+    if (i == P_S) return "1";
+    return hunting_vehicle_param_unit((int)i - 1);
+}
+
+size_t hunting_wheelset_param_count(void) { return WS_NPARAMS; }
+
+const char *hunting_wheelset_param_name(int param)
+{
+    return (param >= 0 && param < WS_NPARAMS) ? ws_names[param] : NULL;
+}
+
+const char *hunting_wheelset_param_unit(int param)
+{
+    return (param >= 0 && param < WS_NPARAMS) ? ws_param_unit((size_t)param) : NULL;
+}
+
+size_t hunting_wheelset_state_count(void) { return WS_DIM; }
+
+const char *hunting_wheelset_state_name(int state)
+{
+    return (state >= 0 && state < WS_DIM) ? ws_states[state] : NULL;
+}
+
+static const struct hx_system_ops ws_ops = {ws_check_param, ws_copy, ws_free, ws_param_unit};
 
 /* The system from copies of the models; dr and td NULL for the paper's way. */
 static int ws_create(hunting_system **out, const hunting_vehicle *vehicle,
@@ -184,12 +228,10 @@ static int ws_create(hunting_system **out, const hunting_vehicle *vehicle,
     if (rc == HUNTING_OK) rc = ws_check_param(func, P_V, speed);
     if (rc != HUNTING_OK) return rc;
 
-    static const char *const names[HUNTING_WHEELSET_NPARAMS] = {
-        "v", "m", "J", "r0", "b", "b1", "K1x", "K1y", "f11", "f22", "W", "lam_scale"};
-    double values[HUNTING_WHEELSET_NPARAMS];
+    double values[WS_NPARAMS];
     const double *vp = hx_vehicle_values(vehicle);
     values[P_V] = speed;
-    for (int k = 0; k < HUNTING_VEHICLE_NPARAMS; k++) values[k + 1] = vp[k];
+    for (int k = 0; k < (int)hunting_vehicle_param_count(); k++) values[k + 1] = vp[k];
     values[P_S] = 1.0;
 
     struct ws_model *md = calloc(1, sizeof *md);
@@ -201,7 +243,7 @@ static int ws_create(hunting_system **out, const hunting_vehicle *vehicle,
         ws_free(md);
         return rc;
     }
-    return hx_system_create_builtin(out, HUNTING_WHEELSET_DIM, HUNTING_WHEELSET_NPARAMS, names,
+    return hx_system_create_builtin(out, WS_DIM, WS_NPARAMS, ws_names,
                                     values, ws_rhs, ws_jac, ws_d2, ws_d3, md, &ws_ops);
 }
 

@@ -17,7 +17,10 @@ size_t hx_eval_work(size_t n) { return 2 * n * n + 6 * n; }
  * as the cause (a user callback's last error may be stale, so it is not). */
 static int callback_failed(const hunting_system *s, const char *which, int rc)
 {
-    if (rc < 0) hx_set_callback_status(rc);
+    /* a fatal failure of a user system's callback; a built-in model's
+     * callbacks are the library's own, and the user law behind them (a
+     * conicity or flange callback) has recorded its status */
+    if (rc < 0 && s->ops == NULL) hx_set_callback_status(rc);
     const char *cause = s->ops != NULL ? hunting_last_error() : "";
     const char *sep = cause[0] != '\0' ? ": " : "";
     if (rc > 0)
