@@ -57,6 +57,8 @@ class VersionMismatch(ImportError):
 # times faster per call than building ctypes pointer objects.
 RHS_FN = ctypes.CFUNCTYPE(c_int, c_void_p, c_void_p, c_void_p, c_void_p)
 JACOBIAN_FN = ctypes.CFUNCTYPE(c_int, c_void_p, c_void_p, c_void_p, c_void_p)
+# conicity.h / flange.h: int (*)(double y, double d[4], void *user)
+LAW_FN = ctypes.CFUNCTYPE(c_int, c_double, c_void_p, c_void_p)
 # options.h: int (*)(int analysis, double fraction, size_t points, void *user)
 PROGRESS_FN = ctypes.CFUNCTYPE(c_int, c_int, c_double, c_size_t, c_void_p)
 
@@ -89,6 +91,7 @@ _PROTOTYPES = {
     "hunting_conicity_create_preset": (c_int, [PP, c_char_p]),
     "hunting_conicity_preset_count": (c_size_t, []),
     "hunting_conicity_preset_name": (c_char_p, [c_size_t]),
+    "hunting_conicity_create_callback": (c_int, [PP, LAW_FN, c_int, c_void_p, c_void_p]),
     "hunting_conicity_copy": (c_int, [PP, P]),
     "hunting_conicity_free": (None, [P]),
     "hunting_conicity_eval": (c_int, [P, c_double, c_double_p]),
@@ -105,6 +108,7 @@ _PROTOTYPES = {
     "hunting_flange_create_smooth_deadband": (c_int, [PP, c_double, c_double, c_double]),
     "hunting_flange_create_none": (c_int, [PP]),
     "hunting_flange_create_by_name": (c_int, [PP, c_char_p]),
+    "hunting_flange_create_callback": (c_int, [PP, LAW_FN, c_int, c_void_p, c_void_p]),
     "hunting_flange_copy": (c_int, [PP, P]),
     "hunting_flange_free": (None, [P]),
     "hunting_flange_name": (c_char_p, [P]),
@@ -121,6 +125,8 @@ _PROTOTYPES = {
     "hunting_system_nparams": (c_size_t, [P]),
     "hunting_system_param_name": (c_char_p, [P, c_size_t]),
     "hunting_system_param_index": (c_int, [P, c_char_p, c_size_t_p]),
+    "hunting_system_param_unit": (c_char_p, [P, c_size_t]),
+    "hunting_system_set_param_unit": (c_int, [P, c_size_t, c_char_p]),
     "hunting_system_set_param": (c_int, [P, c_size_t, c_double]),
     "hunting_system_get_param": (c_int, [P, c_size_t, c_double_p]),
     "hunting_system_rhs": (c_int, [P, c_double_p, c_double_p]),
@@ -144,7 +150,7 @@ _PROTOTYPES = {
     "hunting_hopf_state": (c_int, [P, c_size_t, c_double_p]),
     "hunting_hopf_transversality": (c_int, [P, c_size_t, c_double_p]),
     "hunting_hopf_unstable_count": (c_int, [P, c_size_t, c_size_t_p]),
-    "hunting_hopf_amplitude": (c_int, [P, c_size_t, c_size_t, c_double_p, c_double_p]),
+    "hunting_hopf_amplitude": (c_int, [P, c_size_t, c_size_t, c_double_p, c_int_p]),
     "hunting_lyapunov_first": (c_int, [P, c_double_p, c_double_p, c_double_p, c_double_p]),
     # options.h (1.0: the one options pattern)
     "hunting_analysis_name": (c_char_p, [c_int]),
@@ -170,6 +176,7 @@ _PROTOTYPES = {
     "hunting_cycle_branch_free": (None, [P]),
     "hunting_cycle_count": (c_size_t, [P]),
     "hunting_cycle_stop_reason": (c_int, [P, c_int_p]),
+    "hunting_cycle_stop_name": (c_char_p, [c_int]),
     "hunting_cycle_point": (c_int, [P, c_size_t, c_double_p, c_double_p, c_int_p]),
     "hunting_cycle_extent": (c_int, [P, c_size_t, c_size_t, c_double_p, c_double_p]),
     "hunting_cycle_state": (c_int, [P, c_size_t, c_double_p]),
@@ -247,8 +254,6 @@ WHEELSET_V = 0
 WHEELSET_Y = 0
 EXTRAPOLATE = {"linear": 0, "constant": 1}
 EQCON_METHOD = {"klingel": 0, "regression": 1, "harmonic": 2}
-CYCLE_STOP = {0: "amplitude", 1: "param", 2: "points", 3: "period", 4: "failed", 5: "budget",
-              6: "joined"}
 # enum hunting_analysis (options.h); option names come from the library
 ANALYSIS = {"hopf": 0, "cycles": 1, "hopf-curve": 2, "critical-line": 3, "fold-curve": 4,
             "map": 5}

@@ -74,16 +74,46 @@ def _vec(x, n=None, name="x"):
     return a
 
 
-def _eval4(fn_name, handle, y):
+def _eval4(fn_name, handle, y, law=None):
     """d[0..3] of a hunting_*_eval(handle, y, d) at every y: an array (..., 4)."""
     fn = getattr(lib, fn_name)
     y = np.asarray(y, dtype=np.float64)
     out = np.empty(y.shape + (4,))
     d = np.empty(4)
     for idx in np.ndindex(y.shape):
-        check(fn(handle, float(y[idx]), _lib.dptr(d)), fn_name)
+        st = fn(handle, float(y[idx]), _lib.dptr(d))
+        if law is not None and law.pending:
+            exc = law.pending[0]
+            law.pending.clear()
+            raise exc.with_traceback(exc.__traceback__)
+        check(st, fn_name)
         out[idx] = d
     return out
+
+
+class _LawCallback:
+    """A conicity or flange law in Python: ``fn(y)`` returns d[0] or the
+    sequence d[0..nder] (y in metres); exceptions are kept for the analysis
+    that called it (re-raised there)."""
+
+    def __init__(self, fn, nder):
+        if not 0 <= int(nder) <= 3:
+            raise ValueError("nder must be 0..3")
+        self.fn, self.nder = fn, int(nder)
+        self.pending = []
+        self.c = _lib.LAW_FN(self._call)
+
+    def _call(self, y, d, _user):
+        try:
+            r = np.atleast_1d(np.asarray(self.fn(y), dtype=np.float64))
+            if r.shape != (self.nder + 1,):
+                raise ValueError(f"the law returned {r.size} values, expected {self.nder + 1} "
+                                 f"(d[0..nder])")
+            ctypes.memmove(d, r.tobytes(), 8 * r.size)
+            return 0
+        except BaseException as e:  # noqa: B902 - re-raised by the analysis
+            self.pending.append(e)
+            return -1
 
 
 # --- Vehicle ------------------------------------------------------------------
@@ -126,9 +156,21 @@ class Conicity(_Handle):
 
     _free_name = "hunting_conicity_free"
 
-    def __init__(self, _ptr, name=""):
-        super().__init__(_ptr)
+    def __init__(self, _ptr, name="", _law=None):
+        super().__init__(_ptr, (_law,) if _law is not None else ())
         self.name = name
+        self._law = _law
+
+    @classmethod
+    def from_python(cls, fn, nder=0, name="python"):
+        """A conicity law written in Python (hunting_conicity_create_callback):
+        ``fn(y)`` with y in metres returns lam(y) (nder = 0) or [lam, lam',
+        ...] up to nder <= 3 derivatives per metre; the library computes the
+        others by its documented finite differences.  An exception in fn
+        stops the analysis that evaluates the law and is re-raised there."""
+        law = _LawCallback(fn, nder)
+        return cls(_create("hunting_conicity_create_callback", law.c, law.nder, None, None),
+                   name, law)
 
     @staticmethod
     def presets():
@@ -184,7 +226,7 @@ class Conicity(_Handle):
 
     def eval(self, y):
         """lam and its first three derivatives at y [m]: an array (..., 4)."""
-        return _eval4("hunting_conicity_eval", self._h, y)
+        return _eval4("hunting_conicity_eval", self._h, y, self._law)
 
     def __call__(self, y):
         """lam(y), y in metres (scalar or array)."""
@@ -228,10 +270,20 @@ class Flange(_Handle):
 
     _free_name = "hunting_flange_free"
 
-    def __init__(self, name="exponential", _ptr=None):
+    def __init__(self, name="exponential", _ptr=None, _law=None):
         if _ptr is None:
             _ptr = _create("hunting_flange_create_by_name", name.encode())
-        super().__init__(_ptr)
+        super().__init__(_ptr, (_law,) if _law is not None else ())
+        self._law = _law
+
+    @classmethod
+    def from_python(cls, fn, nder=0):
+        """A flange-force law written in Python (hunting_flange_create_callback):
+        ``fn(y)`` (y in m) returns Ft(y) [N] or [Ft, Ft', ...] up to nder <= 3
+        derivatives; as Conicity.from_python."""
+        law = _LawCallback(fn, nder)
+        return cls(_ptr=_create("hunting_flange_create_callback", law.c, law.nder, None, None),
+                   _law=law)
 
     @classmethod
     def exponential(cls, p1, q1):
@@ -252,7 +304,7 @@ class Flange(_Handle):
 
     def eval(self, y):
         """Ft and its first three derivatives at y [m]: an array (..., 4)."""
-        return _eval4("hunting_flange_eval", self._h, y)
+        return _eval4("hunting_flange_eval", self._h, y, self._law)
 
     def __call__(self, y):
         return self.eval(y)[..., 0]
@@ -443,14 +495,15 @@ class System(_Handle):
 
     _free_name = "hunting_system_free"
 
-    def __init__(self, _ptr, _callbacks=None, _keep=()):
-        keep = tuple(_keep) + ((_callbacks,) if _callbacks is not None else ())
+    def __init__(self, _ptr, _callbacks=None, _keep=(), _laws=()):
+        keep = tuple(_keep) + tuple(_laws) + ((_callbacks,) if _callbacks is not None else ())
         super().__init__(_ptr, keep)
         self._callbacks = _callbacks
+        self._laws = tuple(_laws)   # Python conicity/flange laws the system evaluates
 
     # construction
     @classmethod
-    def from_python(cls, f, jac=None, params=None, dim=None):
+    def from_python(cls, f, jac=None, params=None, dim=None, units=None):
         """A system whose right-hand side (and optionally Jacobian) are Python.
 
         ``f(x, p)`` returns dx/dt (n values) for state x and parameter vector p
@@ -461,7 +514,8 @@ class System(_Handle):
         finite differences.  An exception raised in a callback stops the
         analysis (the library's callback status) and is re-raised by the
         analysis call with its traceback; ``RecoverableError`` instead asks
-        the library to retry with a smaller step.
+        the library to retry with a smaller step.  ``units``: optional
+        {name: unit} of the parameters (System.param_units).
         """
         if dim is None or int(dim) < 1:
             raise ValueError("dim (the state dimension, >= 1) is required")
@@ -480,6 +534,10 @@ class System(_Handle):
         if cb.jac_c is not None:
             check(lib.hunting_system_set_jacobian(self._h, cb.jac_c),
                   "hunting_system_set_jacobian")
+        for k, u in (units or {}).items():
+            check(lib.hunting_system_set_param_unit(self._h, _param_index(self, k),
+                                                    str(u).encode()),
+                  "hunting_system_set_param_unit")
         return self
 
     def copy(self):
@@ -489,13 +547,13 @@ class System(_Handle):
     def _from_copy(cls, src):
         ptr = _create("hunting_system_copy", src._h)
         obj = System.__new__(cls)
-        System.__init__(obj, ptr, src._callbacks)
+        System.__init__(obj, ptr, src._callbacks, _laws=src._laws)
         return obj
 
     # a C call that may run Python callbacks (the model's, the progress's)
     def _call(self, name, *args, opts=None):
         extra = list(opts) if isinstance(opts, (list, tuple)) else [opts]
-        sources = [c for c in [self._callbacks] + extra if c is not None]
+        sources = [c for c in [self._callbacks, *self._laws] + extra if c is not None]
         for c in sources:
             c.pending.clear()
         st = getattr(lib, name)(*args)
@@ -569,6 +627,12 @@ class System(_Handle):
 
     def param_index(self, name):
         return _param_index(self, name)
+
+    @property
+    def param_units(self):
+        """The parameters' units (the wheelset's SI units; "" when not set)."""
+        return {k: (lib.hunting_system_param_unit(self._h, i) or b"").decode()
+                for i, k in enumerate(self.param_names)}
 
     def __getitem__(self, name):
         v = c_double()
@@ -832,15 +896,16 @@ class Wheelset(System):
         finally:
             for o in own:
                 o.close()
-        super().__init__(ptr)
-        self.preset = preset if conicity is None else getattr(conicity, "name", preset)
+        laws = [m._law for m in (conicity, flange) if getattr(m, "_law", None) is not None]
+        super().__init__(ptr, _laws=laws)
+        self.preset = getattr(conicity, "name", preset)
         self.set(**params)
 
     @classmethod
     def _from_copy(cls, src):
         ptr = _create("hunting_system_copy", src._h)
         obj = cls.__new__(cls)
-        System.__init__(obj, ptr)
+        System.__init__(obj, ptr, _laws=src._laws)
         obj.preset = src.preset
         return obj
 
@@ -905,10 +970,10 @@ def _read_hopf(handle, n):
         coeff = np.empty(n)
         side = 0
         for k in range(n):
-            a, s = c_double(), c_double()
+            a, s = c_double(), c_int()
             check(lib.hunting_hopf_amplitude(h, i, k, _byref(a), _byref(s)),
                   "hunting_hopf_amplitude")
-            coeff[k], side = a.value, int(s.value)
+            coeff[k], side = a.value, s.value
         tn = lib.hunting_hopf_type_name(t.value)
         pts.append(HopfPoint(i, p.value, om.value, l1.value, c1.value,
                              tn.decode() if tn else f"type {t.value}", x, dmu.value, cnt.value,
@@ -977,7 +1042,7 @@ def _read_branch(b, n, comp, x_hopf, p_hopf, primary):
             check(lib.hunting_cycle_secondary(b, k, _byref(sub)), "hunting_cycle_secondary")
             secondary.append(_read_branch(sub.value, n, comp, x_hopf, p_hopf, primary=False))
     return CycleBranch(param, period, stable, ferr, xmin, xmax, state, mult, amp, comp,
-                       specials, windows, _lib.CYCLE_STOP.get(r.value, str(r.value)),
+                       specials, windows, _special_name(lib.hunting_cycle_stop_name, r.value),
                        mul.value, (_special_name(lib.hunting_cycle_special_name, ot.value),
                                    op.value),
                        (rhs.value, jac.value, steps.value), nc, secondary, p_hopf)

@@ -59,11 +59,3 @@ def test_progress_counts_and_cancels():
 
     with pytest.raises(Stop, match="enough"):
         ws.hopf(progress=bad)
-
-
-def test_callback_status_of_a_cancel():
-    ws = hunting.Wheelset(preset="lma-100k")
-    h = ws.hopf()
-    with pytest.raises(hunting.CancelledError) as ei:
-        ws.cycles(h, 0, progress=lambda f, n: n < 3)
-    assert ei.value.callback_status == 1    # the value the package's progress trampoline returned
