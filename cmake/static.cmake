@@ -7,13 +7,13 @@
 # ONE relocatable object, prelinked from all objects of hunting_objects:
 #
 #   ld -r -o libhunting.o.tmp <objects of hunting_objects>
-#   objcopy --localize-hidden --wildcard --keep-global-symbol='hunting_*' \
+#   objcopy --localize-hidden --wildcard --keep-global-symbols=<ledger list> \
 #           libhunting.o.tmp libhunting.o
 #
 # After the partial link every cross-file reference inside the library is
 # already resolved, so the internal functions (hx_*, hidden visibility, not
 # HUNTING_API) can be made local.  What stays global is what the shared library
-# exports: default-visibility symbols named hunting_* (lib/libhunting.map).  A
+# exports: the functions of the symbol ledger abi/ledger.txt (cmake/ledger.cmake).  A
 # program linked with libhunting.a therefore sees no symbol of the library but
 # the public API: it may define a function named like an internal one without
 # a clash (a "multiple definition" error or, worse, a silent interposition), and
@@ -41,11 +41,11 @@ function(hunting_add_static_library name)
     COMMAND "${CMAKE_COMMAND}" -E make_directory "${dir}"
     COMMAND "${CMAKE_LINKER}" -r -o "${obj}.tmp" "$<TARGET_OBJECTS:hunting_objects>"
     COMMAND "${CMAKE_OBJCOPY}" --localize-hidden --wildcard
-            "--keep-global-symbol=hunting_*" "${obj}.tmp" "${obj}"
+            "--keep-global-symbols=${HUNTING_KEEP_LIST}" "${obj}.tmp" "${obj}"
     COMMAND "${CMAKE_COMMAND}" -E rm -f "${obj}.tmp"
-    DEPENDS "$<TARGET_OBJECTS:hunting_objects>"
+    DEPENDS "$<TARGET_OBJECTS:hunting_objects>" "${HUNTING_KEEP_LIST}"
     COMMAND_EXPAND_LISTS VERBATIM
-    COMMENT "Prelinking libhunting.a (only hunting_* stay global)")
+    COMMENT "Prelinking libhunting.a (only the ledger's hunting_* stay global)")
   set_source_files_properties("${obj}" PROPERTIES EXTERNAL_OBJECT TRUE GENERATED TRUE)
   add_library(${name} STATIC "${obj}")
   add_dependencies(${name} hunting_objects)

@@ -44,6 +44,17 @@ target_compile_definitions(hunting_objects PRIVATE HUNTING_BUILDING_LIBRARY)
 find_package(Threads REQUIRED)
 target_link_libraries(hunting_objects PUBLIC PkgConfig::LAPACKE PkgConfig::OPENBLAS Threads::Threads m)
 
+# --- the public symbols: the ledger abi/ledger.txt (cmake/ledger.cmake) -----
+include(${PROJECT_SOURCE_DIR}/cmake/ledger.cmake)
+set(HUNTING_LEDGER ${PROJECT_SOURCE_DIR}/abi/ledger.txt)
+set(HUNTING_VERSION_SCRIPT ${CMAKE_CURRENT_BINARY_DIR}/libhunting.map)
+set(HUNTING_KEEP_LIST ${CMAKE_CURRENT_BINARY_DIR}/libhunting.keep)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${HUNTING_LEDGER})
+hunting_write_version_script(${HUNTING_LEDGER} ${HUNTING_VERSION_SCRIPT})
+hunting_write_keep_list(${HUNTING_LEDGER} ${HUNTING_KEEP_LIST})
+set(HUNTING_VERSION_SCRIPT ${HUNTING_VERSION_SCRIPT} PARENT_SCOPE)
+set(HUNTING_LEDGER ${HUNTING_LEDGER} PARENT_SCOPE)
+
 # --- shared and/or static library (options in cmake/static.cmake) ----------
 include(${PROJECT_SOURCE_DIR}/cmake/static.cmake)
 if(HUNTING_LIBRARY_SHARED)
@@ -69,7 +80,7 @@ target_link_libraries(hunting PRIVATE PkgConfig::LAPACKE PkgConfig::OPENBLAS Thr
 set_target_properties(hunting PROPERTIES
   VERSION ${PROJECT_VERSION}
   SOVERSION ${PROJECT_VERSION_MAJOR}
-  LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/libhunting.map)
+  LINK_DEPENDS ${HUNTING_VERSION_SCRIPT})
 target_link_options(hunting PRIVATE
-  "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/libhunting.map"
+  "LINKER:--version-script=${HUNTING_VERSION_SCRIPT}"
   "LINKER:--no-undefined")

@@ -1,8 +1,8 @@
 # Exported symbols of libhunting.so (tests/symbols/check.cmake): only hunting_*
-# functions under the version node(s) of lib/libhunting.map, exactly the
-# functions declared HUNTING_API in include/hunting/*.h (a ledger in the spirit
-# of curl's symbols-in-versions, written to tests/symbols-ledger.txt in the
-# build tree), and SONAME libhunting.so.<major>.
+# functions, each under the version node the symbol ledger abi/ledger.txt gives
+# it; exactly the functions declared HUNTING_API in include/hunting/*.h (their
+# header per function is written to tests/symbols-ledger.txt in the build
+# tree); and SONAME libhunting.so.<major>.
 
 if(NOT CMAKE_NM OR NOT CMAKE_READELF)
   find_program(CMAKE_NM nm)
@@ -22,7 +22,9 @@ elseif(CMAKE_NM AND CMAKE_READELF)
             "-DNM=${CMAKE_NM}"
             "-DREADELF=${CMAKE_READELF}"
             "-DHEADERS_DIR=${PROJECT_SOURCE_DIR}/include/hunting"
-            "-DMAP=${PROJECT_SOURCE_DIR}/lib/libhunting.map"
+            "-DMAP=${HUNTING_VERSION_SCRIPT}"
+            "-DLEDGER=${HUNTING_LEDGER}"
+            "-DLEDGER_CMAKE=${PROJECT_SOURCE_DIR}/cmake/ledger.cmake"
             "-DSONAME=libhunting.so.${PROJECT_VERSION_MAJOR}"
             "-DLEDGER_OUT=${CMAKE_CURRENT_BINARY_DIR}/symbols-ledger.txt"
             -P "${CMAKE_CURRENT_SOURCE_DIR}/symbols/check.cmake")

@@ -26,9 +26,12 @@
 # library's private structs, system headers) and reserved _names are suppressed
 # in the comparison by a suppression file written next to the corpus, so only
 # the public surface counts (abidiff's default filter of harmless changes, such
-# as adding const to a pointed-to parameter type, stays on).  ANY non-zero exit
-# status of abidiff fails: its "incompatible change" bit alone misses changes
-# such as an enumerator's value.
+# as adding const to a pointed-to parameter type or an enumerator, stays on).
+# Verdict: anything removed or changed fails (abidiff's summary counts, its
+# error and incompatible-change bits: the incompatible bit alone misses changes
+# such as an enumerator's value); an added function passes only when the
+# symbol ledger abi/ledger.txt lists it under a version node the baseline does
+# not have (HUNTING_1.1, ...).
 #
 # Exit status: 0 same ABI; 1 the ABI differs, or an error; 2 bad usage;
 # 77 skipped (abidw/abidiff not installed, or no baseline committed yet).
@@ -160,20 +163,72 @@ else
 fi
 
 set +e
-"$ABIDIFF" $diff_opts --suppressions "$suppr" "$baseline" "$current"
+"$ABIDIFF" $diff_opts --suppressions "$suppr" "$baseline" "$current" > "$current.diff" 2>&1
 rc=$?
 set -e
-if [ "$rc" -ne 0 ]; then
-    echo "abi-check: FAILED: the ABI differs from $(basename "$baseline") (abidiff exit status $rc:"
-    [ $((rc & 1)) -ne 0 ] && echo "           1 = abidiff error"
-    [ $((rc & 2)) -ne 0 ] && echo "           2 = usage error"
-    [ $((rc & 4)) -ne 0 ] && echo "           4 = ABI change"
-    [ $((rc & 8)) -ne 0 ] && echo "           8 = incompatible ABI change"
-    echo "           )"
-    echo "           If the change is intended (and allowed by the ABI policy in"
-    echo "           include/hunting/version.h), regenerate the baseline for the release:"
+cat "$current.diff"
+
+# The verdict.  abidiff exits non-zero (bit 4) when a function is only added,
+# which 1.x allows; so its report is read instead: anything removed or changed
+# fails (functions, variables, ELF symbols, types and enumerator values), as do
+# abidiff's error bits and its incompatible-change bit; an added function
+# passes only when the ledger lists it under a version node that the baseline
+# does not have (a newer HUNTING_1.<x>).
+ledger="$root/abi/ledger.txt"
+fail=0
+why=""
+if [ $((rc & 3)) -ne 0 ]; then
+    fail=1; why="abidiff failed (exit status $rc)"
+fi
+if [ $((rc & 8)) -ne 0 ]; then
+    fail=1; why="${why:+$why; }abidiff found an incompatible change"
+fi
+removed_changed=$(sed -n \
+    -e 's/^Functions changes summary: \([0-9]*\) Removed, \([0-9]*\) Changed.*/\1 \2/p' \
+    -e 's/^Variables changes summary: \([0-9]*\) Removed, \([0-9]*\) Changed.*/\1 \2/p' \
+    -e 's/^Function symbols changes summary: \([0-9]*\) Removed.*/\1 0/p' \
+    -e 's/^Variable symbols changes summary: \([0-9]*\) Removed.*/\1 0/p' \
+    -e 's/^Unreachable types summary: \([0-9]*\) removed[^,]*, \([0-9]*\) changed.*/\1 \2/p' \
+    "$current.diff" | awk '{ s += $1 + $2 } END { print s + 0 }')
+if [ "$removed_changed" -ne 0 ]; then
+    fail=1; why="${why:+$why; }$removed_changed removed or changed function(s), variable(s), symbol(s) or type(s)"
+fi
+# A change abidiff prints without a summary line (e.g. an enumerator's value in
+# a type reachable from a function) still sets bit 4 with no addition listed.
+added=$(sed -n 's/.*\[A\].*{\(hunting_[a-z0-9_]*\)@@\(HUNTING_[0-9.]*\)}.*/\1 \2/p; s/^ *\[A\] \(hunting_[a-z0-9_]*\)@@\(HUNTING_[0-9.]*\).*/\1 \2/p' "$current.diff" | sort -u)
+if [ $((rc & 4)) -ne 0 ] && [ -z "$added" ] && [ "$fail" -eq 0 ]; then
+    fail=1; why="abidiff reports an ABI change that is not an addition"
+fi
+base_nodes=$(sed -n "s/.*version='\(HUNTING_[0-9.]*\)'.*/\1/p" "$baseline" | sort -u)
+if [ -n "$added" ]; then
+    echo "$added" | while read -r sym node; do
+        lnode=$(sed 's/#.*//' "$ledger" | awk -v s="$sym" 'NF == 2 && $2 == s { print $1 }')
+        if [ "$lnode" != "$node" ]; then
+            echo "abi-check: added $sym@@$node is not under that node in abi/ledger.txt (ledger: '${lnode:-absent}')"
+            echo bad
+        elif echo "$base_nodes" | grep -qx "$node"; then
+            echo "abi-check: added $sym under $node, a node the baseline already has: new functions go under a new node"
+            echo bad
+        else
+            echo "abi-check: added $sym under the new node $node: allowed" >&2
+        fi
+    done > "$current.added"
+    if grep -qx bad "$current.added"; then
+        grep -v '^bad$' "$current.added"
+        fail=1; why="${why:+$why; }an added function is not under a new node of the ledger"
+    fi
+fi
+if [ "$fail" -ne 0 ]; then
+    echo "abi-check: FAILED against $(basename "$baseline"): $why"
+    echo "           1.x keeps every function, type and enumerator value of 1.0.0; additions"
+    echo "           go under a new node of abi/ledger.txt (sh tools/abi-ledger.sh --add"
+    echo "           HUNTING_1.<x>).  A new major version writes a new baseline:"
     echo "             sh tools/abi-check.sh --update"
     exit 1
 fi
-echo "abi-check: OK: ABI identical to $(basename "$baseline")"
+if [ -n "$added" ]; then
+    echo "abi-check: OK: compatible with $(basename "$baseline") ($(echo "$added" | wc -l) function(s) added under new nodes)"
+else
+    echo "abi-check: OK: ABI identical to $(basename "$baseline")"
+fi
 exit 0

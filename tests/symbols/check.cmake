@@ -2,23 +2,34 @@
 #
 # On the built libhunting.so:
 #  1. every defined dynamic symbol (nm -D --defined-only) is a function named
-#     hunting_*, carrying a version node of lib/libhunting.map; the only other
+#     hunting_*, carrying the version node the ledger abi/ledger.txt gives it
+#     (the version script is written from the ledger); the only other
 #     entries allowed are the version nodes themselves (absolute symbols, "A").
 #     Exported data objects are refused too (STYLE.md: no data symbols).
-#  2. the ledger: every function declared HUNTING_API in include/hunting/*.h is
-#     exported, and every exported function is declared in a public header.
+#  2. every function declared HUNTING_API in include/hunting/*.h is in the
+#     ledger and exported, every ledger entry is declared, and every exported
+#     function is declared in a public header.
 #  3. the SONAME is libhunting.so.<major> and the linker name is a symlink to it.
 #
 # Variables: LIB (the real file), LINKER_FILE (libhunting.so), NM, READELF,
-# HEADERS_DIR, MAP, SONAME, LEDGER_OUT (optional: where to write the ledger).
+# HEADERS_DIR, MAP (the generated version script), SONAME, LEDGER (abi/ledger.txt),
+# LEDGER_CMAKE (cmake/ledger.cmake), LEDGER_OUT (optional: where to write the
+# function -> header list).
 cmake_minimum_required(VERSION 3.16)
 
-foreach(var LIB NM READELF HEADERS_DIR MAP SONAME)
+foreach(var LIB NM READELF HEADERS_DIR MAP SONAME LEDGER LEDGER_CMAKE)
   if(NOT ${var})
     message(FATAL_ERROR "symbols/check.cmake: ${var} is not set")
   endif()
 endforeach()
 set(problems "")
+include("${LEDGER_CMAKE}")
+hunting_read_ledger("${LEDGER}" ledger_nodes ledger_entries)
+set(ledger_names "")
+foreach(entry IN LISTS ledger_entries)
+  string(REGEX REPLACE "@.*$" "" sym "${entry}")
+  list(APPEND ledger_names "${sym}")
+endforeach()
 
 # --- version nodes of the linker script ------------------------------------
 file(READ "${MAP}" map)
@@ -62,6 +73,13 @@ foreach(line IN LISTS nm_lines)
   endif()
   if(version STREQUAL "" OR NOT version IN_LIST nodes)
     list(APPEND problems "exported symbol '${name}' has version '${version}', not a node of ${MAP}")
+  endif()
+  if(NOT "${name}@${version}" IN_LIST ledger_entries)
+    if(name IN_LIST ledger_names)
+      list(APPEND problems "exported symbol '${name}' has version '${version}', not the node abi/ledger.txt gives it")
+    else()
+      list(APPEND problems "exported symbol '${name}' is not in abi/ledger.txt")
+    endif()
   endif()
   list(APPEND exported "${name}")
 endforeach()
@@ -132,8 +150,16 @@ if(LEDGER_OUT)
 endif()
 
 foreach(fn IN LISTS declared)
-  if(NOT fn IN_LIST exported)
+  if(NOT fn IN_LIST ledger_names)
+    list(APPEND problems "declared HUNTING_API but not in abi/ledger.txt, so not exported: ${fn} "
+                         "(add it under the newest node: sh tools/abi-ledger.sh --add HUNTING_1.<x>)")
+  elseif(NOT fn IN_LIST exported)
     list(APPEND problems "declared but not exported (not implemented, or hidden): ${fn}")
+  endif()
+endforeach()
+foreach(fn IN LISTS ledger_names)
+  if(NOT fn IN_LIST declared)
+    list(APPEND problems "in abi/ledger.txt but declared in no public header: ${fn}")
   endif()
 endforeach()
 foreach(fn IN LISTS exported)
