@@ -22,3 +22,14 @@ else()
   message(STATUS "abi_baseline test: skipped (abidw/abidiff not found; Debian: abigail-tools)")
 endif()
 unset(_hunting_type)
+
+# The gate's verdict on canned abidiff reports (no abigail-tools needed).
+if(HUNTING_SH)
+  add_test(NAME abi_gate
+    COMMAND ${CMAKE_COMMAND} "-DSH=${HUNTING_SH}"
+            "-DSCRIPT=${PROJECT_SOURCE_DIR}/tools/abi-check.sh"
+            "-DDIR=${CMAKE_CURRENT_SOURCE_DIR}/abi_gate"
+            "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/abi_gate"
+            -P "${CMAKE_CURRENT_SOURCE_DIR}/abi_gate/run.cmake")
+  set_tests_properties(abi_gate PROPERTIES LABELS "abi" TIMEOUT 60)
+endif()

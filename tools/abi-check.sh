@@ -174,7 +174,7 @@ cat "$current.diff"
 # abidiff's error bits and its incompatible-change bit; an added function
 # passes only when the ledger lists it under a version node that the baseline
 # does not have (a newer HUNTING_1.<x>).
-ledger="$root/abi/ledger.txt"
+ledger="${HUNTING_ABI_LEDGER:-$root/abi/ledger.txt}"   # (the abi_gate test passes its own)
 fail=0
 why=""
 if [ $((rc & 3)) -ne 0 ]; then
