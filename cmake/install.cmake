@@ -4,8 +4,8 @@
 #
 # installs
 #   P/include/hunting/*.h                      public headers (umbrella hunting/hunting.h)
-#   P/<libdir>/libhunting.so.0.3.0             with SONAME libhunting.so.0, plus the
-#   P/<libdir>/libhunting.so.0 -> ...          runtime symlink (component Runtime) and the
+#   P/<libdir>/libhunting.so.1.0.0             with SONAME libhunting.so.1, plus the
+#   P/<libdir>/libhunting.so.1 -> ...          runtime symlink (component Runtime) and the
 #   P/<libdir>/libhunting.so   -> ...          development symlink (component Development)
 #   P/<libdir>/libhunting.a                    the static library (Development), when built:
 #                                              next to the shared one by default

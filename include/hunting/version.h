@@ -1,17 +1,19 @@
 /* libhunting: version numbers, at compile time and at run time.
  *
- * ABI policy: during 0.x the SONAME is libhunting.so.0 and a minor release may
- * change the ABI (the CHANGELOG says when it does).  From 1.0 on, releases with
- * the same major number are ABI compatible: symbols are only added. */
+ * ABI policy: every 1.x release has the SONAME libhunting.so.1 and is ABI
+ * compatible with 1.0.0: functions are only added (each under the version node
+ * of the release that added it, abi/ledger.txt), no function, type or
+ * enumerator value changes.  0.x releases (libhunting.so.0) could change the
+ * ABI at a minor release. */
 #ifndef HUNTING_VERSION_H
 #define HUNTING_VERSION_H
 
 #include "export.h"
 
-#define HUNTING_VERSION_MAJOR 0
-#define HUNTING_VERSION_MINOR 3
+#define HUNTING_VERSION_MAJOR 1
+#define HUNTING_VERSION_MINOR 0
 #define HUNTING_VERSION_PATCH 0
-#define HUNTING_VERSION_STRING "0.3.0"
+#define HUNTING_VERSION_STRING "1.0.0"
 /* MAJOR * 10000 + MINOR * 100 + PATCH */
 #define HUNTING_VERSION_NUMBER \
     (HUNTING_VERSION_MAJOR * 10000 + HUNTING_VERSION_MINOR * 100 + HUNTING_VERSION_PATCH)

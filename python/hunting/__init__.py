@@ -23,7 +23,7 @@ from .results import (Report, HopfPoint, HopfPoints, SpecialPoint, Window,
 from .core import (Vehicle, Conicity, Flange, System, Wheelset, RecoverableError, Options,
                    equivalent_conicity, nonlinearity_parameter)
 
-__version__ = "0.3.0.dev0"
+__version__ = "1.0.0"
 library_version = _lib.version
 library_path = _lib.path
 

@@ -24,12 +24,8 @@ import os
 
 # The library major version this package is written for.
 WRITTEN_FOR_MAJOR = 1
-# Pre-1.0 libraries have an unstable ABI: only the exact minor the prototypes
-# below were written against is accepted (0.3: the 0.3.0 headers).  Remove
-# when the package binds the 1.0 names.
-PRE_RELEASE_ACCEPTED = (0, 3)
 
-_SONAMES = ("libhunting.so.1", "libhunting.so.0")
+_SONAMES = ("libhunting.so.1",)
 
 c_double_p = ctypes.POINTER(ctypes.c_double)
 c_int_p = ctypes.POINTER(ctypes.c_int)
@@ -262,7 +258,7 @@ OPTION_INT = 1
 
 def _candidates():
     here = os.path.dirname(os.path.abspath(__file__))
-    for name in ("libhunting.so.1", "libhunting.so", "libhunting.so.0"):
+    for name in ("libhunting.so.1", "libhunting.so"):
         path = os.path.join(here, name)
         if os.path.exists(path):
             yield path
@@ -300,13 +296,9 @@ def _check_version(lib, path):
     text = lib.hunting_version().decode()
     if major == WRITTEN_FOR_MAJOR:
         return text
-    if (major, minor) == PRE_RELEASE_ACCEPTED:
-        # Transitional: the prototypes of this module are the 0.3 headers'.
-        return text
     raise VersionMismatch(
         f"libhunting {text} loaded from {path}, but this Python package is written for "
-        f"libhunting {WRITTEN_FOR_MAJOR}.x (pre-release: {PRE_RELEASE_ACCEPTED[0]}."
-        f"{PRE_RELEASE_ACCEPTED[1]}); a different major version has a different ABI. "
+        f"libhunting {WRITTEN_FOR_MAJOR}.x; a different major version has a different ABI. "
         f"Install a matching library or point HUNTING_LIBRARY at one.")
 
 

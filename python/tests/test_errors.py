@@ -115,8 +115,9 @@ def test_version_check():
     assert _lib._check_version(_FakeLib(10203, "1.2.3"), "p") == "1.2.3"
     # the library actually loaded passed the check
     major = int(hunting.library_version.split(".")[0])
-    assert major == _lib.WRITTEN_FOR_MAJOR or tuple(
-        map(int, hunting.library_version.split(".")[:2])) == _lib.PRE_RELEASE_ACCEPTED
+    assert major == _lib.WRITTEN_FOR_MAJOR
+    with pytest.raises(_lib.VersionMismatch):
+        _lib._check_version(_FakeLib(300, "0.3.0"), "/x/libhunting.so.0")
 
 
 def test_bad_library_path_is_reported():
