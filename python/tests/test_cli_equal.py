@@ -47,7 +47,10 @@ def test_cycles_fold_speeds_equal_cli(cli, preset):
     assert list(b.stable) == [r["stable"] for r in ref["branch"]]
     assert [s.type for s in b.specials] == [s["type"] for s in ref["special"]]
     assert [s.param for s in b.specials] == [s["speed"] for s in ref["special"]]
-    assert [s.after for s in b.specials] == [s["after"] for s in ref["special"]]
+    # the library's (and Python's) after is the index of the branch point that
+    # follows the special point; the CLI's, in every format, the one it follows
+    # (docs/hunting.1): one less
+    assert [s.after - 1 for s in b.specials] == [s["after"] for s in ref["special"]]
     lpc = [s.param for s in b.specials if s.type == "LPC"]
     assert lpc, "the 100k and 200k branches fold"
     assert b.nonlinear_critical_speed == ref["nonlinear_critical_speed"]
