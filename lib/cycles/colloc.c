@@ -1,5 +1,6 @@
 /* Orthogonal collocation of periodic orbits, condensation of parameters and
  * Floquet multipliers by periodic orthogonal iteration (colloc.h). */
+#include <complex.h>
 #include <float.h>
 #include <stdio.h>
 #include <math.h>
@@ -707,14 +708,16 @@ double hx_colloc_mesh_quality(const struct hx_colloc *c, const double *u, const 
     return mx > 0 ? worst * (double)ntst / tot : 1.0;
 }
 
-int hx_colloc_adapt(struct hx_colloc *c, double *u, double *t, const double *scale)
+int hx_colloc_adapt(struct hx_colloc *c, double *u, double *t, double *t2, const double *scale)
 {
     size_t n = c->n, m = c->m, ntst = c->ntst, N = c->N;
-    double *old = malloc((2 * N + 3 * (ntst + 1)) * sizeof *old);
+    double *old = malloc((3 * N + 3 * (ntst + 1)) * sizeof *old);
     if (!old) return hx_fail(HUNTING_ENOMEM, FUNC, "out of memory");
-    double *oldt = old + N, *omesh = oldt + N, *dens = omesh + ntst + 1, *cum = dens + ntst + 1;
+    double *oldt = old + N, *oldt2 = oldt + N, *omesh = oldt2 + N, *dens = omesh + ntst + 1,
+           *cum = dens + ntst + 1;
     memcpy(old, u, N * sizeof *u);
     if (t) memcpy(oldt, t, N * sizeof *t);
+    if (t2) memcpy(oldt2, t2, N * sizeof *t2);
     memcpy(omesh, c->mesh, (ntst + 1) * sizeof *omesh);
     double tot = 0, mx = monitor(c, old, scale, dens);
     if (!(mx > 0) || !isfinite(mx)) {
@@ -740,9 +743,10 @@ int hx_colloc_adapt(struct hx_colloc *c, double *u, double *t, const double *sca
     /* interpolate onto the new mesh (the old mesh for the evaluation) */
     double *newmesh = dens; /* reuse: ntst + 1 */
     memcpy(newmesh, c->mesh, (ntst + 1) * sizeof *newmesh);
-    for (int pass = 0; pass < (t ? 2 : 1); pass++) {
-        const double *src = pass ? oldt : old;
-        double *dst = pass ? t : u;
+    for (int pass = 0; pass < 3; pass++) {
+        const double *src = pass == 0 ? old : pass == 1 ? oldt : oldt2;
+        double *dst = pass == 0 ? u : pass == 1 ? t : t2;
+        if (!dst) continue;
         memcpy(c->mesh, omesh, (ntst + 1) * sizeof *omesh);
         double x[HX_COLLOC_MAX_N];
         for (size_t jj = 0; jj < ntst; jj++)
@@ -962,4 +966,59 @@ int hx_colloc_floquet(struct hx_colloc *c, double *Zio, struct hx_floquet *fl)
     free(buf);
     free(ipiv);
     return rc;
+}
+
+/* ---- test functions of the multipliers --------------------------------------- */
+
+static double fl_modulus(double lm) { return exp(fmin(lm, 700.0)); }
+
+/* Test functions of the multipliers (colloc.h). */
+
+/* PD: prod over the non-trivial multipliers of (1 + mu) / (1 + |mu|) (real
+ * ones) and |1 + mu| / (1 + |mu|) (complex ones): zero exactly when a real
+ * multiplier is -1, bounded whatever the spread of the moduli. */
+double hx_floquet_test_pd(const struct hx_floquet *fl, size_t n, size_t skip)
+{
+    double g = 1.0;
+    for (size_t i = 0; i < n; i++) {
+        if (i == fl->trivial || i == skip) continue;
+        double m = fl_modulus(fl->logmod[i]);
+        if (hx_floquet_real(fl->arg[i])) g *= (1.0 + (fl->arg[i] == 0 ? m : -m)) / (1.0 + m);
+        else g *= hypot(1.0 + m * cos(fl->arg[i]), m * sin(fl->arg[i])) / (1.0 + m);
+    }
+    return g;
+}
+
+/* NS: Re prod over pairs of non-trivial multipliers of (mu_i mu_j - 1) /
+ * (1 + |mu_i mu_j|): zero when a complex pair is on the unit circle (and at
+ * neutral saddles, mu_i mu_j = 1 for real ones, which the event filters). */
+double hx_floquet_test_ns(const struct hx_floquet *fl, size_t n, size_t skip)
+{
+    double complex g = 1.0;
+    for (size_t i = 0; i < n; i++) {
+        if (i == fl->trivial || i == skip) continue;
+        for (size_t j = i + 1; j < n; j++) {
+            if (j == fl->trivial || j == skip) continue;
+            double lm = fl->logmod[i] + fl->logmod[j], a = fl->arg[i] + fl->arg[j];
+            double m = fl_modulus(lm);
+            double complex t = lm > 40 ? cexp(I * a) : (m * cexp(I * a) - 1.0) / (1.0 + m);
+            g *= t;
+        }
+    }
+    return creal(g);
+}
+
+/* BP: prod over the non-trivial multipliers of (mu - 1) / (1 + |mu|) (real
+ * ones) and |mu - 1| / (1 + |mu|) (complex ones): zero when a real
+ * multiplier is +1 (at a fold too: pr_event tells them apart). */
+double hx_floquet_test_bp(const struct hx_floquet *fl, size_t n)
+{
+    double g = 1.0;
+    for (size_t i = 0; i < n; i++) {
+        if (i == fl->trivial) continue;
+        double m = fl_modulus(fl->logmod[i]);
+        if (hx_floquet_real(fl->arg[i])) g *= ((fl->arg[i] == 0 ? m : -m) - 1.0) / (1.0 + m);
+        else g *= hypot(m * cos(fl->arg[i]) - 1.0, m * sin(fl->arg[i])) / (1.0 + m);
+    }
+    return g;
 }

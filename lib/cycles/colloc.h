@@ -112,10 +112,10 @@ void hx_colloc_extent(const struct hx_colloc *c, const double *u, double *xmin, 
 /* Mesh adaptation: a new mesh that equidistributes the error monitor
  * |u^(m+1)|^(1/(m+1)) (the (m+1)-th derivative estimated from the jumps of
  * the m-th derivative between intervals, components scaled by scale[i] > 0),
- * and the orbit u and the vector t (N values each, t may be NULL; their T and
- * p entries unchanged) interpolated onto it.  The linearisation and the
+ * and the orbit u and the vectors t, t2 (N values each, t and t2 may be NULL;
+ * their T and p entries unchanged) interpolated onto it.  The linearisation and the
  * phase reference must be set again afterwards. */
-int hx_colloc_adapt(struct hx_colloc *c, double *u, double *t, const double *scale);
+int hx_colloc_adapt(struct hx_colloc *c, double *u, double *t, double *t2, const double *scale);
 /* How far the mesh is from equidistributing the monitor for u: the largest
  * share of an interval over the mean share (1: equidistributed). */
 double hx_colloc_mesh_quality(const struct hx_colloc *c, const double *u, const double *scale);
@@ -136,5 +136,22 @@ struct hx_floquet {
     size_t unstable;  /* multipliers with |mu| > 1, the trivial one excluded */
 };
 int hx_colloc_floquet(struct hx_colloc *c, double *Z, struct hx_floquet *fl);
+
+/* A multiplier of argument arg is real (arg 0 or pi exactly). */
+static inline int hx_floquet_real(double arg) { return arg == 0.0 || arg == 3.14159265358979323846 || arg == -3.14159265358979323846; }
+
+/* Test functions of n multipliers, continuous and bounded whatever the
+ * spread of the moduli; the trivial multiplier and the one of index skip
+ * (SIZE_MAX: none; e.g. the second multiplier 1 at a fold) left out.
+ * PD: prod of (1 + mu) / (1 + |mu|) (real mu) and |1 + mu| / (1 + |mu|)
+ * (complex): zero exactly when a real multiplier is -1.  NS: Re prod over
+ * pairs of (mu_i mu_j - 1) / (1 + |mu_i mu_j|): zero when a complex pair is
+ * on the unit circle (and at neutral saddles, mu_i mu_j = 1 for real ones,
+ * which the caller filters).  BP: prod of (mu - 1) / (1 + |mu|) (real) and
+ * |mu - 1| / (1 + |mu|) (complex): zero when a real multiplier is +1 (at a
+ * fold too). */
+double hx_floquet_test_pd(const struct hx_floquet *fl, size_t n, size_t skip);
+double hx_floquet_test_ns(const struct hx_floquet *fl, size_t n, size_t skip);
+double hx_floquet_test_bp(const struct hx_floquet *fl, size_t n);
 
 #endif

@@ -410,59 +410,6 @@ static int floquet_at(struct runner *r, const double *u)
     return HUNTING_OK;
 }
 
-static int is_real(double arg) { return arg == 0.0 || fabs(arg) == M_PI; }
-
-static double modulus(double lm) { return exp(fmin(lm, 700.0)); }
-
-/* PD: prod over the non-trivial multipliers of (1 + mu) / (1 + |mu|) (real
- * ones) and |1 + mu| / (1 + |mu|) (complex ones): zero exactly when a real
- * multiplier is -1, bounded whatever the spread of the moduli. */
-static double test_pd(const struct hx_floquet *fl, size_t n)
-{
-    double g = 1.0;
-    for (size_t i = 0; i < n; i++) {
-        if (i == fl->trivial) continue;
-        double m = modulus(fl->logmod[i]);
-        if (is_real(fl->arg[i])) g *= (1.0 + (fl->arg[i] == 0 ? m : -m)) / (1.0 + m);
-        else g *= hypot(1.0 + m * cos(fl->arg[i]), m * sin(fl->arg[i])) / (1.0 + m);
-    }
-    return g;
-}
-
-/* NS: Re prod over pairs of non-trivial multipliers of (mu_i mu_j - 1) /
- * (1 + |mu_i mu_j|): zero when a complex pair is on the unit circle (and at
- * neutral saddles, mu_i mu_j = 1 for real ones, which the event filters). */
-static double test_ns(const struct hx_floquet *fl, size_t n)
-{
-    double complex g = 1.0;
-    for (size_t i = 0; i < n; i++) {
-        if (i == fl->trivial) continue;
-        for (size_t j = i + 1; j < n; j++) {
-            if (j == fl->trivial) continue;
-            double lm = fl->logmod[i] + fl->logmod[j], a = fl->arg[i] + fl->arg[j];
-            double m = modulus(lm);
-            double complex t = lm > 40 ? cexp(I * a) : (m * cexp(I * a) - 1.0) / (1.0 + m);
-            g *= t;
-        }
-    }
-    return creal(g);
-}
-
-/* BP: prod over the non-trivial multipliers of (mu - 1) / (1 + |mu|) (real
- * ones) and |mu - 1| / (1 + |mu|) (complex ones): zero when a real
- * multiplier is +1 (at a fold too: pr_event tells them apart). */
-static double test_bp(const struct hx_floquet *fl, size_t n)
-{
-    double g = 1.0;
-    for (size_t i = 0; i < n; i++) {
-        if (i == fl->trivial) continue;
-        double m = modulus(fl->logmod[i]);
-        if (is_real(fl->arg[i])) g *= ((fl->arg[i] == 0 ? m : -m) - 1.0) / (1.0 + m);
-        else g *= hypot(m * cos(fl->arg[i]) - 1.0, m * sin(fl->arg[i])) / (1.0 + m);
-    }
-    return g;
-}
-
 /* Floquet data are resolved when the trivial multiplier is within this of 1 */
 #define FLOQUET_RESOLVED 1e-3
 
@@ -473,9 +420,9 @@ static int pr_test(void *ctx, const double *u, const double *t, double *tau)
     if (rc) return recoverable(rc);
     tau[0] = t[r->c.N - 1];
     if (r->fl.triv_err <= FLOQUET_RESOLVED) {
-        r->tau_ok[0] = test_pd(&r->fl, r->c.n);
-        r->tau_ok[1] = test_ns(&r->fl, r->c.n);
-        r->tau_ok[2] = test_bp(&r->fl, r->c.n);
+        r->tau_ok[0] = hx_floquet_test_pd(&r->fl, r->c.n, SIZE_MAX);
+        r->tau_ok[1] = hx_floquet_test_ns(&r->fl, r->c.n, SIZE_MAX);
+        r->tau_ok[2] = hx_floquet_test_bp(&r->fl, r->c.n);
     }
     /* unresolved multipliers: the last resolved values, so no event */
     tau[1] = r->tau_ok[0];
@@ -493,10 +440,10 @@ static size_t crossing(const struct hx_floquet *fl, size_t n, int target)
         if (i == fl->trivial) continue;
         double d;
         if (target == 0) {
-            if (is_real(fl->arg[i])) continue;
+            if (hx_floquet_real(fl->arg[i])) continue;
             d = fabs(fl->logmod[i]);
         } else {
-            if (!is_real(fl->arg[i])) continue;
+            if (!hx_floquet_real(fl->arg[i])) continue;
             d = fabs(fl->logmod[i]) + ((fl->arg[i] == 0) == (target > 0) ? 0.0 : 10.0);
         }
         if (d < bd) bd = d, best = i;
@@ -557,7 +504,7 @@ static int detect_bp(struct runner *r, const struct hx_cont_point *pt)
      * the core's root finder (the corrector is singular at a branch point):
      * detected between two accepted points, placed by linear interpolation
      * of its test function */
-    double bp = r->fl.triv_err <= FLOQUET_RESOLVED ? test_bp(&r->fl, n) : r->bp_prev;
+    double bp = r->fl.triv_err <= FLOQUET_RESOLVED ? hx_floquet_test_bp(&r->fl, n) : r->bp_prev;
     if (pt->kind != HX_CONT_PT_START && r->bp_prev != 0 && bp != 0 && (bp < 0) != (r->bp_prev < 0)) {
         int fold = 0;
         for (size_t j = 0; j < b->nspec; j++)
@@ -970,7 +917,7 @@ static int run(const hunting_system *s, size_t ipar, const struct hopf_data *hd,
         memcpy(tsave, r.tlast, N * sizeof *tsave);
         memcpy(msave, r.c.mesh, (ntst + 1) * sizeof *msave);
         size_t count0 = b->count;
-        if (adapt && (rc = hx_colloc_adapt(&r.c, r.ulast, r.tlast, sigma))) break;
+        if (adapt && (rc = hx_colloc_adapt(&r.c, r.ulast, r.tlast, NULL, sigma))) break;
         for (int tries = 0; tries < (adapt ? 2 : 1); tries++) {
             hx_colloc_set_reference(&r.c, r.ulast);
             r.have_fl = 0;

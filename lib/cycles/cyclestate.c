@@ -156,7 +156,7 @@ int hunting_cycle_at_param(const hunting_system *s, size_t ipar, const hunting_c
         double cs[HX_COLLOC_MAX_N];
         for (size_t r = 0; r < n; r++) cs[r] = fmax(hi[r] - lo[r], 1e-9 * (1.0 + fabs(hi[r])));
         if (pass == 1) {
-            if ((rc = hx_colloc_adapt(&c, u, NULL, cs))) goto out;
+            if ((rc = hx_colloc_adapt(&c, u, NULL, NULL, cs))) goto out;
             c.have_lin = 0;
         }
         for (size_t k = 0; k < N - 2; k++) scale[k] = cs[k % n];
