@@ -7,9 +7,15 @@
  *  2. One cycle point against the dimension n of a generic system (a
  *     Stuart-Landau oscillator driving a chain of n - 2 damped modes): CPU
  *     time per continuation point, n = 4, 12, 40.
+ *  3. The fold-of-cycles curve of lma-100k in (v, P) from its V_N fold, P =
+ *     K1x then lam_scale (-20 % of the default): CPU time per curve point,
+ *     and the curve against the V_N of one-parameter branches computed at
+ *     three values of P on its way (independent computations).
  * Usage: bench_cycles [pmax]. */
 #include <stdio.h>
 #include <stdlib.h>
+#include <math.h>
+#include <string.h>
 #include <time.h>
 
 #include "hunting/hunting.h"
@@ -50,6 +56,101 @@ static int chain_jac(const double *x, const double *p, double *J, void *user)
         J[k + n * (k - 1)] = x[k - 1];
     }
     return 0;
+}
+
+/* Section 3: the fold-of-cycles curve */
+static double vn_at(hunting_system *sys, size_t ip2, double p2)
+{
+    double old;
+    hunting_hopf_list *h;
+    hunting_cycle_options *o;
+    hunting_cycle_branch *b;
+    check(hunting_system_get_param(sys, ip2, &old), "param");
+    check(hunting_system_set_param(sys, ip2, p2), "param");
+    check(hunting_hopf_find(sys, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, 0, &h), "hopf");
+    check(hunting_cycle_options_create(&o), "options");
+    check(hunting_cycle_options_wheelset(o), "opt");
+    check(hunting_cycle_options_set(o, HUNTING_CYCLE_PD_DEPTH, 0), "opt");
+    check(hunting_cycles_from_hopf(sys, HUNTING_WHEELSET_V, h, 0, o, &b), "cycles");
+    int found, at_fold;
+    double vn = NAN;
+    check(hunting_cycle_nonlinear_critical(b, &found, &vn, NULL, &at_fold), "V_N");
+    hunting_cycle_branch_free(b);
+    hunting_cycle_options_free(o);
+    hunting_hopf_list_free(h);
+    check(hunting_system_set_param(sys, ip2, old), "param");
+    return found && at_fold ? vn : NAN;
+}
+
+/* p1 of the curve at p2 by linear interpolation between its points */
+static double curve_at(const hunting_curve *c, double p2)
+{
+    for (size_t i = 1; i < hunting_curve_count(c); i++) {
+        double a1, a2, b1, b2;
+        hunting_curve_point(c, i - 1, &a1, &a2, NULL, NULL, NULL, NULL);
+        hunting_curve_point(c, i, &b1, &b2, NULL, NULL, NULL, NULL);
+        if ((p2 - a2) * (p2 - b2) <= 0 && a2 != b2) return a1 + (b1 - a1) * (p2 - a2) / (b2 - a2);
+    }
+    return NAN;
+}
+
+static void fold_bench(void)
+{
+    hunting_vehicle *veh;
+    hunting_conicity *con;
+    hunting_flange *fl;
+    hunting_system *sys;
+    check(hunting_vehicle_create(&veh), "vehicle");
+    check(hunting_conicity_create_preset(&con, "lma-100k"), "preset");
+    check(hunting_flange_create_by_name(&fl, "exponential"), "flange");
+    check(hunting_wheelset_create(&sys, veh, con, fl, 40.0), "wheelset");
+    printf("\nfold-of-cycles curve of lma-100k from its V_N fold (NTST 60, NCOL 5)\n");
+    printf("%-10s %14s %14s %7s %9s %9s %10s\n", "P", "from", "to", "points", "ms/curve", "ms/point", "special");
+    const size_t ips[2] = {HUNTING_WHEELSET_K1X, HUNTING_WHEELSET_LAM_SCALE};
+    for (int k = 0; k < 2; k++) {
+        size_t ip2 = ips[k];
+        double p0, p2_to;
+        hunting_hopf_list *h;
+        hunting_cycle_options *o;
+        hunting_cycle_branch *b;
+        hunting_curve *c = NULL;
+        check(hunting_system_get_param(sys, ip2, &p0), "param");
+        p2_to = 0.8 * p0;
+        check(hunting_hopf_find(sys, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, 0, &h), "hopf");
+        check(hunting_cycle_options_create(&o), "options");
+        check(hunting_cycle_options_wheelset(o), "opt");
+        check(hunting_cycle_options_set(o, HUNTING_CYCLE_PD_DEPTH, 0), "opt");
+        check(hunting_cycles_from_hopf(sys, HUNTING_WHEELSET_V, h, 0, o, &b), "cycles");
+        double t0 = cpu();
+        int rc = hunting_fold_curve_from_cycle(sys, ip2, b, HUNTING_FOLD_VN, p2_to, 10, o, &c);
+        double t = cpu() - t0;
+        if (rc && !c) check(rc, "fold curve");
+        size_t np = hunting_curve_count(c);
+        char sp[64] = "";
+        for (size_t j = 0; j < hunting_curve_special_count(c); j++) {
+            int type;
+            hunting_curve_special(c, j, &type, NULL, NULL, NULL, NULL, NULL);
+            snprintf(sp + strlen(sp), sizeof sp - strlen(sp), "%s ", hunting_curve_special_name(type));
+        }
+        double last;
+        hunting_curve_point(c, np - 1, NULL, &last, NULL, NULL, NULL, NULL);
+        printf("%-10s %14.6g %14.6g %7zu %9.1f %9.3f %10s%s\n", hunting_system_param_name(sys, ip2), p0, last, np,
+               1e3 * t, 1e3 * t / (double)np, sp, rc ? hunting_strerror(rc) : "");
+        for (int q = 1; q <= 3; q++) {
+            double p2 = p0 + (last - p0) * (0.25 * q + 0.01);
+            double vn = vn_at(sys, ip2, p2), vc = curve_at(c, p2);
+            printf("    %s = %-12.6g V_N one-parameter %.10f, on the curve %.10f (interpolated), diff %.2e\n",
+                   hunting_system_param_name(sys, ip2), p2, vn, vc, vc - vn);
+        }
+        hunting_curve_free(c);
+        hunting_cycle_branch_free(b);
+        hunting_cycle_options_free(o);
+        hunting_hopf_list_free(h);
+    }
+    hunting_system_free(sys);
+    hunting_flange_free(fl);
+    hunting_conicity_free(con);
+    hunting_vehicle_free(veh);
 }
 
 int main(int argc, char **argv)
@@ -144,5 +245,6 @@ int main(int argc, char **argv)
         hunting_system_free(s);
         free(x0);
     }
+    fold_bench();
     return 0;
 }

@@ -27,6 +27,7 @@ set(HUNTING_SOURCES
   cycles/colloc.c
   cycles/cycles.c
   cycles/cyclestate.c
+  cycles/lpc.c
   analyses/lyapunov2.c
   analyses/curve.c
   analyses/hcpoint.c

@@ -10,6 +10,10 @@
 #include "cycle_helpers.h"
 #include "hunting/hunting.h"
 
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
 static hunting_cycle_branch *wheelset_branch(hunting_system *s, double pmax, double ntst, double ncol)
 {
     hunting_cycle_options *o = options(5.0, pmax);
@@ -317,6 +321,84 @@ static void test_50k_period_two(void **state)
     hunting_system_free(s);
 }
 
+/* The fold-of-cycles curve of lma-100k in (v, lam_scale), continued from
+ * the V_N fold at lam_scale = 1, passes through the V_N of one-parameter
+ * branches computed independently at three other values of lam_scale (the
+ * curve ends exactly on each value: one curve per value). */
+static void test_fold_curve_through_vn(void **state)
+{
+    (void)state;
+    hunting_system *s = wheelset_preset("lma-100k");
+    size_t ip2 = HUNTING_WHEELSET_LAM_SCALE;
+    hunting_cycle_branch *b0 = wheelset_branch(s, 200.0, 60, 5);
+    hunting_cycle_options *o = options(5.0, 200.0);
+    assert_ok(hunting_cycle_options_wheelset(o));
+    assert_ok(hunting_cycle_options_set(o, HUNTING_CYCLE_PD_DEPTH, 0));
+    const double lam[3] = {0.95, 0.9, 0.82};
+    for (int k = 0; k < 3; k++) {
+        hunting_curve *c = NULL;
+        assert_ok(hunting_fold_curve_from_cycle(s, ip2, b0, HUNTING_FOLD_VN, lam[k], 10, o, &c));
+        size_t nc = hunting_curve_count(c);
+        assert_true(nc >= 11);
+        double v1, p2, w, amp;
+        assert_ok(hunting_curve_point(c, nc - 1, &v1, &p2, NULL, &w, NULL, NULL));
+        assert_ok(hunting_curve_amplitude(c, nc - 1, &amp));
+        assert_true(p2 == lam[k]);
+        /* the independent computation at lam_scale = lam[k] */
+        assert_ok(hunting_system_set_param(s, ip2, lam[k]));
+        hunting_cycle_branch *b = wheelset_branch(s, 200.0, 60, 5);
+        int found, at_fold;
+        double vn, avn;
+        assert_ok(hunting_cycle_nonlinear_critical(b, &found, &vn, &avn, &at_fold));
+        assert_true(found && at_fold);
+        double T = NAN;
+        for (size_t j = 0; j < hunting_cycle_special_count(b); j++) {
+            int type;
+            double p, Tj;
+            assert_ok(hunting_cycle_special(b, j, &type, &p, &Tj, NULL, NULL));
+            if (type == HUNTING_CYCLE_LPC && p == vn) T = Tj;
+        }
+        print_message("lam_scale = %.2f: fold curve v = %.10f m/s (T %.10f s, %.6f mm), one-parameter V_N = "
+                      "%.10f m/s (T %.10f s, %.6f mm)\n", lam[k], v1, 2 * M_PI / w, 1e3 * amp, vn, T, 1e3 * avn);
+        assert_close(v1, vn, 1e-6);
+        assert_close(2 * M_PI / w, T, 1e-6);
+        assert_close(amp, avn, 1e-5);
+        hunting_cycle_branch_free(b);
+        hunting_curve_free(c);
+        assert_ok(hunting_system_set_param(s, ip2, 1.0));
+    }
+    /* a fold that is not V_N, asked for by its index: the upper fold */
+    {
+        size_t jup = SIZE_MAX;
+        int found, at_fold;
+        double vn;
+        assert_ok(hunting_cycle_nonlinear_critical(b0, &found, &vn, NULL, &at_fold));
+        for (size_t j = 0; j < hunting_cycle_special_count(b0); j++) {
+            int type;
+            double p;
+            assert_ok(hunting_cycle_special(b0, j, &type, &p, NULL, NULL, NULL));
+            if (type == HUNTING_CYCLE_LPC && p != vn) jup = j;
+        }
+        hunting_curve *c = NULL;
+        if (jup != SIZE_MAX) {
+            assert_ok(hunting_fold_curve_from_cycle(s, ip2, b0, jup, 0.95, 5, o, &c));
+            double v1;
+            assert_ok(hunting_curve_point(c, 0, &v1, NULL, NULL, NULL, NULL, NULL));
+            assert_true(v1 > vn);
+            hunting_curve_free(c);
+        }
+        /* not a fold */
+        assert_status(hunting_fold_curve_from_cycle(s, ip2, b0, hunting_cycle_special_count(b0), 0.95, 5, o, &c),
+                      HUNTING_EINVAL);
+        assert_null(c);
+        assert_status(hunting_fold_curve_from_cycle(s, HUNTING_WHEELSET_V, b0, HUNTING_FOLD_VN, 0.95, 5, o, &c),
+                      HUNTING_EINVAL);
+    }
+    hunting_cycle_options_free(o);
+    hunting_cycle_branch_free(b0);
+    hunting_system_free(s);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -325,6 +407,7 @@ int main(void)
         cmocka_unit_test(test_50k_stable_window),
         cmocka_unit_test(test_50k_period_two),
         cmocka_unit_test(D8_stiff_flange_budget),
+        cmocka_unit_test(test_fold_curve_through_vn),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -92,8 +92,11 @@ static void test_bautin_fold_curve(void **state)
     assert_ok(hunting_cycle_options_create(&o));
     assert_ok(hunting_cycle_options_set(o, HUNTING_CYCLE_RTOL, 1e-12));
     assert_ok(hunting_fold_curve(s, 0, 1, -1.0, 1.0, NULL, hc, igh, 0.5, 5, o, &fc));
-    assert_int_equal(hunting_curve_count(fc), 6);
-    for (size_t i = 0; i < 6; i++) {
+    size_t nfc = hunting_curve_count(fc);
+    /* continued in p2 with steps of at most 0.1: at least 6 points, the last
+     * exactly at p2 = 0.5 (an END point) */
+    assert_true(nfc >= 6);
+    for (size_t i = 0; i < nfc; i++) {
         double b1, b2, amp, w;
         assert_ok(hunting_curve_point(fc, i, &b1, &b2, NULL, &w, NULL, NULL));
         assert_ok(hunting_curve_amplitude(fc, i, &amp));
@@ -102,9 +105,18 @@ static void test_bautin_fold_curve(void **state)
             assert_near(b2, 0.0, 1e-10);
             continue;
         }
+        if (i + 1 == nfc) assert_true(b2 == 0.5);
         assert_close(b1, b2 * b2 / (4 * pv[2]), 1e-8);
         assert_close(amp, sqrt(-b2 / (2 * pv[2])), 1e-6);
         assert_close(w, 1.0, 1e-8);
+    }
+    assert_int_equal(hunting_curve_special_count(fc), 1);
+    {
+        int type;
+        size_t after;
+        assert_ok(hunting_curve_special(fc, 0, &type, NULL, NULL, NULL, NULL, &after));
+        assert_int_equal(type, HUNTING_CURVE_END);
+        assert_int_equal(after, nfc - 1);
     }
     /* towards the supercritical side there is no fold: the curve ends at once */
     hunting_curve_free(fc);
@@ -114,6 +126,82 @@ static void test_bautin_fold_curve(void **state)
     assert_status(hunting_fold_curve(s, 0, 1, -1.0, 1.0, NULL, hc, 99, 0.5, 3, o, &fc), HUNTING_EINVAL);
     hunting_cycle_options_free(o);
     hunting_curve_free(hc);
+    hunting_system_free(s);
+}
+
+/* A cusp of cycles: x' = x g - y, y' = x + y g, g = b1 + b2 rho + c rho^2 -
+ * rho^3, rho = x^2 + y^2.  Cycles: g(rho) = 0, period 2 pi; folds where
+ * also g'(rho) = 0: b2 = 3 rho^2 - 2 c rho, b1 = c rho^2 - 2 rho^3; two
+ * folds meet at the cusp rho = c/3, (b1, b2) = (c^3/27, -c^2/3), where b2
+ * is least along the fold curve. */
+static int cusp_rhs(const double *x, const double *p, double *f, void *user)
+{
+    (void)user;
+    double rho = x[0] * x[0] + x[1] * x[1];
+    double g = p[0] + p[1] * rho + p[2] * rho * rho - rho * rho * rho;
+    f[0] = x[0] * g - x[1];
+    f[1] = x[1] * g + x[0];
+    return 0;
+}
+
+static void test_fold_curve_cusp(void **state)
+{
+    (void)state;
+    const char *names[3] = {"b1", "b2", "c"};
+    double pv[3] = {-0.05, -0.2, 1.0}, x0[2] = {0, 0};
+    hunting_system *s;
+    assert_ok(hunting_system_create(&s, 2, 3, names, pv, cusp_rhs, NULL));
+    hunting_cycle_options *o;
+    assert_ok(hunting_cycle_options_create(&o));
+    assert_ok(hunting_cycle_options_set(o, HUNTING_CYCLE_PMIN, -0.1));
+    assert_ok(hunting_cycle_options_set(o, HUNTING_CYCLE_PMAX, 0.1));
+    assert_ok(hunting_cycle_options_set(o, HUNTING_CYCLE_MAX_AMPLITUDE, 1.0));
+    assert_ok(hunting_cycle_options_set(o, HUNTING_CYCLE_RTOL, 1e-12));
+    assert_ok(hunting_cycle_options_set(o, HUNTING_CYCLE_DS_MAX, 0.1));
+    hunting_hopf_list *h;
+    hunting_cycle_branch *b;
+    assert_ok(hunting_hopf_find(s, 0, -0.1, 0.1, x0, 0, &h));
+    assert_int_equal(hunting_hopf_count(h), 1);
+    assert_ok(hunting_cycles_from_hopf(s, 0, h, 0, o, &b));
+    /* the first fold (rho = 0.1225 at b2 = -0.2) */
+    size_t j0 = SIZE_MAX, nlpc = 0;
+    for (size_t j = 0; j < hunting_cycle_special_count(b); j++) {
+        int type;
+        assert_ok(hunting_cycle_special(b, j, &type, NULL, NULL, NULL, NULL));
+        if (type != HUNTING_CYCLE_LPC) continue;
+        if (j0 == SIZE_MAX) j0 = j;
+        nlpc++;
+    }
+    assert_int_equal(nlpc, 2);
+    hunting_curve *c = NULL;
+    assert_ok(hunting_fold_curve_from_cycle(s, 1, b, j0, -0.5, 10, o, &c));
+    size_t nc = hunting_curve_count(c);
+    for (size_t i = 0; i < nc; i++) {
+        double b1, b2, w, amp;
+        assert_ok(hunting_curve_point(c, i, &b1, &b2, NULL, &w, NULL, NULL));
+        assert_ok(hunting_curve_amplitude(c, i, &amp));
+        double rho = amp * amp;
+        assert_close(b2, 3 * rho * rho - 2 * rho, 1e-8);
+        assert_close(b1, rho * rho - 2 * rho * rho * rho, 1e-8);
+        assert_close(w, 1.0, 1e-9);
+    }
+    /* it ends at the cusp, reported as CPC, before p2 = -0.5 */
+    assert_int_equal(hunting_curve_special_count(c), 1);
+    int type;
+    double b1, b2;
+    size_t after;
+    assert_ok(hunting_curve_special(c, 0, &type, &b1, &b2, NULL, NULL, &after));
+    assert_int_equal(type, HUNTING_CURVE_CPC);
+    assert_string_equal(hunting_curve_special_name(type), "CPC");
+    assert_int_equal(after, nc - 1);
+    print_message("cusp of cycles at b1 = %.12f, b2 = %.12f (closed form %.12f, %.12f), %zu points\n", b1, b2,
+                  1.0 / 27, -1.0 / 3, nc);
+    assert_close(b1, 1.0 / 27.0, 1e-8);
+    assert_close(b2, -1.0 / 3.0, 1e-8);
+    hunting_curve_free(c);
+    hunting_cycle_branch_free(b);
+    hunting_hopf_list_free(h);
+    hunting_cycle_options_free(o);
     hunting_system_free(s);
 }
 
@@ -590,6 +678,7 @@ int main(void)
         cmocka_unit_test(test_bt_start_one_ulp_off),
         cmocka_unit_test(test_bautin_gh),
         cmocka_unit_test(test_bautin_fold_curve),
+        cmocka_unit_test(test_fold_curve_cusp),
         cmocka_unit_test(test_codim2_detection),
         cmocka_unit_test(test_wheelset_hopf_curve),
         cmocka_unit_test(test_critical_line),

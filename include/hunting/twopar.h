@@ -60,9 +60,14 @@ enum hunting_curve_special {
     HUNTING_CURVE_BT = 1, /* Bogdanov-Takens: omega -> 0 */
     HUNTING_CURVE_ZH = 2, /* zero-Hopf: a real eigenvalue crosses 0 */
     HUNTING_CURVE_HH = 3, /* double Hopf: a second pair crosses the imaginary axis */
-    HUNTING_CURVE_END = 4 /* the end point of a curve at the requested parameter value */
+    HUNTING_CURVE_END = 4, /* the end point of a curve at the requested parameter value */
+    /* fold-of-cycles curves (since 1.0.0): the curve ends at each of these */
+    HUNTING_CURVE_LPPD = 5, /* a multiplier -1 at the fold: the fold meets a period doubling */
+    HUNTING_CURVE_LPNS = 6, /* a complex pair on the unit circle at the fold: meets a torus point */
+    HUNTING_CURVE_CPC = 7   /* cusp of cycles: p2 turns on the curve, two folds of the
+                               one-parameter branch meet and the window between them closes */
 };
-/* "GH", "BT", "ZH", "HH", "end", or NULL. */
+/* "GH", "BT", "ZH", "HH", "end", "LPPD", "LPNS", "CPC", or NULL. */
 HUNTING_API const char *hunting_curve_special_name(int type);
 
 /* Continue the Hopf curve in (p1 = parameter ip1, p2 = parameter ip2) from
@@ -103,23 +108,62 @@ HUNTING_API int hunting_critical_line(const hunting_system *s, size_t ip1, size_
                                       double p3min, double p3max, double p3_from,
                                       size_t max_points, hunting_curve **out);
 
-/* The curve of folds of cycles (LPC) that starts at a generalised Hopf
- * point: branch switching from GH point igh (its index among the special
- * points of hopf_curve, which must be of type HUNTING_CURVE_GH) of a Hopf
- * curve in (p1, p2), towards p2_to, at npts >= 2 equally spaced values of p2
- * after the GH point.  At each value the cycle branch from the Hopf point
- * (cycles.h, options opt, which may be NULL; its PMIN/PMAX are replaced by
- * [p1min, p1max]) is continued to its first fold; the curve's points give
- * p1 = the fold's parameter (V_N where that fold is the nonlinear critical
- * speed), p2, the fold cycle's frequency 2 pi / T as omega and its
- * amplitude (hunting_curve_amplitude); the first point is the GH point
- * itself (amplitude 0).  A value of p2 without a fold (the supercritical
- * side) ends the curve there.  Between the curve and the Hopf curve the
- * equilibrium and a cycle coexist: the hysteresis region. */
+/* Fold-of-cycles (LPC) curves in two parameters (p1 = ip1, the parameter of
+ * the cycle branch, and p2 = ip2).  Since 1.0.0 the curve is continued by
+ * pseudo-arclength on the library's continuation core, on the collocation
+ * discretisation of cycles.h, with the minimally augmented defining system
+ * (the cycle equations and g = 0, g the p1 component of the tangent of the
+ * one-parameter branch at fixed p2, which vanishes exactly at a fold of p1);
+ * points are located to the corrector tolerance RTOL (options, at least
+ * 1e-12) on the mesh of the starting branch (NTST, NCOL; adapted along the
+ * curve).  The curve's points give p1 (the fold: V_N where that fold is the
+ * nonlinear critical speed), p2, omega = 2 pi / T of the fold cycle and its
+ * amplitude (hunting_curve_amplitude, measured from the equilibrium of the
+ * starting branch).  The step in p2 is at most |p2_to - p2_start| / npts
+ * (npts >= 2), so the curve has at least npts + 1 points when it reaches
+ * p2_to; it ends with a point exactly at p2_to (special point END), on a
+ * bound of p1, after MAX_POINTS points, or at the first codimension-two
+ * point where the fold stops being the same object, as a special point
+ * whose values are also the curve's last point:
+ *   HUNTING_CURVE_LPPD  a multiplier -1 at the fold (the stable window
+ *                       between the fold and a period doubling closes),
+ *   HUNTING_CURVE_LPNS  a complex pair on the unit circle at the fold,
+ *   HUNTING_CURVE_CPC   a cusp of cycles: two folds of the one-parameter
+ *                       branch meet and disappear (p2 turns on the curve).
+ * Between the fold curve and the Hopf curve the equilibrium and a cycle
+ * coexist: the hysteresis region.  On failure (the step fell below its
+ * minimum: HUNTING_ECONVERGE; a budget of the options: HUNTING_EBUDGET; a
+ * callback's HUNTING_ECALLBACK) the curve computed so far is returned in
+ * *out with that status; free *out whenever it is not NULL. */
+
+/* From generalised Hopf point igh (its index among the special points of
+ * hopf_curve, which must be of type HUNTING_CURVE_GH) of a Hopf curve in
+ * (p1, p2), towards p2_to: the cycle branch from the Hopf point at p2 =
+ * p2_GH + (p2_to - p2_GH) / npts (options opt, which may be NULL; its
+ * PMIN/PMAX are replaced by [p1min, p1max]) gives the first fold, which is
+ * continued to p2_to.  The first point of the curve is the GH point itself
+ * (amplitude 0).  When that branch has no fold (the supercritical side) the
+ * curve is the GH point alone. */
 HUNTING_API int hunting_fold_curve(const hunting_system *s, size_t ip1, size_t ip2, double p1min,
                                    double p1max, const double *x0, const hunting_curve *hopf_curve,
                                    size_t igh, double p2_to, size_t npts,
                                    const hunting_cycle_options *opt, hunting_curve **out);
+
+/* ilpc of hunting_fold_curve_from_cycle: the fold that is V_N. */
+#define HUNTING_FOLD_VN ((size_t)-1)
+
+/* From a fold of a computed cycle branch b (cycles.h; computed for this
+ * system s, in parameter p1 = the branch's parameter, at the parameters s
+ * had then): ilpc is the index of a special point of type HUNTING_CYCLE_LPC
+ * of b (a primary or secondary branch), or HUNTING_FOLD_VN: the fold that is
+ * the nonlinear critical parameter of b (on b or on any of its period-2
+ * branches; HUNTING_EINVAL when V_N is not a fold).  The curve's first point
+ * is that fold; p1 stays in the options' [PMIN, PMAX] (opt may be NULL: no
+ * bounds).  Since 1.0.0. */
+HUNTING_API int hunting_fold_curve_from_cycle(const hunting_system *s, size_t ip2,
+                                              const hunting_cycle_branch *b, size_t ilpc,
+                                              double p2_to, size_t npts,
+                                              const hunting_cycle_options *opt, hunting_curve **out);
 /* Amplitude of point i of a fold curve (max|x_k - x_eq,k|, k the options'
  * AMPLITUDE_COMPONENT); NaN on other curves. */
 HUNTING_API int hunting_curve_amplitude(const hunting_curve *c, size_t i, double *amplitude);

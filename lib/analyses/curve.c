@@ -62,6 +62,9 @@ const char *hunting_curve_special_name(int type)
     case HUNTING_CURVE_ZH: return "ZH";
     case HUNTING_CURVE_HH: return "HH";
     case HUNTING_CURVE_END: return "end";
+    case HUNTING_CURVE_LPPD: return "LPPD";
+    case HUNTING_CURVE_LPNS: return "LPNS";
+    case HUNTING_CURVE_CPC: return "CPC";
     default: return NULL;
     }
 }

@@ -1,17 +1,46 @@
-/* The curve of folds of cycles from a generalised Hopf point (twopar.h):
- * the cycle branch from the Hopf point at each value of p2 (cycles.h),
- * continued to its first fold. */
+/* The curve of folds of cycles (twopar.h): started from a generalised Hopf
+ * point (the first fold of the cycle branch next to it) or from a fold of a
+ * computed cycle branch, and continued in two parameters on the collocation
+ * discretisation (cycles/lpc.c). */
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "analyses/curve.h"
 #include "core/status.h"
+#include "cycles/lpc.h"
 #include "hunting/cycles.h"
 #include "hunting/hopf.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
 #endif
+
+
+/* Continue the fold of special point j of branch b in (p1, p2) towards
+ * p2_to, the step in p2 at most about dp2; the points go to c. */
+static int fold_from_orbit(const char *func, const hunting_system *s, const hunting_cycle_branch *b,
+                           size_t j, size_t ip2, double p2_to, double dp2, double p1min, double p1max,
+                           const hunting_cycle_options *opt, hunting_curve *c)
+{
+    struct hx_cycle_orbit orb;
+    int rc = hx_cycle_special_orbit(b, j, &orb);
+    if (rc) return rc;
+    double v[HUNTING_CYCLE_NOPTIONS];
+    hunting_cycle_options *def = NULL;
+    if (!opt) {
+        if ((rc = hunting_cycle_options_create(&def))) return rc;
+        opt = def;
+    }
+    for (int k = 0; k < HUNTING_CYCLE_NOPTIONS; k++) hunting_cycle_options_get(opt, k, &v[k]);
+    hunting_cycle_options_free(def);
+    struct hx_lpc_opts lo = {ip2, p1min, p1max, p2_to, v[HUNTING_CYCLE_PARAM_SCALE], dp2,
+                             0.5, 1e-6, 1.0, (size_t)v[HUNTING_CYCLE_MAX_POINTS] + 1,
+                             (size_t)v[HUNTING_CYCLE_MAX_STEPS], (long)v[HUNTING_CYCLE_MAX_EVALS],
+                             fmax(v[HUNTING_CYCLE_RTOL], 1e-12)};
+    long long ev[3] = {0, 0, 0};
+    return hx_lpc_curve(func, s, &orb, &lo, c, ev);
+}
 
 /* ---- the fold-of-cycles curve from a GH point ------------------------------------------ */
 
@@ -38,14 +67,15 @@ int hunting_fold_curve(const hunting_system *s, size_t ip1, size_t ip2, double p
         return rc;
     if (x0 && (rc = hx_check_finite_vec(func, "x0", x0, s->n))) return rc;
     if (npts < 2) return hx_fail(HUNTING_ERANGE, func, "npts = %zu must be >= 2", npts);
+
     const struct hx_curve_sp *gh = &hopf_curve->sp[igh];
     if (p2_to == gh->p2) return hx_fail(HUNTING_ERANGE, func, "p2_to equals the GH point's p2");
+    if ((rc = hx_system_check_param(s, func, ip2, p2_to))) return rc;
 
     hunting_curve *c = hx_curve_new(func);
     hunting_cycle_options *o = NULL;
+    hunting_cycle_branch *b = NULL;
     if (!c) return HUNTING_ENOMEM;
-    /* Hopf points at the parameters par (hx_hopf_find_p); the cycle branch
-     * (cycles.h, public only) on a view of s at par */
     double *par = malloc(s->np * sizeof *par);
     if (!par) {
         hunting_curve_free(c);
@@ -53,7 +83,6 @@ int hunting_fold_curve(const hunting_system *s, size_t ip1, size_t ip2, double p
     }
     memcpy(par, s->p, s->np * sizeof *par);
     struct hunting_system view = hx_system_view(s, par);
-    const hunting_system *w = &view;
     if ((rc = hunting_cycle_options_create(&o))) goto fail;
     for (int k = 0; opt && k < HUNTING_CYCLE_NOPTIONS; k++) {
         double v;
@@ -63,63 +92,104 @@ int hunting_fold_curve(const hunting_system *s, size_t ip1, size_t ip2, double p
     hunting_cycle_options_set(o, HUNTING_CYCLE_PMIN, p1min);
     hunting_cycle_options_set(o, HUNTING_CYCLE_PMAX, p1max);
     {
-        struct hx_curve_pt pt = {gh->p1, gh->p2, 0.0, NAN, 0.0, 0.0, 0.0};
-        /* the frequency at the GH point: from the nearest Hopf-curve point */
+        /* the GH point itself: amplitude 0, the frequency of the nearest
+         * Hopf-curve point */
+        struct hx_curve_pt pt = {gh->p1, gh->p2, 0.0, NAN, NAN, NAN, 0.0};
         size_t k = gh->after < hopf_curve->count ? gh->after : hopf_curve->count - 1;
         pt.omega = hopf_curve->pts[k].omega;
         if ((rc = hx_curve_push(c, &pt))) goto fail;
     }
-    for (size_t k = 1; k <= npts; k++) {
-        double p2 = gh->p2 + (p2_to - gh->p2) * (double)k / (double)npts;
-        hunting_hopf_list *h = NULL;
-        hunting_cycle_branch *b = NULL;
-        if ((rc = hx_system_check_param(s, func, ip2, p2))) goto fail;
-        par[ip2] = p2;
-        rc = hx_hopf_find_p(func, s, ip1, par, p1min, p1max, x0, 0, &h);
-        if (rc || hunting_hopf_count(h) == 0) {
-            hunting_hopf_list_free(h);
-            if (rc) goto fail;
-            break; /* no Hopf point: the curve ends */
-        }
-        /* the Hopf point nearest the previous fold */
-        size_t best = 0;
-        double prev = c->pts[c->count - 1].p1;
-        for (size_t j = 1; j < hunting_hopf_count(h); j++) {
-            double pj, pb;
-            hunting_hopf_param(h, j, &pj);
-            hunting_hopf_param(h, best, &pb);
-            if (fabs(pj - prev) < fabs(pb - prev)) best = j;
-        }
-        rc = hunting_cycles_from_hopf(w, ip1, h, best, o, &b);
+    /* the first fold: the cycle branch from the Hopf point at the first
+     * step of p2 off the GH point, continued to its first fold */
+    double dp2 = (p2_to - gh->p2) / (double)npts, p2 = gh->p2 + dp2;
+    hunting_hopf_list *h = NULL;
+    par[ip2] = p2;
+    if ((rc = hx_hopf_find_p(func, s, ip1, par, p1min, p1max, x0, 0, &h))) goto fail;
+    if (hunting_hopf_count(h) == 0) {
         hunting_hopf_list_free(h);
-        int found = 0;
-        for (size_t j = 0; b && j < hunting_cycle_special_count(b); j++) {
-            int type;
-            double p1, T, amp;
-            hunting_cycle_special(b, j, &type, &p1, &T, &amp, NULL);
-            if (type != HUNTING_CYCLE_LPC) continue;
-            struct hx_curve_pt pt = {p1, p2, 0.0, 2.0 * M_PI / T, NAN, NAN, amp};
-            if (hx_curve_push(c, &pt)) {
-                hunting_cycle_branch_free(b);
-                rc = HUNTING_ENOMEM;
-                goto fail;
-            }
-            found = 1;
-            break;
-        }
-        hunting_cycle_branch_free(b);
-        if (rc == HUNTING_ECALLBACK) goto partial;
-        rc = HUNTING_OK; /* no cycle or no fold here: the curve ends (below) */
-        if (!found) break; /* no fold at this p2: the supercritical side */
+        goto done; /* no Hopf point: the curve ends at the GH point */
     }
-partial:
+    size_t best = 0;
+    for (size_t j = 1; j < hunting_hopf_count(h); j++) {
+        double pj, pb;
+        hunting_hopf_param(h, j, &pj);
+        hunting_hopf_param(h, best, &pb);
+        if (fabs(pj - gh->p1) < fabs(pb - gh->p1)) best = j;
+    }
+    rc = hunting_cycles_from_hopf(&view, ip1, h, best, o, &b);
+    hunting_hopf_list_free(h);
+    if (rc == HUNTING_ENOMEM || rc == HUNTING_ECALLBACK || rc == HUNTING_EBUDGET) goto fail;
+    size_t jf = SIZE_MAX;
+    for (size_t j = 0; b && j < hunting_cycle_special_count(b) && jf == SIZE_MAX; j++) {
+        int type;
+        hunting_cycle_special(b, j, &type, NULL, NULL, NULL, NULL);
+        if (type == HUNTING_CYCLE_LPC) jf = j;
+    }
+    if (jf == SIZE_MAX) {
+        rc = HUNTING_OK;
+        goto done; /* no fold on this side of the GH point: the supercritical side */
+    }
+    rc = fold_from_orbit(func, s, b, jf, ip2, p2_to, fabs(dp2), p1min, p1max, o, c);
+    if (rc == HUNTING_ENOMEM) goto fail;
+done:
+    hunting_cycle_branch_free(b);
     hunting_cycle_options_free(o);
     free(par);
     *out = c;
     return rc;
 fail:
+    hunting_cycle_branch_free(b);
     hunting_cycle_options_free(o);
     free(par);
     hunting_curve_free(c);
+    return rc;
+}
+
+int hunting_fold_curve_from_cycle(const hunting_system *s, size_t ip2, const hunting_cycle_branch *b,
+                                  size_t ilpc, double p2_to, size_t npts,
+                                  const hunting_cycle_options *opt, hunting_curve **out)
+{
+    HX_CHECK_NULL(out);
+    *out = NULL;
+    HX_CHECK_NULL(s);
+    HX_CHECK_NULL(b);
+    const char *func = __func__;
+    int rc;
+    const hunting_cycle_branch *vb = b;
+    size_t j = ilpc;
+    if (ilpc == HUNTING_FOLD_VN) {
+        if ((rc = hx_cycle_vn_fold(func, b, &vb, &j))) return rc;
+    } else {
+        int type;
+        if ((rc = hunting_cycle_special(b, ilpc, &type, NULL, NULL, NULL, NULL))) return rc;
+        if (type != HUNTING_CYCLE_LPC)
+            return hx_fail(HUNTING_EINVAL, func, "special point %zu is a %s, not a fold of cycles", ilpc,
+                           hunting_cycle_special_name(type));
+    }
+    struct hx_cycle_orbit orb;
+    if ((rc = hx_cycle_special_orbit(vb, j, &orb))) return rc;
+    if (orb.np != s->np || orb.N != s->n * (orb.ntst * orb.ncol + 1) + 2)
+        return hx_fail(HUNTING_EDIM, func, "the branch was not computed for this system");
+    if (ip2 >= s->np || ip2 == orb.ipar)
+        return hx_fail(HUNTING_EINVAL, func, "parameter index %zu must differ from the branch's (%zu) and be < %zu",
+                       ip2, orb.ipar, s->np);
+    if ((rc = hx_check_finite(func, "p2_to", p2_to)) || (rc = hx_system_check_param(s, func, ip2, p2_to)))
+        return rc;
+    if (npts < 2) return hx_fail(HUNTING_ERANGE, func, "npts = %zu must be >= 2", npts);
+    if (p2_to == orb.par[ip2]) return hx_fail(HUNTING_ERANGE, func, "p2_to equals the branch's p2");
+    double pmin = -INFINITY, pmax = INFINITY;
+    if (opt) {
+        hunting_cycle_options_get(opt, HUNTING_CYCLE_PMIN, &pmin);
+        hunting_cycle_options_get(opt, HUNTING_CYCLE_PMAX, &pmax);
+    }
+    hunting_curve *c = hx_curve_new(func);
+    if (!c) return HUNTING_ENOMEM;
+    rc = fold_from_orbit(func, s, vb, j, ip2, p2_to, fabs(p2_to - orb.par[ip2]) / (double)npts, pmin, pmax,
+                         opt, c);
+    if (rc == HUNTING_ENOMEM || c->count == 0) {
+        hunting_curve_free(c);
+        return rc ? rc : hx_fail(HUNTING_ECONVERGE, func, "no fold cycle at the start");
+    }
+    *out = c;
     return rc;
 }

@@ -11,6 +11,7 @@
 #include "core/linalg.h"
 #include "core/status.h"
 #include "cycles/colloc.h"
+#include "cycles/lpc.h"
 #include "hunting/cycles.h"
 #include "hunting/wheelset.h"
 
@@ -175,6 +176,10 @@ struct hunting_cycle_branch {
     size_t multiple, parent, depth;
     int start_type;
     double start_p;
+    /* the continuation parameter, the parameter vector of the computation
+     * (np values) and NCOL, for the fold-of-cycles curve */
+    size_t ipar, np, ncol;
+    double *par;
     /* the primary branch owns every secondary branch, in the order followed */
     hunting_cycle_branch **sub;
     size_t nsub, capsub;
@@ -189,6 +194,7 @@ void hunting_cycle_branch_free(hunting_cycle_branch *b)
     for (size_t k = 0; k < b->nsub; k++) hunting_cycle_branch_free(b->sub[k]);
     free(b->sub);
     free(b->sigma);
+    free(b->par);
     free(b->spec);
     free(b->win);
     free(b->xeq);
@@ -305,6 +311,20 @@ static size_t parent_pd(const struct runner *r, double p, double tol)
  * special point. */
 static int add_junction(struct runner *r, size_t jb, struct special_pt *sp)
 {
+    /* a period-2 branch meets its parent at a pitchfork of the doubled
+     * system: the parameter turns there (p - p_PD ~ a^2 in the half-period
+     * difference a), so a fold located in the junction step is the junction
+     * itself, not a fold of cycles */
+    hunting_cycle_branch *b = r->b;
+    size_t keep = 0;
+    for (size_t j = 0; j < b->nspec; j++) {
+        if (b->spec[j].type == HUNTING_CYCLE_LPC && b->spec[j].after == sp->after) {
+            free(b->spec[j].u);
+            continue;
+        }
+        b->spec[keep++] = b->spec[j];
+    }
+    b->nspec = keep;
     if (jb != SIZE_MAX) {
         /* the parent's located PD: the exact junction */
         r->parent->spec[jb].joined = 1;
@@ -479,8 +499,9 @@ static int pr_event(void *ctx, const struct hx_cont_point *pt, double *u_sw, dou
     }
     hx_colloc_extent(&r->c, pt->u, r->ext, r->ext + n);
     sp.amp = amplitude_of(r->b, r->ext, r->ext + n);
-    if (type == HUNTING_CYCLE_PD) {
-        /* the cycle and its mesh: the start of the period-2 branch */
+    if (type == HUNTING_CYCLE_PD || type == HUNTING_CYCLE_LPC) {
+        /* the cycle and its mesh: the start of the period-2 branch (PD) or
+         * of the fold-of-cycles curve (LPC, lpc.c) */
         size_t ntst = r->c.ntst;
         if (!(sp.u = malloc((N + ntst + 1) * sizeof *sp.u)))
             return hx_fail(HUNTING_ENOMEM, r->func, "out of memory");
@@ -646,6 +667,11 @@ static int build_windows(hunting_cycle_branch *b)
     }
     for (size_t g = 0; g < nseg; g++) {
         if (cnt[g] != 0) continue;
+        /* no segment after the last special point when no computed point
+         * lies beyond it: a branch that stopped at it (joined its parent, or
+         * ended in the step of the special point) */
+        if (g == ns && ns > 0 && (b->stop == HUNTING_CYCLE_STOP_JOINED || b->spec[ns - 1].after >= b->count))
+            continue;
         /* the ends of the segment and the points inside */
         double pa, pb, aa, ab;
         int ta, tb;
@@ -665,6 +691,9 @@ static int build_windows(hunting_cycle_branch *b)
             if (cp->p < w.lo) w.lo = cp->p, w.lo_type = HUNTING_CYCLE_RANGE, w.lo_amp = amplitude_of(b, cp->xmin, cp->xmax);
             if (cp->p > w.hi) w.hi = cp->p, w.hi_type = HUNTING_CYCLE_RANGE;
         }
+        /* a window of zero width is no window (two special points at the
+         * same parameter value) */
+        if (!(w.hi - w.lo > 1e-12 * (1.0 + fabs(w.lo)))) continue;
         b->win[b->nwin++] = w;
     }
     free(cnt);
@@ -752,6 +781,15 @@ static int run(const hunting_system *s, size_t ipar, const struct hopf_data *hd,
     for (size_t i = 0; i < n; i++) r.Z[i + n * i] = 1.0;
     b->n = n;
     b->comp = comp;
+    b->ipar = ipar;
+    b->np = s->np;
+    b->ncol = m;
+    if (!(b->par = malloc((s->np ? s->np : 1) * sizeof *b->par))) {
+        rc = hx_fail(HUNTING_ENOMEM, func, "out of memory");
+        goto out;
+    }
+    memcpy(b->par, r.c.par, s->np * sizeof *b->par);
+    b->par[ipar] = p0;
     b->p_hopf = hd ? hd->p : pd->parent->p_hopf;
     b->stop = HUNTING_CYCLE_STOP_FAILED;
     b->multiple = pd ? 2 * pd->parent->multiple : 1;
@@ -1517,4 +1555,55 @@ int hunting_cycle_nonlinear_critical_all(const hunting_cycle_branch *b, int *fou
     if (at_fold) *at_fold = best ? best->lo_type == HUNTING_CYCLE_LPC : 0;
     if (branch) *branch = best ? bb : 0;
     return HUNTING_OK;
+}
+
+/* ---- the cycles the fold-of-cycles curve starts from (lpc.h) --------------------- */
+
+int hx_cycle_special_orbit(const hunting_cycle_branch *b, size_t j, struct hx_cycle_orbit *o)
+{
+    const char *func = "hunting_fold_curve";
+    if (!b || j >= b->nspec)
+        return hx_fail(HUNTING_EINVAL, func, "special point %zu out of range (%zu special points)", j,
+                       b ? b->nspec : 0);
+    const struct special_pt *sp = &b->spec[j];
+    if (!sp->u || !b->par)
+        return hx_fail(HUNTING_EINVAL, func, "special point %zu (%s) is not a fold of cycles", j,
+                       hunting_cycle_special_name(sp->type));
+    o->u = sp->u;
+    o->mesh = sp->mesh;
+    o->ntst = sp->ntst;
+    o->ncol = b->ncol;
+    o->N = b->n * (sp->ntst * b->ncol + 1) + 2;
+    o->sigma = b->sigma;
+    o->xeq = b->xeq;
+    o->par = b->par;
+    o->comp = b->comp;
+    o->ipar = b->ipar;
+    o->np = b->np;
+    o->multiple = b->multiple;
+    o->p = sp->p;
+    o->T = sp->T;
+    o->amp = sp->amp;
+    return HUNTING_OK;
+}
+
+int hx_cycle_vn_fold(const char *func, const hunting_cycle_branch *b, const hunting_cycle_branch **vb,
+                     size_t *j)
+{
+    int found = 0, at_fold = 0;
+    double p = NAN;
+    size_t k = 0;
+    hunting_cycle_nonlinear_critical_all(b, &found, &p, NULL, &at_fold, &k);
+    if (!found) return hx_fail(HUNTING_EINVAL, func, "the branch has no V_N (no stable cycle below the Hopf point)");
+    if (!at_fold)
+        return hx_fail(HUNTING_EINVAL, func, "V_N = %g is not a fold of cycles (a period doubling, "
+                       "torus point or the end of the computed branch)", p);
+    const hunting_cycle_branch *c = k == 0 ? b : b->sub[k - 1];
+    for (size_t i = 0; i < c->nspec; i++)
+        if (c->spec[i].type == HUNTING_CYCLE_LPC && c->spec[i].p == p) {
+            *vb = c;
+            *j = i;
+            return HUNTING_OK;
+        }
+    return hx_fail(HUNTING_EINVAL, func, "V_N = %g is not a located fold of cycles", p);
 }
