@@ -3,7 +3,7 @@
 # PDF from one drawing code; Debian libcairo2-dev); the library itself does
 # not depend on cairo.
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET GLOBAL cairo fontconfig)
-add_executable(hunting_cli hunting.c cli_model.c cli_hopf.c cli_cycles.c cli_simulate.c cli_twopar.c
+add_executable(hunting_cli hunting.c cli_model.c cli_hopf.c cli_cycles.c cli_simulate.c cli_twopar.c cli_foldcurve.c
   cli_output.c cli_plot.c cli_conicity.c)
 target_link_libraries(hunting_cli PRIVATE hunting PkgConfig::CAIRO m)
 set_target_properties(hunting_cli PROPERTIES OUTPUT_NAME hunting)

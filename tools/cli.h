@@ -37,7 +37,7 @@
 
 enum cli_command {
     CMD_HOPF, CMD_EIG, CMD_CYCLES, CMD_SIMULATE, CMD_HOPF_CURVE, CMD_CRITICAL_LINE, CMD_MAP,
-    CMD_CONICITY
+    CMD_CONICITY, CMD_FOLD_CURVE
 };
 enum cli_format { FMT_TEXT, FMT_JSON, FMT_CSV };
 enum cli_conicity { CON_PRESET, CON_CONSTANT, CON_TABLE, CON_GAUSSIAN, CON_DELTA_R, CON_PROFILES };
@@ -92,6 +92,7 @@ struct cli_options {
     int y0_given, psi0_given, dy0_given, dpsi0_given;
     int from_cycle;                    /* simulate --from-cycle */
     size_t cycle_pick;                 /* simulate --cycle N (1-based; 0: not given) */
+    size_t fold_pick;                  /* fold-curve --fold N (1-based; 0: the V_N fold) */
     size_t samples;
     /* two-parameter commands */
     const char *param;                   /* hopf-curve --param */
@@ -183,6 +184,7 @@ int run_cycles(const struct cli_options *o);     /* cli_cycles.c */
 int run_simulate(const struct cli_options *o);   /* cli_simulate.c */
 int run_hopf_curve(const struct cli_options *o); /* cli_twopar.c */
 int run_critical_line(const struct cli_options *o);
+int run_fold_curve(const struct cli_options *o); /* cli_foldcurve.c */
 int run_map(const struct cli_options *o);
 int run_conicity(const struct cli_options *o);   /* cli_conicity.c */
 /* cli_conicity.c: its help, its defaults and one of its options (name

@@ -9,6 +9,8 @@
  *                  [--t1 S] [--rtol R] [--samples N] [--format F]
  *   hunting hopf-curve --param P --from A --to B [--scale S] [model options]
  *                  [--vmin V] [--vmax V] [--format F] [--plot FILE]
+ *   hunting fold-curve --param P --from A --to B [--fold N] [model options]
+ *                  [--vmin V] [--vmax V] [--format F] [--plot FILE]
  *   hunting critical-line --params P1,P2 [--range1 A:B] [--range2 C:D]
  *                  [--from V] [model options] [--vmin V] [--vmax V]
  *                  [--format F] [--plot FILE]
@@ -21,8 +23,8 @@
  * error (bad option, bad number, unknown name, file that cannot be loaded).
  *
  * This file: main, the command table, the help texts and the option table;
- * the commands are in cli_hopf.c, cli_cycles.c, cli_simulate.c, cli_twopar.c
- * and cli_conicity.c. */
+ * the commands are in cli_hopf.c, cli_cycles.c, cli_simulate.c, cli_twopar.c,
+ * cli_foldcurve.c and cli_conicity.c. */
 
 #include "cli.h"
 
@@ -103,6 +105,8 @@ static void print_main_help(FILE *out)
             "            from a stable limit cycle (--from-cycle)\n"
             "  hopf-curve     the Hopf speed against one model parameter, with l1 along\n"
             "                 the curve and its generalised Hopf (l1 = 0) points\n"
+            "  fold-curve     the nonlinear critical speed V_N (the fold of cycles) against\n"
+            "                 one model parameter, by continuation of the fold\n"
             "  critical-line  the line of generalised Hopf points in a plane of two\n"
             "                 parameters: on one side the onset of hunting is\n"
             "                 supercritical (gentle), on the other subcritical (a jump)\n"
@@ -273,6 +277,41 @@ static void print_hopf_curve_help(FILE *out)
     print_twopar_common_help(out);
 }
 
+static void print_fold_curve_help(FILE *out)
+{
+    fputs("Usage: hunting fold-curve --param P --from A --to B [--fold N] [MODEL OPTIONS]\n"
+          "                          [--vmin V] [--vmax V] [--format F] [--plot FILE]\n"
+          "\n"
+          "Follow the fold of cycles that is the nonlinear critical speed V_N as the\n"
+          "model parameter P goes from A to B.  The cycle branch of the lowest Hopf\n"
+          "point in [vmin, vmax] m/s is computed at P = A (as by 'hunting cycles', the\n"
+          "period-2 branches included) and its V_N fold (or the N-th fold with --fold)\n"
+          "is continued in the plane (P, v) by collocation on the continuation core.\n"
+          "For each point: P, the speed of the fold [m/s], the y amplitude of its cycle\n"
+          "[mm] and its period [s].  The curve ends at P = B, where the speed leaves\n"
+          "[vmin, vmax], or at a codimension-two point where the fold stops being the\n"
+          "same edge of a stable window, which is reported: LPPD (a multiplier -1 at the\n"
+          "fold: it meets a period doubling), LPNS (it meets a torus point) or CPC (a\n"
+          "cusp: two folds meet and the window between them closes).  Beyond V_H the\n"
+          "fold is no longer V_N (no hysteresis).  No fold at P = A (V_N not a fold) is\n"
+          "an error (exit status 1).  The plot shows the fold's speed against P.\n"
+          "\n"
+          "  --param P                 the parameter (not the speed)\n"
+          "  --from A, --to B          its start and end values (SI units)\n"
+          "  --fold N                  start from the N-th fold of the primary branch at\n"
+          "                            P = A, in branch order (default: the V_N fold)\n"
+          "  --vmin V                  lower end of the speed range [m/s] (default 5)\n"
+          "  --vmax V                  upper end of the speed range [m/s] (default 200)\n"
+          "  --plot FILE               also write a picture to FILE\n",
+          out);
+    print_picture_help(out);
+    fputs("\n"
+          "Parameters (names as for --set): m J r0 b b1 K1x K1y f11 f22 W lam_scale.\n"
+          "\n",
+          out);
+    print_model_help(out);
+}
+
 static void print_critical_line_help(FILE *out)
 {
     fputs("Usage: hunting critical-line --params P1,P2 [--range1 A:B] [--range2 C:D]\n"
@@ -339,6 +378,7 @@ static const struct cli_command_def {
     {"cycles", CMD_CYCLES, print_cycles_help, run_cycles},
     {"simulate", CMD_SIMULATE, print_simulate_help, run_simulate},
     {"hopf-curve", CMD_HOPF_CURVE, print_hopf_curve_help, run_hopf_curve},
+    {"fold-curve", CMD_FOLD_CURVE, print_fold_curve_help, run_fold_curve},
     {"critical-line", CMD_CRITICAL_LINE, print_critical_line_help, run_critical_line},
     {"map", CMD_MAP, print_map_help, run_map},
     {"conicity", CMD_CONICITY, print_conicity_help, run_conicity},
@@ -369,7 +409,8 @@ static const struct cli_command_def *find_command(const char *name)
 #define OPT_CLINE (1u << CMD_CRITICAL_LINE)
 #define OPT_MAP (1u << CMD_MAP)
 #define OPT_TWOPAR (OPT_HCURVE | OPT_CLINE | OPT_MAP)
-#define OPT_ALL (OPT_HOPF | OPT_EIG | OPT_CYCLES | OPT_SIM | OPT_TWOPAR)
+#define OPT_FCURVE (1u << CMD_FOLD_CURVE)
+#define OPT_ALL (OPT_HOPF | OPT_EIG | OPT_CYCLES | OPT_SIM | OPT_TWOPAR | OPT_FCURVE)
 #define OPT_CON (1u << CMD_CONICITY)
 
 /* Options whose value is one number are OPT_ID_NUMBER: the table says where
@@ -381,7 +422,7 @@ enum cli_option_id {
     OPT_ID_FORMAT, OPT_ID_PLOT, OPT_ID_RTOL, OPT_ID_SAMPLES, OPT_ID_PARAM, OPT_ID_PARAMS,
     OPT_ID_RANGE1, OPT_ID_RANGE2, OPT_ID_GRID, OPT_ID_THREADS, OPT_ID_CRITICAL_LINE,
     OPT_ID_CON, OPT_ID_CON_OPTION, OPT_ID_SIZE, OPT_ID_JOURNAL, OPT_ID_PLOT_LAYOUT,
-    OPT_ID_FROM_CYCLE, OPT_ID_CYCLE
+    OPT_ID_FROM_CYCLE, OPT_ID_CYCLE, OPT_ID_FOLD
 };
 #define NO_FIELD ((size_t)-1)
 struct cli_option_def {
@@ -406,8 +447,8 @@ static const struct cli_option_def cli_option_table[] = {
     OPT("--flange", OPT_ID_FLANGE, 1, OPT_ALL),
     OPT("--set", OPT_ID_SET, 1, OPT_ALL),
     OPT("--conicity-option", OPT_ID_CON_OPTION, 1, OPT_ALL),
-    OPT_NUM("--vmin", OPT_HOPF | OPT_CYCLES | OPT_TWOPAR, vmin, GIVEN(vmin_given), NULL),
-    OPT_NUM("--vmax", OPT_HOPF | OPT_CYCLES | OPT_TWOPAR, vmax, GIVEN(vmax_given), NULL),
+    OPT_NUM("--vmin", OPT_HOPF | OPT_CYCLES | OPT_TWOPAR | OPT_FCURVE, vmin, GIVEN(vmin_given), NULL),
+    OPT_NUM("--vmax", OPT_HOPF | OPT_CYCLES | OPT_TWOPAR | OPT_FCURVE, vmax, GIVEN(vmax_given), NULL),
     OPT_NUM("--speed", OPT_EIG | OPT_SIM, speed, GIVEN(speed_given), NULL),
     OPT("--format", OPT_ID_FORMAT, 1, OPT_ALL | OPT_CON),
     OPT_NUM("--max-amplitude", OPT_CYCLES, max_amplitude_mm, NO_FIELD, " mm"),
@@ -416,11 +457,11 @@ static const struct cli_option_def cli_option_table[] = {
     OPT_NUM("--max-steps", OPT_CYCLES, max_steps, GIVEN(max_steps_given), ""),
     OPT_NUM("--max-evals", OPT_CYCLES, max_evals, GIVEN(max_evals_given), ""),
     OPT_NUM("--pd-depth", OPT_CYCLES, pd_depth, GIVEN(pd_depth_given), NULL),
-    OPT("--plot", OPT_ID_PLOT, 1, OPT_CYCLES | OPT_TWOPAR),
-    OPT("--size", OPT_ID_SIZE, 1, OPT_CYCLES | OPT_TWOPAR),
-    OPT_NUM("--font-size", OPT_CYCLES | OPT_TWOPAR, page.font_pt, GIVEN(font_given), " pt"),
-    OPT("--journal", OPT_ID_JOURNAL, 0, OPT_CYCLES | OPT_TWOPAR),
-    OPT("--plot-layout", OPT_ID_PLOT_LAYOUT, 1, OPT_CYCLES | OPT_TWOPAR),
+    OPT("--plot", OPT_ID_PLOT, 1, OPT_CYCLES | OPT_TWOPAR | OPT_FCURVE),
+    OPT("--size", OPT_ID_SIZE, 1, OPT_CYCLES | OPT_TWOPAR | OPT_FCURVE),
+    OPT_NUM("--font-size", OPT_CYCLES | OPT_TWOPAR | OPT_FCURVE, page.font_pt, GIVEN(font_given), " pt"),
+    OPT("--journal", OPT_ID_JOURNAL, 0, OPT_CYCLES | OPT_TWOPAR | OPT_FCURVE),
+    OPT("--plot-layout", OPT_ID_PLOT_LAYOUT, 1, OPT_CYCLES | OPT_TWOPAR | OPT_FCURVE),
     OPT_NUM("--y0", OPT_SIM, y0_mm, GIVEN(y0_given), NULL),
     OPT_NUM("--psi0", OPT_SIM, psi0_mrad, GIVEN(psi0_given), NULL),
     OPT_NUM("--dy0", OPT_SIM, dy0, GIVEN(dy0_given), NULL),
@@ -430,10 +471,11 @@ static const struct cli_option_def cli_option_table[] = {
     OPT_NUM("--t1", OPT_SIM, t1, NO_FIELD, " s"),
     OPT("--rtol", OPT_ID_RTOL, 1, OPT_SIM),
     OPT("--samples", OPT_ID_SAMPLES, 1, OPT_SIM),
-    OPT("--param", OPT_ID_PARAM, 1, OPT_HCURVE),
-    OPT_NUM("--from", OPT_HCURVE | OPT_CLINE, from, GIVEN(from_given), NULL),
-    OPT_NUM("--to", OPT_HCURVE, to, GIVEN(to_given), NULL),
+    OPT("--param", OPT_ID_PARAM, 1, OPT_HCURVE | OPT_FCURVE),
+    OPT_NUM("--from", OPT_HCURVE | OPT_CLINE | OPT_FCURVE, from, GIVEN(from_given), NULL),
+    OPT_NUM("--to", OPT_HCURVE | OPT_FCURVE, to, GIVEN(to_given), NULL),
     OPT_NUM("--scale", OPT_HCURVE, scale, GIVEN(scale_given), ""),
+    OPT("--fold", OPT_ID_FOLD, 1, OPT_FCURVE),
     OPT("--params", OPT_ID_PARAMS, 1, OPT_CLINE | OPT_MAP),
     OPT("--range1", OPT_ID_RANGE1, 1, OPT_CLINE | OPT_MAP),
     OPT("--range2", OPT_ID_RANGE2, 1, OPT_CLINE | OPT_MAP),
@@ -564,6 +606,8 @@ static int apply_option(const struct cli_option_def *def, const char *value,
         return 0;
     case OPT_ID_CYCLE:
         return parse_whole("--cycle", value, 1, "1", SIZE_MAX_CYCLE_PICK, &o->cycle_pick);
+    case OPT_ID_FOLD:
+        return parse_whole("--fold", value, 1, "1", 1e6, &o->fold_pick);
     case OPT_ID_PARAM:
         if (value[0] == '\0') {
             fprintf(stderr, "hunting: --param: empty parameter name\n");
@@ -751,7 +795,7 @@ int main(int argc, char **argv)
     cmd = find_command(argv[1]);
     if (cmd == NULL) {
         fprintf(stderr, "hunting: unknown command \"%s\" (hopf, eig, cycles, simulate, "
-                        "hopf-curve, critical-line, map or conicity; see 'hunting --help')\n", argv[1]);
+                        "hopf-curve, fold-curve, critical-line, map or conicity; see 'hunting --help')\n", argv[1]);
         return CLI_EXIT_USAGE;
     }
     set_defaults(&o, cmd);

@@ -1,0 +1,35 @@
+# Tests of `hunting fold-curve` (tools/cli_foldcurve.c).  hunting_cli_add_test
+# and hunting_cli_add_picture_test come from cli.cmake.
+#
+# The 100k V_N fold at lam_scale = 1 is 43.0820 m/s and at lam_scale = 0.8
+# 48.1847 m/s: both are what `hunting cycles` prints as V_N there (one-
+# parameter branches, computed independently of the fold curve; the library
+# test test_fold_curve_through_vn checks the agreement to 1e-6).
+hunting_cli_add_test(fold_curve_help 0 STDOUT "--param P.*--from A, --to B.*--fold N.*--vmax V .*default 200"
+  ARGS fold-curve --help)
+hunting_cli_add_test(help_lists_fold_curve 0 STDOUT "hopf-curve.*fold-curve.*critical-line" ARGS --help)
+hunting_cli_add_test(fold_curve_json 0
+  STDOUT "\"parameter\": \"lam_scale\",.*\"start_fold\": \"V_N\",\n  \"points\": .\n +.\"lam_scale\": 1, \"speed\": 43\\.0820[0-9]*, \"amplitude_mm\": 11\\.73[0-9]*, \"period\": 0\\.133[0-9]*.*\"lam_scale\": 0\\.80*4?, \"speed\": 48\\.184[67][0-9]*, \"amplitude_mm\": 11\\.7[0-9]*, \"period\": 0\\.13[0-9]*.\n  .,\n  \"special\": ..,\n  \"note\": \"the curve reached lam_scale = 0\\.8"
+  ARGS fold-curve --param lam_scale --from 1 --to 0.8 --format json)
+hunting_cli_add_test(fold_curve_csv 0 STDOUT "^lam_scale,speed,amplitude_mm,period\n1,43\\.0820[0-9]*,11\\.73"
+  ARGS fold-curve --param lam_scale --from 1 --to 0.8 --format csv)
+hunting_cli_add_test(fold_curve_text 0
+  STDOUT "Fold of cycles .the V_N fold. continued in lam_scale from 1 to 0\\.8\n.*\n +1 +43\\.0820[0-9]* .*\n +0\\.8 +48\\.184[67].*the curve reached lam_scale = 0\\.8"
+  ARGS fold-curve --param lam_scale --from 1 --to 0.8)
+# The first fold of the 100k branch (branch order: the upper one, above V_H).
+hunting_cli_add_test(fold_curve_first_fold 0 STDOUT "\"start_fold\": 1,\n  \"points\": .\n +.\"lam_scale\": 1, \"speed\": 4[4-9]\\."
+  ARGS fold-curve --param lam_scale --from 1 --to 0.95 --fold 1 --format json)
+hunting_cli_add_test(fold_curve_fold_range 2 STDERR "--fold 7: the branch at lam_scale = 1 has 2 folds"
+  ARGS fold-curve --param lam_scale --from 1 --to 0.8 --fold 7)
+hunting_cli_add_test(fold_curve_fold_zero 2 STDERR "--fold" ARGS fold-curve --param lam_scale --from 1 --to 0.8 --fold 0)
+hunting_cli_add_test(fold_curve_param_speed 2 STDERR "--param: \"v\" is the speed"
+  ARGS fold-curve --param v --from 10 --to 20)
+hunting_cli_add_test(fold_curve_no_param 2 STDERR "--param" ARGS fold-curve --from 1 --to 2)
+hunting_cli_add_test(fold_curve_no_to 2 STDERR "--to is required" ARGS fold-curve --param K1x --from 1e6)
+hunting_cli_add_test(fold_curve_same_ends 2 STDERR "--to" ARGS fold-curve --param K1x --from 1e6 --to 1e6)
+hunting_cli_add_test(fold_curve_rejects_scale 2 STDERR "--scale" ARGS fold-curve --param K1x --from 2e6 --to 1e6 --scale 1)
+# No Hopf point in the speed range: no branch, no fold (exit status 1).
+hunting_cli_add_test(fold_curve_no_hopf 1 STDERR "no Hopf point in .5, 20. m/s at lam_scale = 1"
+  ARGS fold-curve --param lam_scale --from 1 --to 0.8 --vmax 20)
+hunting_cli_add_picture_test(fold_curve_plot fold_curve.svg
+  ARGS fold-curve --param K1x --from 2e6 --to 1.6e6)

@@ -1,0 +1,399 @@
+/* hunting fold-curve: the fold of cycles that is V_N, continued in one model
+ * parameter (hunting_fold_curve_from_cycle). */
+#include "cli.h"
+#include "cli_output.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
+/* steps in P: at most |B - A| / FOLD_STEPS */
+#define FOLD_STEPS 20
+
+struct fold_row {
+    double p2, speed, amp_mm, period;
+};
+
+struct fold_special {
+    int type;
+    double p2, speed;
+};
+
+struct fold_result {
+    struct fold_row *pts;
+    size_t n;
+    struct fold_special *sp;
+    size_t nsp;
+    size_t fold;      /* the fold started from: 1-based among the primary's folds */
+    int vn_fold;      /* it is the V_N fold */
+    int failed;
+    char failure[600];
+    char note[600];
+};
+
+static const char *fold_special_name(int type)
+{
+    const char *s = hunting_curve_special_name(type);
+    return s != NULL ? s : "?";
+}
+
+static const char *fold_special_meaning(int type)
+{
+    switch (type) {
+    case HUNTING_CURVE_LPPD: return "a multiplier -1 at the fold: it meets a period doubling";
+    case HUNTING_CURVE_LPNS: return "a complex pair on the unit circle at the fold: it meets a torus point";
+    case HUNTING_CURVE_CPC: return "a cusp of cycles: two folds meet and the window between them closes";
+    default: return "";
+    }
+}
+
+static int read_fold_curve(const hunting_curve *c, struct fold_result *r)
+{
+    size_t n = hunting_curve_count(c), ns = hunting_curve_special_count(c), i;
+    r->pts = calloc(n + 1, sizeof *r->pts);
+    r->sp = calloc(ns + 1, sizeof *r->sp);
+    if (r->pts == NULL || r->sp == NULL) {
+        fprintf(stderr, "hunting: out of memory\n");
+        return CLI_EXIT_NUMERIC;
+    }
+    for (i = 0; i < n; i++) {
+        double p1, p2, w, amp;
+        if (hunting_curve_point(c, i, &p1, &p2, NULL, &w, NULL, NULL) != HUNTING_OK ||
+            hunting_curve_amplitude(c, i, &amp) != HUNTING_OK) {
+            report_library_error("fold-curve: reading the curve", HUNTING_EINVAL);
+            return CLI_EXIT_NUMERIC;
+        }
+        r->pts[i] = (struct fold_row){p2, p1, 1e3 * amp, 2.0 * M_PI / w};
+    }
+    r->n = n;
+    for (i = 0; i < ns; i++) {
+        struct fold_special *s = &r->sp[r->nsp];
+        if (hunting_curve_special(c, i, &s->type, &s->speed, &s->p2, NULL, NULL, NULL) != HUNTING_OK) {
+            report_library_error("fold-curve: reading the special points", HUNTING_EINVAL);
+            return CLI_EXIT_NUMERIC;
+        }
+        if (s->type != HUNTING_CURVE_END) {
+            r->nsp++;
+        }
+    }
+    return CLI_EXIT_OK;
+}
+
+/* The cycle branch at P = A and the curve from its fold. */
+static int compute_fold_curve(const struct cli_options *o, const hunting_system *sys, size_t ip,
+                              struct fold_result *r)
+{
+    hunting_hopf_list *list = NULL;
+    hunting_cycle_options *opts = NULL;
+    hunting_cycle_branch *b = NULL;
+    hunting_curve *c = NULL;
+    size_t ilpc = HUNTING_FOLD_VN, k, nfold = 0;
+    int rc = CLI_EXIT_OK, st;
+
+    if ((st = hunting_hopf_find(sys, HUNTING_WHEELSET_V, o->vmin, o->vmax, NULL, 0, &list)) != HUNTING_OK) {
+        report_library_error("fold-curve: Hopf point search failed", st);
+        return CLI_EXIT_NUMERIC;
+    }
+    if (hunting_hopf_count(list) == 0) {
+        fprintf(stderr, "hunting: fold-curve: no Hopf point in [%g, %g] m/s at %s = %g: no cycle "
+                        "branch, no fold\n", o->vmin, o->vmax, o->param, o->from);
+        rc = CLI_EXIT_NUMERIC;
+        goto done;
+    }
+    if ((st = hunting_cycle_options_create(&opts)) != HUNTING_OK ||
+        (st = hunting_cycle_options_wheelset(opts)) != HUNTING_OK ||
+        (st = hunting_cycle_options_set(opts, HUNTING_CYCLE_PMIN, o->vmin)) != HUNTING_OK ||
+        (st = hunting_cycle_options_set(opts, HUNTING_CYCLE_PMAX, o->vmax)) != HUNTING_OK) {
+        report_library_error("fold-curve: continuation options", st);
+        rc = CLI_EXIT_NUMERIC;
+        goto done;
+    }
+    st = hunting_cycles_from_hopf(sys, HUNTING_WHEELSET_V, list, 0, opts, &b);
+    if (b == NULL) {
+        report_library_error("fold-curve: limit-cycle continuation failed", st);
+        rc = CLI_EXIT_NUMERIC;
+        goto done;
+    }
+    for (k = 0; k < hunting_cycle_special_count(b); k++) {
+        int type;
+        if (hunting_cycle_special(b, k, &type, NULL, NULL, NULL, NULL) == HUNTING_OK &&
+            type == HUNTING_CYCLE_LPC && ++nfold == o->fold_pick) {
+            ilpc = k;
+        }
+    }
+    if (o->fold_pick > 0 && ilpc == HUNTING_FOLD_VN) {
+        fprintf(stderr, "hunting: fold-curve: --fold %zu: the branch at %s = %g has %zu fold%s\n",
+                o->fold_pick, o->param, o->from, nfold, nfold == 1 ? "" : "s");
+        rc = CLI_EXIT_USAGE;
+        goto done;
+    }
+    r->fold = o->fold_pick;
+    r->vn_fold = o->fold_pick == 0;
+    st = hunting_fold_curve_from_cycle(sys, ip, b, ilpc, o->to, FOLD_STEPS, opts, &c);
+    if (c == NULL) {
+        report_library_error("fold-curve: the fold of cycles could not be continued", st);
+        rc = CLI_EXIT_NUMERIC;
+        goto done;
+    }
+    if (st != HUNTING_OK) {
+        const char *detail = hunting_last_error();
+        r->failed = 1;
+        snprintf(r->failure, sizeof r->failure, "%s (%s)", detail != NULL ? detail : "", hunting_strerror(st));
+    }
+    if ((rc = read_fold_curve(c, r)) != CLI_EXIT_OK) {
+        goto done;
+    }
+    if (r->n > 0) {
+        const struct fold_row *last = &r->pts[r->n - 1];
+        if (r->failed) {
+            snprintf(r->note, sizeof r->note, "the continuation stopped on a failed step at %s = %.6g "
+                     "(fold at %.4f m/s)", o->param, last->p2, last->speed);
+        } else if (r->nsp > 0) {
+            snprintf(r->note, sizeof r->note, "the curve ends at %s = %.6g, %.4f m/s: %s (%s)", o->param,
+                     r->sp[r->nsp - 1].p2, r->sp[r->nsp - 1].speed, fold_special_name(r->sp[r->nsp - 1].type),
+                     fold_special_meaning(r->sp[r->nsp - 1].type));
+        } else if (last->p2 == o->to) {
+            snprintf(r->note, sizeof r->note, "the curve reached %s = %g (fold at %.4f m/s)", o->param, o->to,
+                     last->speed);
+        } else {
+            snprintf(r->note, sizeof r->note, "the curve stopped at %s = %.6g, where the fold's speed "
+                     "%.4f m/s leaves [%g, %g] m/s or the point limit was reached", o->param, last->p2,
+                     last->speed, o->vmin, o->vmax);
+        }
+    }
+
+done:
+    hunting_curve_free(c);
+    hunting_cycle_branch_free(b);
+    hunting_cycle_options_free(opts);
+    hunting_hopf_list_free(list);
+    return rc;
+}
+
+static void fold_print_text(const struct cli_options *o, const struct fold_result *r)
+{
+    size_t i;
+    printf("Fold of cycles (%s) continued in %s from %g to %g\n",
+           r->vn_fold ? "the V_N fold" : "a fold of the branch", o->param, o->from, o->to);
+    printf("%14s %14s %12s %12s\n", o->param, "v [m/s]", "A_y [mm]", "T [s]");
+    for (i = 0; i < r->n; i++) {
+        const struct fold_row *p = &r->pts[i];
+        printf("%14.8g %14.6f %12.4f %12.6f\n", p->p2, p->speed, p->amp_mm, p->period);
+    }
+    for (i = 0; i < r->nsp; i++) {
+        printf("%-5s %s = %.8g, v = %.6f m/s: %s\n", fold_special_name(r->sp[i].type), o->param,
+               r->sp[i].p2, r->sp[i].speed, fold_special_meaning(r->sp[i].type));
+    }
+    printf("%s\n", r->note);
+}
+
+static void fold_print_json(const struct cli_options *o, const hunting_system *sys,
+                            const struct fold_result *r)
+{
+    size_t i;
+    fputs("{\n  \"parameter\": ", stdout);
+    cli_json_string(stdout, o->param);
+    fputs(",\n  \"from\": ", stdout);
+    cli_json_number(stdout, o->from);
+    fputs(",\n  \"to\": ", stdout);
+    cli_json_number(stdout, o->to);
+    fputs(",\n  \"start_fold\": ", stdout);
+    if (r->vn_fold) {
+        fputs("\"V_N\"", stdout);
+    } else {
+        printf("%zu", r->fold);
+    }
+    fputs(",\n  \"points\": [", stdout);
+    for (i = 0; i < r->n; i++) {
+        const struct fold_row *p = &r->pts[i];
+        fputs(i == 0 ? "\n    {" : ",\n    {", stdout);
+        json_member(o->param, p->p2, 1);
+        json_member("speed", p->speed, 0);
+        json_member("amplitude_mm", p->amp_mm, 0);
+        json_member("period", p->period, 0);
+        fputs("}", stdout);
+    }
+    fputs(r->n > 0 ? "\n  ],\n  \"special\": [" : "],\n  \"special\": [", stdout);
+    for (i = 0; i < r->nsp; i++) {
+        fputs(i == 0 ? "\n    {\"type\": " : ",\n    {\"type\": ", stdout);
+        cli_json_string(stdout, fold_special_name(r->sp[i].type));
+        json_member(o->param, r->sp[i].p2, 0);
+        json_member("speed", r->sp[i].speed, 0);
+        fputs("}", stdout);
+    }
+    fputs(r->nsp > 0 ? "\n  ],\n  \"note\": " : "],\n  \"note\": ", stdout);
+    cli_json_string(stdout, r->note);
+    fputs(",\n  \"continuation_error\": ", stdout);
+    if (r->failed) {
+        cli_json_string(stdout, r->failure);
+    } else {
+        fputs("null", stdout);
+    }
+    fputs(",\n", stdout);
+    json_range(o);
+    fputs(",\n", stdout);
+    json_model(stdout, o, sys);
+    fputs("\n}\n", stdout);
+}
+
+static void fold_print_csv(const struct cli_options *o, const struct fold_result *r)
+{
+    size_t i;
+    printf("%s,speed,amplitude_mm,period\n", o->param);
+    for (i = 0; i < r->n; i++) {
+        csv_field(r->pts[i].p2);
+        putchar(',');
+        csv_field(r->pts[i].speed);
+        putchar(',');
+        csv_field(r->pts[i].amp_mm);
+        putchar(',');
+        csv_field(r->pts[i].period);
+        putchar('\n');
+    }
+}
+
+static const struct cli_plot_style fold_styles[] = {{"#1f4e79", 2.2, 0}};
+
+/* The fold's speed against P, the codimension-two points marked. */
+static int fold_plot(FILE *out, const struct cli_options *o, const struct fold_result *r)
+{
+    double *x = malloc((r->n + 1) * sizeof *x), *y = malloc((r->n + 1) * sizeof *y);
+    struct cli_plot_marker *marks = calloc(r->nsp + 1, sizeof *marks);
+    struct cli_plot_series series;
+    struct cli_plot_panel panel;
+    struct cli_plot_chart chart;
+    struct cli_plot_legend legend[2];
+    char title[512], subtitle[256], desc[256], xlabel[64];
+    size_t i, nl = 0;
+    int rc = -1;
+
+    if (x == NULL || y == NULL || marks == NULL) {
+        goto done;
+    }
+    for (i = 0; i < r->n; i++) {
+        x[i] = r->pts[i].p2;
+        y[i] = r->pts[i].speed;
+    }
+    for (i = 0; i < r->nsp; i++) {
+        marks[i].x = r->sp[i].p2;
+        marks[i].y = r->sp[i].speed;
+        marks[i].shape = CLI_SHAPE_TRIANGLE;
+        marks[i].color = "#1e8449";
+        snprintf(marks[i].label, sizeof marks[i].label, "%s", fold_special_name(r->sp[i].type));
+    }
+    legend[nl++] = (struct cli_plot_legend){CLI_LEGEND_LINE, 0, 0, NULL,
+                                            r->vn_fold ? "fold of cycles (V_N)" : "fold of cycles"};
+    if (r->nsp > 0) {
+        legend[nl++] = (struct cli_plot_legend){CLI_LEGEND_MARKER, 0, CLI_SHAPE_TRIANGLE, "#1e8449",
+                                                "codimension-two point"};
+    }
+    conicity_title(o, desc, sizeof desc);
+    snprintf(title, sizeof title, "Fold of cycles in (%s, v): %s, flange law %s", o->param, desc, o->flange);
+    snprintf(subtitle, sizeof subtitle, "speed of the %s against %s; %zu points",
+             r->vn_fold ? "fold that is V_N" : "fold", o->param, r->n);
+    param_label(xlabel, sizeof xlabel, o->param);
+    memset(&series, 0, sizeof series);
+    series.x = x;
+    series.y = y;
+    series.n = r->n;
+    memset(&panel, 0, sizeof panel);
+    panel.xlabel = xlabel;
+    panel.ylabel = "fold speed [m/s]";
+    panel.series = &series;
+    panel.nseries = 1;
+    panel.markers = marks;
+    panel.nmarkers = r->nsp;
+    memset(&chart, 0, sizeof chart);
+    chart.title = title;
+    chart.subtitle = subtitle;
+    chart.styles = fold_styles;
+    chart.nstyles = 1;
+    chart.panels = &panel;
+    chart.npanels = 1;
+    chart.legend = legend;
+    chart.nlegend = nl;
+    rc = cli_plot_chart(out, &o->page, &chart);
+done:
+    free_each((void *const[]){x, y, marks}, 3);
+    return rc;
+}
+
+int run_fold_curve(const struct cli_options *o)
+{
+    hunting_system *sys = NULL;
+    struct fold_result r;
+    FILE *plot = NULL;
+    size_t ip;
+    int rc;
+
+    memset(&r, 0, sizeof r);
+    if ((rc = check_speed_range(o)) != CLI_EXIT_OK) {
+        return rc;
+    }
+    if (o->param == NULL) {
+        fprintf(stderr, "hunting fold-curve: --param P is required (see 'hunting fold-curve --help')\n");
+        return CLI_EXIT_USAGE;
+    }
+    if (!o->from_given || !o->to_given) {
+        fprintf(stderr, "hunting fold-curve: %s is required (the start and end values of %s)\n",
+                !o->from_given ? "--from" : "--to", o->param);
+        return CLI_EXIT_USAGE;
+    }
+    if (o->from == o->to) {
+        fprintf(stderr, "hunting: --to: %g equals --from; the curve needs a range\n", o->to);
+        return CLI_EXIT_USAGE;
+    }
+    if ((rc = build_system(o, o->vmin, &sys)) != CLI_EXIT_OK) {
+        return rc;
+    }
+    if ((rc = resolve_param(sys, "--param", o->param, &ip)) != CLI_EXIT_OK ||
+        (rc = check_param_value(sys, ip, "--from", o->from)) != CLI_EXIT_OK ||
+        (rc = check_param_value(sys, ip, "--to", o->to)) != CLI_EXIT_OK) {
+        hunting_system_free(sys);
+        return rc;
+    }
+    if (ip == HUNTING_WHEELSET_V) {
+        fprintf(stderr, "hunting: --param: the speed is the fold's own parameter; give another one\n");
+        hunting_system_free(sys);
+        return CLI_EXIT_USAGE;
+    }
+    if (hunting_system_set_param(sys, ip, o->from) != HUNTING_OK) {
+        report_library_error("fold-curve: setting --from", HUNTING_ERANGE);
+        hunting_system_free(sys);
+        return CLI_EXIT_USAGE;
+    }
+    if ((rc = open_plot(o, &plot)) != CLI_EXIT_OK) {
+        hunting_system_free(sys);
+        return rc;
+    }
+    rc = compute_fold_curve(o, sys, ip, &r);
+    if (rc != CLI_EXIT_OK) {
+        goto done;
+    }
+    switch (o->format) {
+    case FMT_TEXT: fold_print_text(o, &r); break;
+    case FMT_JSON: fold_print_json(o, sys, &r); break;
+    case FMT_CSV: fold_print_csv(o, &r); break;
+    }
+    if (plot != NULL) {
+        int ok = r.n > 1, written = ok && fold_plot(plot, o, &r) == 0;
+        rc = close_plot(o, plot, ok, written, rc, "fewer than two points on the curve, no picture written");
+        plot = NULL;
+    }
+    if (rc == CLI_EXIT_OK && r.failed) {
+        fprintf(stderr, "hunting: fold-curve: warning: the continuation stopped early: %s; the curve "
+                        "computed up to there is shown (%zu points)\n", r.failure, r.n);
+        rc = CLI_EXIT_NUMERIC;
+    }
+done:
+    discard_plot(o, plot);
+    free(r.pts);
+    free(r.sp);
+    hunting_system_free(sys);
+    return rc;
+}
