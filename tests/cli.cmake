@@ -62,8 +62,13 @@ hunting_cli_add_test(cycles_text 0
   STDOUT "v .m/s.   A_y .mm.  A_psi .mrad.     T .s.  stable.*\n   0    45\\.3[78][0-9]*     0\\.0000.*\nV_H = 45\\.3[78].*\nl1 = .*\nV_N.*\nfolds: [0-9]+.*\nstop: parameter"
   ARGS cycles --vmax 60)
 hunting_cli_add_test(cycles_csv 0
-  STDOUT "^speed,amplitude_mm,psi_amplitude_mrad,period,stable,mu1_re,mu1_im,mu2_re,mu2_im,mu3_re,mu3_im,mu4_re,mu4_im\n45\\.3[78][0-9]*,0,0,0\\.15[0-9]*,[01],"
+  STDOUT "^speed,amplitude_mm,psi_amplitude_mrad,period,stable,mu1_re,mu1_im,mu2_re,mu2_im,mu3_re,mu3_im,mu4_re,mu4_im,branch,period_multiple\n45\\.3[78][0-9]*,0,0,0\\.15[0-9]*,[01],[^\n]*,0,1\n"
   ARGS cycles --vmax 60 --format csv)
+# 50k: the rows of the period-2 branch (branch 1, period multiple 2) follow
+# the primary's; its first row is the PD cycle at 33.8970 m/s traversed twice.
+hunting_cli_add_test(cycles_csv_period_two 0
+  STDOUT ",0,1\n33\\.897[0-9]*,[^\n]*,1,2\n"
+  ARGS cycles --preset lma-50k --format csv)
 # 50k: the period-2 branch of the PD at 33.8970 m/s, joining the PD at 52.4403,
 # and its stable windows (period_multiple 2, branch 1).
 hunting_cli_add_test(cycles_json_period_two 0

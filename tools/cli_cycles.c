@@ -607,30 +607,34 @@ static void cycles_print_json(const struct cli_options *o, const hunting_system 
 
 static void cycles_print_csv(const struct cycle_result *r)
 {
-    size_t i, k;
+    size_t i, k, b;
 
     fputs("speed,amplitude_mm,psi_amplitude_mrad,period,stable", stdout);
     for (k = 0; k < HUNTING_WHEELSET_DIM; k++) {
         printf(",mu%zu_re,mu%zu_im", k + 1, k + 1);
     }
-    putchar('\n');
-    for (i = 0; i < r->n; i++) {
-        const struct cycle_row *c = &r->rows[i];
-        cli_csv_number(stdout, c->speed);
-        putchar(',');
-        cli_csv_number(stdout, c->amp_mm);
-        putchar(',');
-        cli_csv_number(stdout, c->psi_mrad);
-        putchar(',');
-        cli_csv_number(stdout, c->period);
-        printf(",%d", c->stable ? 1 : 0);
-        for (k = 0; k < HUNTING_WHEELSET_DIM; k++) {
+    /* the primary branch (0), then each period-doubled branch k + 1 */
+    fputs(",branch,period_multiple\n", stdout);
+    for (b = 0; b <= r->nsubs; b++) {
+        const struct cycle_result *br = b == 0 ? r : &r->subs[b - 1];
+        for (i = 0; i < br->n; i++) {
+            const struct cycle_row *c = &br->rows[i];
+            cli_csv_number(stdout, c->speed);
             putchar(',');
-            cli_csv_number(stdout, c->mu_re[k]);
+            cli_csv_number(stdout, c->amp_mm);
             putchar(',');
-            cli_csv_number(stdout, c->mu_im[k]);
+            cli_csv_number(stdout, c->psi_mrad);
+            putchar(',');
+            cli_csv_number(stdout, c->period);
+            printf(",%d", c->stable ? 1 : 0);
+            for (k = 0; k < HUNTING_WHEELSET_DIM; k++) {
+                putchar(',');
+                cli_csv_number(stdout, c->mu_re[k]);
+                putchar(',');
+                cli_csv_number(stdout, c->mu_im[k]);
+            }
+            printf(",%zu,%zu\n", b, br->multiple);
         }
-        putchar('\n');
     }
 }
 
@@ -714,7 +718,38 @@ static int cycles_plot(FILE *out, const struct cli_options *o, const struct cycl
     p.xmin = o->vmin;
     p.fix_xmax = o->vmax_given;
     p.xmax = o->vmax;
-    rc = cli_plot_bifurcation(out, &o->page, &p);
+    /* the period-doubled branches, as computed (the first CLI_PLOT_MAX_EXTRA) */
+    {
+        struct cli_plot_extra_branch extra[CLI_PLOT_MAX_EXTRA];
+        double *ex[CLI_PLOT_MAX_EXTRA] = {NULL};
+        int *es[CLI_PLOT_MAX_EXTRA] = {NULL};
+        size_t q, ne = r->nsubs < CLI_PLOT_MAX_EXTRA ? r->nsubs : CLI_PLOT_MAX_EXTRA;
+        rc = 0;
+        for (q = 0; q < ne; q++) {
+            const struct cycle_result *sb = &r->subs[q];
+            ex[q] = malloc((2 * sb->n + 1) * sizeof *ex[q]);
+            es[q] = malloc((sb->n + 1) * sizeof *es[q]);
+            if (ex[q] == NULL || es[q] == NULL) {
+                rc = -1;
+                break;
+            }
+            for (i = 0; i < sb->n; i++) {
+                ex[q][i] = sb->rows[i].speed;
+                ex[q][sb->n + i] = sb->rows[i].amp_mm;
+                es[q][i] = sb->rows[i].stable;
+            }
+            extra[q] = (struct cli_plot_extra_branch){ex[q], ex[q] + sb->n, es[q], sb->n};
+        }
+        p.extra = extra;
+        p.nextra = ne;
+        if (rc == 0) {
+            rc = cli_plot_bifurcation(out, &o->page, &p);
+        }
+        for (q = 0; q < ne; q++) {
+            free(ex[q]);
+            free(es[q]);
+        }
+    }
     free_each((void *const[]){x, y, stable, marks}, 4);
     return rc;
 }

@@ -30,6 +30,7 @@
 #define PX_PT 0.75 /* a CSS px (1/96 in) in pt */
 
 #define COLOR_CYCLE "#1f5fbf"
+#define COLOR_PERIOD2 "#d35400"
 #define COLOR_EQ "#000000"
 #define COLOR_FOLD "#c0392b"
 #define COLOR_OTHER "#1e8449"
@@ -1887,6 +1888,8 @@ static const struct cli_plot_style bif_styles[] = {
     {COLOR_CYCLE, 2.0, 0}, /* stable cycles */
     {COLOR_EQ, 1.5, 0},    /* straight running, stable */
     {COLOR_EQ, 1.5, 1},    /* straight running, unstable */
+    {COLOR_PERIOD2, 1.6, 1}, /* period-doubled cycles, unstable */
+    {COLOR_PERIOD2, 1.6, 0}, /* period-doubled cycles, stable */
 };
 
 static int mark_shape(int kind)
@@ -1981,8 +1984,11 @@ int cli_plot_hysteresis_window(const struct cli_bifurcation_plot *p, double *lo,
 int cli_plot_bifurcation(FILE *out, const struct cli_plot_page *page,
                          const struct cli_bifurcation_plot *p)
 {
-    struct cli_plot_legend legend[7];
-    struct cli_plot_series series[4];
+    struct cli_plot_legend legend[9];
+    struct cli_plot_series series[3 + CLI_PLOT_MAX_EXTRA];
+    int *xseg[CLI_PLOT_MAX_EXTRA] = {NULL};
+    size_t nextra = p->nextra < CLI_PLOT_MAX_EXTRA ? p->nextra : CLI_PLOT_MAX_EXTRA, q;
+    int have_p2_stable = 0, have_p2_unstable = 0;
     struct cli_plot_panel panels[2];
     struct cli_plot_marker *marks = NULL;
     struct cli_plot_chart chart;
@@ -2014,8 +2020,31 @@ int cli_plot_bifurcation(FILE *out, const struct cli_plot_page *page,
         have_fold |= p->marks[i].kind == CLI_MARK_FOLD;
         have_other |= p->marks[i].kind == CLI_MARK_OTHER;
     }
+    for (q = 0; q < nextra; q++) {
+        const struct cli_plot_extra_branch *e = &p->extra[q];
+        for (i = 0; i < e->n; i++) {
+            if (!isfinite(e->x[i]) || !isfinite(e->y[i])) {
+                return -1;
+            }
+            xmin = fmin(xmin, e->x[i]);
+            xmax = fmax(xmax, e->x[i]);
+            ymax = fmax(ymax, e->y[i]);
+        }
+    }
     if (!(ymax > 0)) {
         ymax = 1.0;
+    }
+    for (q = 0; q < nextra; q++) {
+        const struct cli_plot_extra_branch *e = &p->extra[q];
+        if ((xseg[q] = malloc((e->n + 1) * sizeof *xseg[q])) == NULL) {
+            goto done;
+        }
+        /* segment i: stable when both its ends are */
+        for (i = 0; i + 1 < e->n; i++) {
+            xseg[q][i] = e->stable[i] && e->stable[i + 1] ? 5 : 4;
+            have_p2_stable |= xseg[q][i] == 5;
+            have_p2_unstable |= xseg[q][i] == 4;
+        }
     }
     bx = malloc((p->n + p->nmarks + 1) * sizeof *bx);
     by = malloc((p->n + p->nmarks + 1) * sizeof *by);
@@ -2064,8 +2093,11 @@ int cli_plot_bifurcation(FILE *out, const struct cli_plot_page *page,
         series[0] = (struct cli_plot_series){ex[0], ey, 2, NULL, p->eq_stable_below ? 2 : 3};
         series[1] = (struct cli_plot_series){ex[1], ey, 2, NULL, p->eq_stable_above ? 2 : 3};
         series[2] = (struct cli_plot_series){bx, by, nv, seg, 0};
+        for (q = 0; q < nextra; q++) {
+            series[3 + q] = (struct cli_plot_series){p->extra[q].x, p->extra[q].y, p->extra[q].n, xseg[q], 4};
+        }
         pn->series = series;
-        pn->nseries = 3;
+        pn->nseries = 3 + nextra;
         pn->markers = marks;
         pn->nmarkers = p->nmarks;
         if (!p->no_zoom && window_of(bx, seg, nv, &wlo, &whi) &&
@@ -2103,6 +2135,14 @@ int cli_plot_bifurcation(FILE *out, const struct cli_plot_page *page,
 
     legend[nlegend++] = (struct cli_plot_legend){CLI_LEGEND_LINE, 1, 0, NULL, "stable cycles"};
     legend[nlegend++] = (struct cli_plot_legend){CLI_LEGEND_LINE, 0, 0, NULL, "unstable cycles"};
+    if (have_p2_stable) {
+        legend[nlegend++] = (struct cli_plot_legend){CLI_LEGEND_LINE, 5, 0, NULL,
+                                                     "period-2 cycles, stable"};
+    }
+    if (have_p2_unstable) {
+        legend[nlegend++] = (struct cli_plot_legend){CLI_LEGEND_LINE, 4, 0, NULL,
+                                                     "period-2 cycles, unstable"};
+    }
     legend[nlegend++] = (struct cli_plot_legend){CLI_LEGEND_LINE, 2, 0, NULL,
                                                  "straight running, stable"};
     legend[nlegend++] = (struct cli_plot_legend){CLI_LEGEND_LINE, 3, 0, NULL,
@@ -2128,6 +2168,9 @@ int cli_plot_bifurcation(FILE *out, const struct cli_plot_page *page,
     chart.nlegend = nlegend;
     rc = cli_plot_chart(out, page, &chart);
 done:
+    for (q = 0; q < nextra; q++) {
+        free(xseg[q]);
+    }
     free(bx);
     free(by);
     free(seg);

@@ -116,6 +116,16 @@ struct cli_plot_mark {
     char label[64];
 };
 
+/* A further branch of the diagram (a period-doubled branch): n points in
+ * order of arclength, stable[i] != 0 for a stable cycle; drawn in its own
+ * colour, without marks. */
+struct cli_plot_extra_branch {
+    const double *x, *y;
+    const int *stable;
+    size_t n;
+};
+#define CLI_PLOT_MAX_EXTRA 8
+
 struct cli_bifurcation_plot {
     const char *title;    /* first line above the plot, for people ("100,000 km") */
     const char *subtitle; /* second line (may be NULL) */
@@ -130,6 +140,9 @@ struct cli_bifurcation_plot {
     int eq_stable_below, eq_stable_above;
     const struct cli_plot_mark *marks;
     size_t nmarks;
+    /* Period-doubled branches (at most CLI_PLOT_MAX_EXTRA; may be NULL). */
+    const struct cli_plot_extra_branch *extra;
+    size_t nextra;
     /* The x axis starts at xmin when fix_xmin (e.g. --vmin) and ends at xmax
      * when fix_xmax; otherwise it spans the data. */
     int fix_xmin, fix_xmax;
