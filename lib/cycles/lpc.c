@@ -158,6 +158,7 @@ static int pr_bfactor(void *ctx, const double *U, const double *b)
     L->cj = t;
     memcpy(L->wj, L->w, N * sizeof *L->w);
     memcpy(L->uj, U, (N + 1) * sizeof *U);
+    memset(L->ur, 0, (N + 1) * sizeof *L->ur); /* cr no longer holds the factors at ur */
     memcpy(L->bb, b, (N + 1) * sizeof *b);
     L->cr->par[L->ip2] = U[N];
     /* F_p2 by a central difference, x2 = A^-1 [F_p2; 0] */
@@ -217,7 +218,9 @@ static int floquet_at(struct lpc *L, const double *U)
     L->have_fl = 0;
     int rc = budget_left(L);
     if (rc) return rc;
-    if ((rc = pr_residual(L, U, L->fb))) return rc > 0 ? HUNTING_ECONVERGE : rc;
+    /* the residual's linearisation at U, when it is the last one */
+    if (memcmp(U, L->ur, (N + 1) * sizeof *U) != 0 && (rc = pr_residual(L, U, L->fb)))
+        return rc > 0 ? HUNTING_ECONVERGE : rc;
     if ((rc = hx_colloc_floquet(L->cr, L->Z, &L->fl))) return rc;
     memcpy(L->wf, L->w, N * sizeof *L->w);
     /* the fold's own multiplier: the nearest 1 after the trivial one */
@@ -439,8 +442,12 @@ int hx_lpc_curve(const char *func, const hunting_system *s, const struct hx_cycl
     co.max_points = lo->max_points;
     co.max_steps = lo->max_steps;
     co.newton.tol_step = lo->rtol;
-    co.newton.maxit = 10;
-    co.easy_iters = 4;
+    /* chord iterations on the linearisation at the predicted point (each
+     * residual factorises A for g anyway; a linearisation adds three
+     * second differences and solves) */
+    co.newton.chord = 1000;
+    co.newton.maxit = 12;
+    co.easy_iters = 5;
     co.nbounds = 2;
     co.bounds[0] = (struct hx_cont_bound){N - 1, lo->p1min, lo->p1max};
     co.bounds[1] = (struct hx_cont_bound){N, fmin(U0[N], lo->p2_to), fmax(U0[N], lo->p2_to)};
