@@ -396,6 +396,61 @@ static void D5_failure_in_first_steps_keeps_branch(void **state)
 }
 
 
+/* x' = -p x - y - r^2 x, y' = x - p y - r^2 y: the equilibrium loses
+ * stability as p decreases through 0 and stable cycles r^2 = -p exist below
+ * it (supercritical).  A branch that stops on MAX_POINTS while still going
+ * down has its lowest stable cycle at its last computed point: that window
+ * edge is "range" (a bound of the computed branch, not a fold). */
+static int down_rhs(const double *x, const double *p, double *f, void *user)
+{
+    (void)user;
+    double r2 = x[0] * x[0] + x[1] * x[1];
+    f[0] = -p[0] * x[0] - x[1] - r2 * x[0];
+    f[1] = x[0] - p[0] * x[1] - r2 * x[1];
+    return 0;
+}
+
+static void test_window_cut_by_max_points(void **state)
+{
+    (void)state;
+    const char *names[1] = {"p"};
+    double p0 = 0.5, x0[2] = {0, 0};
+    hunting_system *s;
+    assert_ok(hunting_system_create(&s, 2, 1, names, &p0, down_rhs, NULL));
+    hunting_hopf_list *h;
+    hunting_cycle_branch *b;
+    hunting_cycle_options *o;
+    assert_ok(hunting_hopf_find(s, 0, -1.0, 1.0, x0, 0, &h));
+    assert_int_equal(hunting_hopf_count(h), 1);
+    assert_ok(hunting_cycle_options_create(&o));
+    assert_ok(hunting_cycle_options_set(o, HUNTING_CYCLE_PMIN, -1.0));
+    assert_ok(hunting_cycle_options_set(o, HUNTING_CYCLE_PMAX, 1.0));
+    assert_ok(hunting_cycle_options_set(o, HUNTING_CYCLE_DS_MAX, 0.05));
+    assert_ok(hunting_cycle_options_set(o, HUNTING_CYCLE_MAX_POINTS, 8));
+    assert_ok(hunting_cycles_from_hopf(s, 0, h, 0, o, &b));
+    int reason, found, at_fold, ft, tt;
+    assert_ok(hunting_cycle_stop_reason(b, &reason));
+    assert_int_equal(reason, HUNTING_CYCLE_STOP_POINTS);
+    size_t n = hunting_cycle_count(b);
+    double plast, vn, lo, hi;
+    assert_ok(hunting_cycle_point(b, n - 1, &plast, NULL, NULL));
+    assert_true(plast < -0.01);
+    assert_int_equal(hunting_cycle_window_count(b), 1);
+    assert_ok(hunting_cycle_window(b, 0, &lo, &hi, &ft, &tt));
+    assert_int_equal(ft, HUNTING_CYCLE_RANGE);
+    assert_int_equal(tt, HUNTING_CYCLE_HOPF);
+    assert_true(lo == plast);
+    assert_near(hi, 0.0, 1e-10);
+    assert_ok(hunting_cycle_nonlinear_critical(b, &found, &vn, NULL, &at_fold));
+    assert_true(found);
+    assert_false(at_fold);
+    assert_true(vn == plast);
+    hunting_cycle_branch_free(b);
+    hunting_cycle_options_free(o);
+    hunting_hopf_list_free(h);
+    hunting_system_free(s);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -406,6 +461,7 @@ int main(void)
         cmocka_unit_test(test_lorenz_homoclinic),
         cmocka_unit_test(D5_transient_failure_is_retried),
         cmocka_unit_test(D5_failure_in_first_steps_keeps_branch),
+        cmocka_unit_test(test_window_cut_by_max_points),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -269,6 +269,22 @@ static void test_50k_period_two(void **state)
     assert_ok(hunting_cycle_special(sub, ns - 1, &type, &p, NULL, NULL, NULL));
     assert_int_equal(type, HUNTING_CYCLE_PD);
     assert_true(p == p_other);
+    /* the parameter turns where the branch meets its parent (a pitchfork of
+     * the doubled system): no fold of cycles is reported in that step, and
+     * no window of zero width or beyond the junction appears (0.3.0 had
+     * "LPC 52.4403" and a window [52.4403 (range), 52.4403 (PD)]) */
+    if (ns >= 2) {
+        double pp;
+        assert_ok(hunting_cycle_special(sub, ns - 2, &type, &pp, NULL, NULL, NULL));
+        assert_false(type == HUNTING_CYCLE_LPC && fabs(pp - p_other) < 1e-4);
+    }
+    for (size_t j = 0; j < hunting_cycle_window_count(sub); j++) {
+        double lo, hi;
+        int ft, tt;
+        assert_ok(hunting_cycle_window(sub, j, &lo, &hi, &ft, &tt));
+        assert_true(hi > lo);
+        assert_false(ft == HUNTING_CYCLE_RANGE || tt == HUNTING_CYCLE_RANGE);
+    }
     /* a stable period-2 cycle in simulation: the middle of the widest stable window */
     double wbest = 0, wlo = 0, whi = 0;
     for (size_t j = 0; j < hunting_cycle_window_count(sub); j++) {
