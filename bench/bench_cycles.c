@@ -58,6 +58,24 @@ static int chain_jac(const double *x, const double *p, double *J, void *user)
     return 0;
 }
 
+/* The wheelset of a conicity preset (exponential flange law); the vehicle,
+ * conicity and flange are copied into the system. */
+static hunting_system *wheelset_of(const char *preset)
+{
+    hunting_vehicle *veh;
+    hunting_conicity *con;
+    hunting_flange *fl;
+    hunting_system *sys;
+    check(hunting_vehicle_create(&veh), "vehicle");
+    check(hunting_conicity_create_preset(&con, preset), "preset");
+    check(hunting_flange_create_by_name(&fl, "exponential"), "flange");
+    check(hunting_wheelset_create(&sys, veh, con, fl, 40.0), "wheelset");
+    hunting_vehicle_free(veh);
+    hunting_conicity_free(con);
+    hunting_flange_free(fl);
+    return sys;
+}
+
 /* Section 3: the fold-of-cycles curve */
 static double vn_at(hunting_system *sys, size_t ip2, double p2)
 {
@@ -96,14 +114,7 @@ static double curve_at(const hunting_curve *c, double p2)
 
 static void fold_bench(void)
 {
-    hunting_vehicle *veh;
-    hunting_conicity *con;
-    hunting_flange *fl;
-    hunting_system *sys;
-    check(hunting_vehicle_create(&veh), "vehicle");
-    check(hunting_conicity_create_preset(&con, "lma-100k"), "preset");
-    check(hunting_flange_create_by_name(&fl, "exponential"), "flange");
-    check(hunting_wheelset_create(&sys, veh, con, fl, 40.0), "wheelset");
+    hunting_system *sys = wheelset_of("lma-100k");
     printf("\nfold-of-cycles curve of lma-100k from its V_N fold (NTST 60, NCOL 5)\n");
     printf("%-10s %14s %14s %7s %9s %9s %10s\n", "P", "from", "to", "points", "ms/curve", "ms/point", "special");
     const size_t ips[2] = {HUNTING_WHEELSET_K1X, HUNTING_WHEELSET_LAM_SCALE};
@@ -148,9 +159,6 @@ static void fold_bench(void)
         hunting_hopf_list_free(h);
     }
     hunting_system_free(sys);
-    hunting_flange_free(fl);
-    hunting_conicity_free(con);
-    hunting_vehicle_free(veh);
 }
 
 int main(int argc, char **argv)
@@ -163,15 +171,8 @@ int main(int argc, char **argv)
            "ms/branch", "ms/point", "rhs", "jac", "PD2");
     double total[2] = {0, 0};
     for (int k = 0; k < 3; k++) {
-        hunting_vehicle *veh;
-        hunting_conicity *con;
-        hunting_flange *fl;
-        hunting_system *sys;
+        hunting_system *sys = wheelset_of(presets[k]);
         hunting_hopf_list *h;
-        check(hunting_vehicle_create(&veh), "vehicle");
-        check(hunting_conicity_create_preset(&con, presets[k]), "preset");
-        check(hunting_flange_create_by_name(&fl, "exponential"), "flange");
-        check(hunting_wheelset_create(&sys, veh, con, fl, 40.0), "wheelset");
         check(hunting_hopf_find(sys, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, 0, &h), "hopf");
         const double ntst[2] = {60, 120};
         for (int r = 0; r < 2; r++) {
@@ -209,9 +210,6 @@ int main(int argc, char **argv)
         }
         hunting_hopf_list_free(h);
         hunting_system_free(sys);
-        hunting_flange_free(fl);
-        hunting_conicity_free(con);
-        hunting_vehicle_free(veh);
     }
     printf("(* = not a fold: a period doubling or the end of the computed branch)\n");
     printf("three presets: %.1f ms (NTST 60), %.1f ms (NTST 120)\n\n", 1e3 * total[0], 1e3 * total[1]);
