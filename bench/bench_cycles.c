@@ -100,16 +100,16 @@ static double vn_at(hunting_system *sys, size_t ip2, double p2)
     return found && at_fold ? vn : NAN;
 }
 
-/* p1 of the curve at p2 by linear interpolation between its points */
-static double curve_at(const hunting_curve *c, double p2)
+/* The fold's speed where a curve from the V_N fold of b ends: at p2. */
+static double curve_end(hunting_system *sys, size_t ip2, const hunting_cycle_branch *b,
+                        const hunting_cycle_options *o, double p2)
 {
-    for (size_t i = 1; i < hunting_curve_count(c); i++) {
-        double a1, a2, b1, b2;
-        hunting_curve_point(c, i - 1, &a1, &a2, NULL, NULL, NULL, NULL);
-        hunting_curve_point(c, i, &b1, &b2, NULL, NULL, NULL, NULL);
-        if ((p2 - a2) * (p2 - b2) <= 0 && a2 != b2) return a1 + (b1 - a1) * (p2 - a2) / (b2 - a2);
-    }
-    return NAN;
+    hunting_curve *c = NULL;
+    double v = NAN, q = NAN;
+    int rc = hunting_fold_curve_from_cycle(sys, ip2, b, HUNTING_FOLD_VN, p2, 10, o, &c);
+    if (c) hunting_curve_point(c, hunting_curve_count(c) - 1, &v, &q, NULL, NULL, NULL, NULL);
+    hunting_curve_free(c);
+    return rc == HUNTING_OK && q == p2 ? v : NAN;
 }
 
 static void fold_bench(void)
@@ -149,9 +149,10 @@ static void fold_bench(void)
                1e3 * t, 1e3 * t / (double)np, sp, rc ? hunting_strerror(rc) : "");
         for (int q = 1; q <= 3; q++) {
             double p2 = p0 + (last - p0) * (0.25 * q + 0.01);
-            double vn = vn_at(sys, ip2, p2), vc = curve_at(c, p2);
-            printf("    %s = %-12.6g V_N one-parameter %.10f, on the curve %.10f (interpolated), diff %.2e\n",
-                   hunting_system_param_name(sys, ip2), p2, vn, vc, vc - vn);
+            double vn = vn_at(sys, ip2, p2), vc = curve_end(sys, ip2, b, o, p2);
+            printf("    %s = %-12.6g V_N of the one-parameter branch %.10f, fold curve ending there %.10f, "
+                   "relative difference %.1e%s\n", hunting_system_param_name(sys, ip2), p2, vn, vc,
+                   fabs(vc - vn) / vc, isnan(vn) ? " (no V_N: the fold lies above V_H there)" : "");
         }
         hunting_curve_free(c);
         hunting_cycle_branch_free(b);
