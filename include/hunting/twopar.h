@@ -142,8 +142,10 @@ HUNTING_API int hunting_critical_line(const hunting_system *s, size_t ip1, size_
  * p2_GH + (p2_to - p2_GH) / npts (options opt, which may be NULL; its
  * PMIN/PMAX are replaced by [p1min, p1max]) gives the first fold, which is
  * continued to p2_to.  The first point of the curve is the GH point itself
- * (amplitude 0).  When that branch has no fold (the supercritical side) the
- * curve is the GH point alone. */
+ * (amplitude 0).  A fold is born at the GH point only on the side of p2 where
+ * l1 and the GH point's l2 have opposite signs (the Bautin normal form):
+ * towards the other side, or when that branch has no fold, the curve is the
+ * GH point alone. */
 HUNTING_API int hunting_fold_curve(const hunting_system *s, size_t ip1, size_t ip2, double p1min,
                                    double p1max, const double *x0, const hunting_curve *hopf_curve,
                                    size_t igh, double p2_to, size_t npts,

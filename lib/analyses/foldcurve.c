@@ -116,6 +116,18 @@ int hunting_fold_curve(const hunting_system *s, size_t ip1, size_t ip2, double p
         hunting_hopf_param(h, best, &pb);
         if (fabs(pj - gh->p1) < fabs(pb - gh->p1)) best = j;
     }
+    {
+        /* a fold of cycles is born at the GH point on the side where l1 and
+         * l2 have opposite signs (the Bautin normal form); on the other side
+         * the first fold of the branch is another one (e.g. the flange's),
+         * not the continuation of this GH point */
+        double l1 = NAN;
+        hunting_hopf_lyapunov(h, best, &l1, NULL);
+        if (isfinite(gh->l2) && isfinite(l1) && !(l1 * gh->l2 < 0)) {
+            hunting_hopf_list_free(h);
+            goto done;
+        }
+    }
     rc = hunting_cycles_from_hopf(&view, ip1, h, best, o, &b);
     hunting_hopf_list_free(h);
     if (rc == HUNTING_ENOMEM || rc == HUNTING_ECALLBACK || rc == HUNTING_EBUDGET) goto fail;
