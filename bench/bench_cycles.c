@@ -81,20 +81,20 @@ static double vn_at(hunting_system *sys, size_t ip2, double p2)
 {
     double old;
     hunting_hopf_list *h;
-    hunting_cycle_options *o;
+    hunting_options *o;
     hunting_cycle_branch *b;
     check(hunting_system_get_param(sys, ip2, &old), "param");
     check(hunting_system_set_param(sys, ip2, p2), "param");
-    check(hunting_hopf_find(sys, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, 0, &h), "hopf");
-    check(hunting_cycle_options_create(&o), "options");
-    check(hunting_cycle_options_wheelset(o), "opt");
-    check(hunting_cycle_options_set(o, HUNTING_CYCLE_PD_DEPTH, 0), "opt");
+    check(hunting_hopf_find(sys, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, NULL, &h), "hopf");
+    check(hunting_options_create(&o, HUNTING_ANALYSIS_CYCLES), "options");
+    check(hunting_options_wheelset(o), "opt");
+    check(hunting_options_set_int(o, HUNTING_CYCLES_OPT_PD_DEPTH, 0), "opt");
     check(hunting_cycles_from_hopf(sys, HUNTING_WHEELSET_V, h, 0, o, &b), "cycles");
     int found, at_fold;
     double vn = NAN;
     check(hunting_cycle_nonlinear_critical(b, &found, &vn, NULL, &at_fold), "V_N");
     hunting_cycle_branch_free(b);
-    hunting_cycle_options_free(o);
+    hunting_options_free(o);
     hunting_hopf_list_free(h);
     check(hunting_system_set_param(sys, ip2, old), "param");
     return found && at_fold ? vn : NAN;
@@ -102,11 +102,11 @@ static double vn_at(hunting_system *sys, size_t ip2, double p2)
 
 /* The fold's speed where a curve from the V_N fold of b ends: at p2. */
 static double curve_end(hunting_system *sys, size_t ip2, const hunting_cycle_branch *b,
-                        const hunting_cycle_options *o, double p2)
+                        const hunting_options *fo, double p2)
 {
     hunting_curve *c = NULL;
     double v = NAN, q = NAN;
-    int rc = hunting_fold_curve_from_cycle(sys, ip2, b, HUNTING_FOLD_VN, p2, 10, o, &c);
+    int rc = hunting_fold_curve_from_cycle(sys, ip2, b, HUNTING_FOLD_VN, p2, fo, &c);
     if (c) hunting_curve_point(c, hunting_curve_count(c) - 1, &v, &q, NULL, NULL, NULL, NULL);
     hunting_curve_free(c);
     return rc == HUNTING_OK && q == p2 ? v : NAN;
@@ -115,6 +115,10 @@ static double curve_end(hunting_system *sys, size_t ip2, const hunting_cycle_bra
 static void fold_bench(void)
 {
     hunting_system *sys = wheelset_of("lma-100k");
+    hunting_options *fo;
+    check(hunting_options_create(&fo, HUNTING_ANALYSIS_FOLD_CURVE), "options");
+    check(hunting_options_wheelset(fo), "opt");
+    check(hunting_options_set_int(fo, HUNTING_FOLD_CURVE_OPT_NPTS, 10), "opt");
     printf("\nfold-of-cycles curve of lma-100k from its V_N fold (NTST 60, NCOL 5)\n");
     printf("%-10s %14s %14s %7s %9s %9s %10s\n", "P", "from", "to", "points", "ms/curve", "ms/point", "special");
     const size_t ips[2] = {HUNTING_WHEELSET_K1X, HUNTING_WHEELSET_LAM_SCALE};
@@ -122,18 +126,18 @@ static void fold_bench(void)
         size_t ip2 = ips[k];
         double p0, p2_to;
         hunting_hopf_list *h;
-        hunting_cycle_options *o;
+        hunting_options *o;
         hunting_cycle_branch *b;
         hunting_curve *c = NULL;
         check(hunting_system_get_param(sys, ip2, &p0), "param");
         p2_to = 0.8 * p0;
-        check(hunting_hopf_find(sys, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, 0, &h), "hopf");
-        check(hunting_cycle_options_create(&o), "options");
-        check(hunting_cycle_options_wheelset(o), "opt");
-        check(hunting_cycle_options_set(o, HUNTING_CYCLE_PD_DEPTH, 0), "opt");
+        check(hunting_hopf_find(sys, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, NULL, &h), "hopf");
+        check(hunting_options_create(&o, HUNTING_ANALYSIS_CYCLES), "options");
+        check(hunting_options_wheelset(o), "opt");
+        check(hunting_options_set_int(o, HUNTING_CYCLES_OPT_PD_DEPTH, 0), "opt");
         check(hunting_cycles_from_hopf(sys, HUNTING_WHEELSET_V, h, 0, o, &b), "cycles");
         double t0 = cpu();
-        int rc = hunting_fold_curve_from_cycle(sys, ip2, b, HUNTING_FOLD_VN, p2_to, 10, o, &c);
+        int rc = hunting_fold_curve_from_cycle(sys, ip2, b, HUNTING_FOLD_VN, p2_to, fo, &c);
         double t = cpu() - t0;
         if (rc && !c) check(rc, "fold curve");
         size_t np = hunting_curve_count(c);
@@ -149,16 +153,17 @@ static void fold_bench(void)
                1e3 * t, 1e3 * t / (double)np, sp, rc ? hunting_strerror(rc) : "");
         for (int q = 1; q <= 3; q++) {
             double p2 = p0 + (last - p0) * (0.25 * q + 0.01);
-            double vn = vn_at(sys, ip2, p2), vc = curve_end(sys, ip2, b, o, p2);
+            double vn = vn_at(sys, ip2, p2), vc = curve_end(sys, ip2, b, fo, p2);
             printf("    %s = %-12.6g V_N of the one-parameter branch %.10f, fold curve ending there %.10f, "
                    "relative difference %.1e%s\n", hunting_system_param_name(sys, ip2), p2, vn, vc,
                    fabs(vc - vn) / vc, isnan(vn) ? " (no V_N: the fold lies above V_H there)" : "");
         }
         hunting_curve_free(c);
         hunting_cycle_branch_free(b);
-        hunting_cycle_options_free(o);
+        hunting_options_free(o);
         hunting_hopf_list_free(h);
     }
+    hunting_options_free(fo);
     hunting_system_free(sys);
 }
 
@@ -174,22 +179,22 @@ int main(int argc, char **argv)
     for (int k = 0; k < 3; k++) {
         hunting_system *sys = wheelset_of(presets[k]);
         hunting_hopf_list *h;
-        check(hunting_hopf_find(sys, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, 0, &h), "hopf");
+        check(hunting_hopf_find(sys, HUNTING_WHEELSET_V, 5.0, 200.0, NULL, NULL, &h), "hopf");
         const double ntst[2] = {60, 120};
         for (int r = 0; r < 2; r++) {
-            hunting_cycle_options *o;
+            hunting_options *o;
             hunting_cycle_branch *b;
-            check(hunting_cycle_options_create(&o), "options");
-            check(hunting_cycle_options_wheelset(o), "opt");
-            check(hunting_cycle_options_set(o, HUNTING_CYCLE_PMAX, pmax), "opt");
-            check(hunting_cycle_options_set(o, HUNTING_CYCLE_NTST, ntst[r]), "opt");
+            check(hunting_options_create(&o, HUNTING_ANALYSIS_CYCLES), "options");
+            check(hunting_options_wheelset(o), "opt");
+            check(hunting_options_set_double(o, HUNTING_CYCLES_OPT_PMAX, pmax), "opt");
+            check(hunting_options_set_int(o, HUNTING_CYCLES_OPT_NTST, (long long)(ntst[r])), "opt");
             double t0 = cpu();
             check(hunting_cycles_from_hopf(sys, HUNTING_WHEELSET_V, h, 0, o, &b), "cycles");
             double t = cpu() - t0;
             total[r] += t;
             int found, at_fold;
             double vn;
-            long nrhs, njac;
+            long long nrhs, njac;
             check(hunting_cycle_nonlinear_critical(b, &found, &vn, NULL, &at_fold), "V_N");
             check(hunting_cycle_evaluations(b, &nrhs, &njac, NULL), "evaluations");
             char settings[40], vns[32];
@@ -204,10 +209,10 @@ int main(int argc, char **argv)
                 np += hunting_cycle_count(sub);
                 nsp += hunting_cycle_special_count(sub);
             }
-            printf("%-9s %-16s %6zu %4zu %14s %9.1f %8.3f %9ld %9ld %4zu\n", presets[k], settings, np,
+            printf("%-9s %-16s %6zu %4zu %14s %9.1f %8.3f %9lld %9lld %4zu\n", presets[k], settings, np,
                    nsp, vns, 1e3 * t, 1e3 * t / (double)np, nrhs, njac, hunting_cycle_branch_count(b));
             hunting_cycle_branch_free(b);
-            hunting_cycle_options_free(o);
+            hunting_options_free(o);
         }
         hunting_hopf_list_free(h);
         hunting_system_free(sys);
@@ -225,21 +230,21 @@ int main(int argc, char **argv)
         double mu0 = -0.1, *x0 = calloc(n, sizeof *x0);
         hunting_system *s;
         hunting_hopf_list *h;
-        hunting_cycle_options *o;
+        hunting_options *o;
         hunting_cycle_branch *b;
         check(hunting_system_create(&s, n, 1, names, &mu0, chain_rhs, &dims[k]), "system");
         check(hunting_system_set_jacobian(s, chain_jac), "jacobian");
-        check(hunting_hopf_find(s, 0, -0.5, 0.5, x0, 0, &h), "hopf");
-        check(hunting_cycle_options_create(&o), "options");
-        check(hunting_cycle_options_set(o, HUNTING_CYCLE_MAX_POINTS, 40), "opt");
-        check(hunting_cycle_options_set(o, HUNTING_CYCLE_DS_MAX, 0.05), "opt");
+        check(hunting_hopf_find(s, 0, -0.5, 0.5, x0, NULL, &h), "hopf");
+        check(hunting_options_create(&o, HUNTING_ANALYSIS_CYCLES), "options");
+        check(hunting_options_set_int(o, HUNTING_CYCLES_OPT_MAX_POINTS, (long long)(40)), "opt");
+        check(hunting_options_set_double(o, HUNTING_CYCLES_OPT_DS_MAX, 0.05), "opt");
         double t0 = cpu();
         check(hunting_cycles_from_hopf(s, 0, h, 0, o, &b), "cycles");
         double t = (cpu() - t0) / (double)hunting_cycle_count(b);
         if (k == 0) base = t;
         printf("%4zu %10.3f %12.1f\n", n, 1e3 * t, t / base);
         hunting_cycle_branch_free(b);
-        hunting_cycle_options_free(o);
+        hunting_options_free(o);
         hunting_hopf_list_free(h);
         hunting_system_free(s);
         free(x0);

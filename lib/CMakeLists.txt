@@ -2,6 +2,7 @@
 # white-box tests both use those objects.
 set(HUNTING_SOURCES
   core/error.c
+  core/options.c
   core/version.c
   core/linalg.c
   core/table.c
@@ -18,6 +19,8 @@ set(HUNTING_SOURCES
   profiles/profile.c
   profiles/contact.c
   profiles/eqconicity.c
+  profiles/geometry.c
+  profiles/life.c
   analyses/equilibrium.c
   analyses/eigen.c
   analyses/hopf.c

@@ -26,8 +26,9 @@ void print_conicity_help(FILE *out)
           "                        [--flange-back MM] [--inclination 1:N|TAN] [--r0 MM]\n"
           "                        [--roll-free]\n"
           "       hunting conicity --delta-r FILE\n"
+          "       hunting conicity --preset NAME | --conicity SOURCE [--conicity-option ...]\n"
           "       ... [--amplitudes FROM:TO:STEP] [--method klingel|regression|harmonic]\n"
-          "           [--format text|json|csv]\n"
+          "           [--format text|json|csv] [--plot FILE]\n"
           "\n"
           "Rigid contact geometry of a wheelset on straight track (y from -(TO+2) to TO+2 mm\n"
           "at 0.01 mm, at least +-15 mm) and the equivalent conicity tan gamma_e against the\n"
@@ -49,9 +50,15 @@ void print_conicity_help(FILE *out)
           "  --r0 MM                   rolling radius at the tape circle, both wheels (460)\n"
           "  --roll-free               no wheelset roll (each wheel on its lowest point)\n"
           "  --delta-r FILE            a Delta r table instead of profiles\n"
+          "  --preset NAME, --conicity SOURCE  instead: the table of the model's conicity\n"
+          "                            lam(y) and dlam/dy [1/mm] of any source (as for the\n"
+          "                            model commands; delta-r:, profiles: by the paper's\n"
+          "                            way) at y = -TO, -TO + STEP, ... TO of --amplitudes\n"
           "  --amplitudes FROM:TO:STEP amplitudes [mm] (default 0.5:10:0.5)\n"
           "  --method M                klingel (default), regression or harmonic\n"
-          "  --format text|json|csv    output format (default text)\n",
+          "  --format text|json|csv    output format (default text)\n"
+          "  --plot FILE               tan gamma_e against the amplitude and Delta r against\n"
+          "                            y (.svg, .png or .pdf; --size, --font-size, --journal)\n",
           out);
 }
 
@@ -480,10 +487,137 @@ static void print_csv(const struct con_result *r)
     }
 }
 
+/* A picture of two stacked curves: (x0, y0) over (x1, y1). */
+struct two_curves {
+    const double *x[2], *y[2];
+    size_t n[2];
+    const char *xlabel[2], *ylabel[2];
+};
+
+static int plot_two_curves(FILE *out, const struct cli_options *o, const char *title,
+                           const char *sub, const struct two_curves *c)
+{
+    static const struct cli_plot_style styles[2] = {{"#1f4e9c", 2.0, 0}, {"#c0392b", 1.5, 0}};
+    struct cli_plot_series s[2];
+    struct cli_plot_panel panels[2];
+    memset(panels, 0, sizeof panels);
+    for (int k = 0; k < 2; k++) {
+        s[k] = (struct cli_plot_series){c->x[k], c->y[k], c->n[k], NULL, k};
+        panels[k].xlabel = c->xlabel[k];
+        panels[k].ylabel = c->ylabel[k];
+        panels[k].series = &s[k];
+        panels[k].nseries = 1;
+    }
+    struct cli_plot_chart chart = {title, sub, styles, 2, panels, 2, NULL, 0};
+    return cli_plot_chart(out, &o->page, &chart);
+}
+
+/* The picture: tan gamma_e against the amplitude above Delta r against y. */
+static int conicity_plot(FILE *out, const struct cli_options *o, const struct con_result *r)
+{
+    struct two_curves tc = {{r->amp, r->y}, {r->tg, r->dr}, {r->namp, r->n},
+                            {"amplitude [mm]", "lateral displacement y [mm]"},
+                            {"tan gamma_e", "Delta r [mm]"}};
+    char title[160], sub[160];
+    const struct cli_con_options *c = &o->con;
+    if (c->delta_r != NULL)
+        snprintf(title, sizeof title, "Equivalent conicity from %s", c->delta_r);
+    else
+        snprintf(title, sizeof title, "Equivalent conicity: wheel %s, rail %s", c->wheel[0],
+                 c->rail[0]);
+    snprintf(sub, sizeof sub, "method %s%s", con_method_names[c->method],
+             c->roll_free ? ", roll-free" : "");
+    return plot_two_curves(out, o, title, sub, &tc);
+}
+
+/* conicity --preset/--conicity SOURCE: the model's lam(y) and dlam/dy on
+ * y = -TO, -TO + STEP, ... TO of --amplitudes. */
+static int run_lambda_table(const struct cli_options *o)
+{
+    struct cli_options ro = *o;
+    hunting_conicity *con = NULL;
+    FILE *plot = NULL;
+    if (o->con.wheel[0] != NULL || o->con.rail[0] != NULL || o->con.delta_r != NULL) {
+        fprintf(stderr, "hunting conicity: give --preset/--conicity or profiles (--wheel, "
+                        "--rail) or --delta-r, not both\n");
+        return CLI_EXIT_USAGE;
+    }
+    int rc = open_plot(o, &plot);
+    if (rc == CLI_EXIT_OK) rc = prepare_geometry(&ro);
+    if (rc == CLI_EXIT_OK) rc = model_conicity(&ro, &con);
+    size_t n = (size_t)floor(2.0 * o->con.amp_to / o->con.amp_step + 1e-9) + 1;
+    double *buf = rc == CLI_EXIT_OK ? malloc(3 * n * sizeof(double)) : NULL;
+    if (rc == CLI_EXIT_OK && buf == NULL) {
+        fprintf(stderr, "hunting: out of memory\n");
+        rc = CLI_EXIT_NUMERIC;
+    }
+    double *y = buf, *lam = buf ? buf + n : NULL, *dl = buf ? buf + 2 * n : NULL;
+    for (size_t i = 0; i < n && rc == CLI_EXIT_OK; i++) {
+        double d[4];
+        y[i] = -o->con.amp_to + o->con.amp_step * (double)i;
+        int st = hunting_conicity_eval(con, 1e-3 * y[i], d);
+        if (st != HUNTING_OK) {
+            report_library_error("conicity", st);
+            rc = CLI_EXIT_NUMERIC;
+            break;
+        }
+        lam[i] = d[0];
+        dl[i] = 1e-3 * d[1]; /* per mm */
+    }
+    char desc[4096];
+    conicity_description(&ro, desc, sizeof desc);
+    if (rc == CLI_EXIT_OK) {
+        if (o->format == FMT_JSON) {
+            fputs("{\n  \"source\": ", stdout);
+            cli_json_string(stdout, desc);
+            fputs(",\n  \"lambda\": [", stdout);
+            for (size_t i = 0; i < n; i++) {
+                fputs(i ? ",\n    {" : "\n    {", stdout);
+                json_member("y_mm", y[i], 1);
+                json_member("lambda", lam[i], 0);
+                json_member("dlambda_dy_per_mm", dl[i], 0);
+                fputs("}", stdout);
+            }
+            fputs("\n  ]\n}\n", stdout);
+        } else if (o->format == FMT_CSV) {
+            fputs("y_mm,lambda,dlambda_dy_per_mm\n", stdout);
+            for (size_t i = 0; i < n; i++) {
+                cli_csv_number(stdout, y[i]);
+                fputc(',', stdout);
+                cli_csv_number(stdout, lam[i]);
+                fputc(',', stdout);
+                cli_csv_number(stdout, dl[i]);
+                fputc('\n', stdout);
+            }
+        } else {
+            printf("Conicity lam(y) of %s\n\n        y [mm]       lambda  dlambda/dy [1/mm]\n", desc);
+            for (size_t i = 0; i < n; i++) printf("  %12.4f  %11.6f  %17.6g\n", y[i], lam[i], dl[i]);
+        }
+    }
+    if (plot != NULL) {
+        int ok = rc == CLI_EXIT_OK, written = 0;
+        if (ok) {
+            struct two_curves tc = {{y, y}, {lam, dl}, {n, n},
+                                    {"lateral displacement y [mm]", "lateral displacement y [mm]"},
+                                    {"lambda", "d lambda / dy [1/mm]"}};
+            written = plot_two_curves(plot, o, "Conicity lambda(y)", desc, &tc) == 0;
+        }
+        rc = close_plot(o, plot, ok, written, rc, NULL);
+    }
+    free(buf);
+    hunting_conicity_free(con);
+    hunting_geometry_free(ro.geometry);
+    return rc;
+}
+
 int run_conicity(const struct cli_options *o)
 {
     struct con_result r;
-    int rc = compute(o, &r);
+    FILE *plot = NULL;
+    if (o->con_given) return run_lambda_table(o);
+    int rc = open_plot(o, &plot);
+    if (rc != CLI_EXIT_OK) return rc;
+    rc = compute(o, &r);
     if (rc == CLI_EXIT_OK) {
         if (o->format == FMT_JSON)
             print_json(o, &r);
@@ -492,14 +626,19 @@ int run_conicity(const struct cli_options *o)
         else
             print_text(o, &r);
     }
+    if (plot != NULL) {
+        int ok = rc == CLI_EXIT_OK;
+        int written = ok && conicity_plot(plot, o, &r) == 0;
+        rc = close_plot(o, plot, ok, written, rc, NULL);
+    }
     free_result(&r);
     return rc;
 }
 
-/* The --conicity-option list into c (geometry and method), *max_amp and
- * *step.  Returns 0 or -1 after a message. */
+/* The --conicity-option list into c (geometry and method), *max_amp, *way
+ * and *smoothing.  Returns 0 or -1 after a message. */
 static int source_options(const struct cli_options *o, struct cli_con_options *c, double *max_amp,
-                          double *step)
+                          int *way, double *smoothing)
 {
     for (size_t k = 0; k < o->ncon_opts; k++) {
         const char *kv = o->con_opts[k], *eq = strchr(kv, '=');
@@ -519,39 +658,68 @@ static int source_options(const struct cli_options *o, struct cli_con_options *c
                 return -1;
             }
             c->roll_free = val[0] == '0';
-        } else if (strcmp(key, "max-amplitude") == 0 || strcmp(key, "step") == 0) {
-            double *dst = key[0] == 'm' ? max_amp : step;
-            if (parse_number("--conicity-option", val, dst) != 0) return -1;
+        } else if (strcmp(key, "max-amplitude") == 0) {
+            if (parse_number("--conicity-option max-amplitude", val, max_amp) != 0) return -1;
+        } else if (strcmp(key, "way") == 0) {
+            if (strcmp(val, hunting_way_name(HUNTING_WAY_PAPER)) == 0) {
+                *way = HUNTING_WAY_PAPER;
+            } else if (strcmp(val, hunting_way_name(HUNTING_WAY_DIRECT)) == 0) {
+                *way = HUNTING_WAY_DIRECT;
+            } else {
+                fprintf(stderr, "hunting: --conicity-option way: \"%s\" is not paper or direct\n",
+                        val);
+                return -1;
+            }
+        } else if (strcmp(key, "smoothing") == 0) {
+            if (strcmp(val, "auto") == 0) {
+                *smoothing = HUNTING_GEOMETRY_SMOOTHING_AUTO;
+            } else {
+                if (parse_number("--conicity-option smoothing", val, smoothing) != 0) return -1;
+                if (!(*smoothing >= 0.0)) {
+                    fprintf(stderr, "hunting: --conicity-option smoothing: %g must be >= 0 mm "
+                                    "(or auto)\n", *smoothing);
+                    return -1;
+                }
+            }
         } else if (strcmp(key, "method") == 0 || strcmp(key, "gauge") == 0 ||
                    strcmp(key, "flange-back") == 0 || strcmp(key, "inclination") == 0 ||
                    strcmp(key, "r0") == 0) {
             if (parse_conicity_option(c, key, val) != 0) return -1;
         } else {
-            fprintf(stderr, "hunting: --conicity-option: unknown key \"%s\" (method, gauge, "
-                            "flange-back, inclination, r0, roll, max-amplitude, step)\n", key);
+            fprintf(stderr, "hunting: --conicity-option: unknown key \"%s\" (way, smoothing, "
+                            "method, gauge, flange-back, inclination, r0, roll, "
+                            "max-amplitude)\n", key);
             return -1;
         }
     }
     return 0;
 }
 
-int conicity_from_source(const struct cli_options *o, double r0_mm, hunting_conicity **con)
+static int geometry_failed(const struct cli_options *o, int st)
+{
+    report_library_error(o->con_option, st);
+    return st == HUNTING_ENOMEM ? CLI_EXIT_NUMERIC : CLI_EXIT_USAGE;
+}
+
+int prepare_geometry(struct cli_options *o)
 {
     int st;
-    *con = NULL;
+    if ((o->con_kind != CON_DELTA_R && o->con_kind != CON_PROFILES) || o->geometry != NULL)
+        return CLI_EXIT_OK;
     struct cli_con_options c;
     conicity_defaults(&c);
-    c.r0 = r0_mm;
+    double r0 = 0.43; /* Table 1, unless --set r0= */
+    for (size_t k = 0; k < o->nsets; k++)
+        if (strcmp(o->sets[k].name, "r0") == 0) r0 = o->sets[k].value;
+    c.r0 = 1e3 * r0;
     c.r0_given = 1;
-    double max_amp = 15.0, step = 0.25;
-    if (source_options(o, &c, &max_amp, &step) != 0) return CLI_EXIT_USAGE;
+    double max_amp = CLI_DEFAULT_MAX_AMPLITUDE_MM, smoothing = HUNTING_GEOMETRY_SMOOTHING_AUTO;
+    o->way = HUNTING_WAY_PAPER;
+    if (source_options(o, &c, &max_amp, &o->way, &smoothing) != 0) return CLI_EXIT_USAGE;
     if (o->con_kind == CON_DELTA_R) {
         hunting_profile *p = NULL;
         st = hunting_profile_load(&p, HUNTING_PROFILE_DELTA_R, o->con_arg);
-        if (st != HUNTING_OK) {
-            report_library_error(o->con_option, st);
-            return st == HUNTING_ENOMEM ? CLI_EXIT_NUMERIC : CLI_EXIT_USAGE;
-        }
+        if (st != HUNTING_OK) return geometry_failed(o, st);
         size_t n = hunting_profile_size(p);
         double *y = malloc(2 * n * sizeof(double));
         if (y == NULL) {
@@ -561,16 +729,19 @@ int conicity_from_source(const struct cli_options *o, double r0_mm, hunting_coni
         }
         hunting_profile_points(p, n, y, y + n);
         hunting_profile_free(p);
-        /* amplitudes up to max-amplitude or what the table covers on both sides */
-        double ext = fmin(max_amp, fmin(-y[0], y[n - 1]) - 0.5);
-        ext = step * floor(ext / step);
-        if (ext < 2.0 * step) {
+        /* amplitudes up to max-amplitude or what the table covers on both
+         * sides (less the smoothing length), in steps of 0.25 mm */
+        double eps = smoothing > 0.0 ? smoothing : 0.0;
+        double ext = fmin(max_amp, fmin(-y[0], y[n - 1]) - 0.5 - eps);
+        ext = 0.25 * floor(ext / 0.25);
+        if (ext < 0.5) {
             fprintf(stderr, "hunting: %s: the Delta r table must cover at least +-%g mm\n",
-                    o->con_option, 2.0 * step + 0.5);
+                    o->con_option, 1.0 + eps);
             free(y);
             return CLI_EXIT_USAGE;
         }
-        st = hunting_conicity_create_from_delta_r(con, n, y, y + n, c.method, ext, step);
+        st = hunting_geometry_create_from_table(&o->geometry, n, y, y + n, NULL, c.method, ext,
+                                                smoothing);
         free(y);
     } else {
         const char *comma = strchr(o->con_arg, ',');
@@ -593,28 +764,29 @@ int conicity_from_source(const struct cli_options *o, double r0_mm, hunting_coni
         int rc = build_contact(&c, &ct);
         free(wheel);
         if (rc != CLI_EXIT_OK) return rc;
-        hunting_contact_table *t = NULL;
-        /* the table over +-(max amplitude + 2) mm at 0.01 mm, then lam(y) */
-        st = hunting_contact_compute(ct, -(max_amp + 2.0), max_amp + 2.0, 0.01, &t);
+        st = hunting_geometry_create_from_contact(&o->geometry, ct, c.method, max_amp, smoothing);
         hunting_contact_free(ct);
-        if (st == HUNTING_OK) {
-            size_t n = hunting_contact_table_size(t);
-            double *y = malloc(2 * n * sizeof(double));
-            if (y == NULL) {
-                hunting_contact_table_free(t);
-                fprintf(stderr, "hunting: out of memory\n");
-                return CLI_EXIT_NUMERIC;
-            }
-            hunting_contact_table_column(t, HUNTING_CONTACT_Y_MM, n, y);
-            hunting_contact_table_column(t, HUNTING_CONTACT_DELTA_R_MM, n, y + n);
-            st = hunting_conicity_create_from_delta_r(con, n, y, y + n, c.method, max_amp, step);
-            free(y);
-        }
-        hunting_contact_table_free(t);
     }
-    if (st != HUNTING_OK) {
-        report_library_error(o->con_option, st);
-        return st == HUNTING_ENOMEM ? CLI_EXIT_NUMERIC : CLI_EXIT_USAGE;
+    if (st != HUNTING_OK) return geometry_failed(o, st);
+    int covered = 0;
+    hunting_geometry_flange_contact(o->geometry, &covered);
+    if (covered && !o->flange_given) {
+        /* the geometry carries the flange: a flange law would count it twice */
+        o->flange = "none";
+        o->flange_note = "the profile geometry covers flange contact";
     }
     return CLI_EXIT_OK;
+}
+
+void geometry_description(const struct cli_options *o, char *buf, size_t size)
+{
+    double eps = 0.0;
+    if (o->geometry == NULL) {
+        buf[0] = '\0';
+        return;
+    }
+    hunting_geometry_smoothing(o->geometry, &eps);
+    snprintf(buf, size, "%s way, smoothing length %g mm%s%s", hunting_way_name(o->way), eps,
+             o->flange_note != NULL ? ", flange law none: " : "",
+             o->flange_note != NULL ? o->flange_note : "");
 }

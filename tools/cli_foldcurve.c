@@ -89,13 +89,13 @@ static int compute_fold_curve(const struct cli_options *o, const hunting_system 
                               struct fold_result *r)
 {
     hunting_hopf_list *list = NULL;
-    hunting_cycle_options *opts = NULL;
+    hunting_options *opts = NULL, *fopts = NULL;
     hunting_cycle_branch *b = NULL;
     hunting_curve *c = NULL;
     size_t ilpc = HUNTING_FOLD_VN, k, nfold = 0;
     int rc = CLI_EXIT_OK, st;
 
-    if ((st = hunting_hopf_find(sys, HUNTING_WHEELSET_V, o->vmin, o->vmax, NULL, 0, &list)) != HUNTING_OK) {
+    if ((st = hunting_hopf_find(sys, HUNTING_WHEELSET_V, o->vmin, o->vmax, NULL, NULL, &list)) != HUNTING_OK) {
         report_library_error("fold-curve: Hopf point search failed", st);
         return CLI_EXIT_NUMERIC;
     }
@@ -105,10 +105,15 @@ static int compute_fold_curve(const struct cli_options *o, const hunting_system 
         rc = CLI_EXIT_NUMERIC;
         goto done;
     }
-    if ((st = hunting_cycle_options_create(&opts)) != HUNTING_OK ||
-        (st = hunting_cycle_options_wheelset(opts)) != HUNTING_OK ||
-        (st = hunting_cycle_options_set(opts, HUNTING_CYCLE_PMIN, o->vmin)) != HUNTING_OK ||
-        (st = hunting_cycle_options_set(opts, HUNTING_CYCLE_PMAX, o->vmax)) != HUNTING_OK) {
+    if ((st = hunting_options_create(&opts, HUNTING_ANALYSIS_CYCLES)) != HUNTING_OK ||
+        (st = hunting_options_wheelset(opts)) != HUNTING_OK ||
+        (st = hunting_options_set_double(opts, HUNTING_CYCLES_OPT_PMIN, o->vmin)) != HUNTING_OK ||
+        (st = hunting_options_set_double(opts, HUNTING_CYCLES_OPT_PMAX, o->vmax)) != HUNTING_OK ||
+        (st = hunting_options_create(&fopts, HUNTING_ANALYSIS_FOLD_CURVE)) != HUNTING_OK ||
+        (st = hunting_options_wheelset(fopts)) != HUNTING_OK ||
+        (st = hunting_options_set_int(fopts, HUNTING_FOLD_CURVE_OPT_NPTS, FOLD_STEPS)) != HUNTING_OK ||
+        (st = hunting_options_set_double(fopts, HUNTING_FOLD_CURVE_OPT_P1_MIN, o->vmin)) != HUNTING_OK ||
+        (st = hunting_options_set_double(fopts, HUNTING_FOLD_CURVE_OPT_P1_MAX, o->vmax)) != HUNTING_OK) {
         report_library_error("fold-curve: continuation options", st);
         rc = CLI_EXIT_NUMERIC;
         goto done;
@@ -134,7 +139,7 @@ static int compute_fold_curve(const struct cli_options *o, const hunting_system 
     }
     r->fold = o->fold_pick;
     r->vn_fold = o->fold_pick == 0;
-    st = hunting_fold_curve_from_cycle(sys, ip, b, ilpc, o->to, FOLD_STEPS, opts, &c);
+    st = hunting_fold_curve_from_cycle(sys, ip, b, ilpc, o->to, fopts, &c);
     if (c == NULL) {
         report_library_error("fold-curve: the fold of cycles could not be continued", st);
         rc = CLI_EXIT_NUMERIC;
@@ -170,7 +175,8 @@ static int compute_fold_curve(const struct cli_options *o, const hunting_system 
 done:
     hunting_curve_free(c);
     hunting_cycle_branch_free(b);
-    hunting_cycle_options_free(opts);
+    hunting_options_free(opts);
+    hunting_options_free(fopts);
     hunting_hopf_list_free(list);
     return rc;
 }

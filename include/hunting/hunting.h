@@ -6,6 +6,7 @@
 #include "export.h"
 #include "version.h"
 #include "error.h"
+#include "options.h"
 #include "system.h"
 #include "vehicle.h"
 #include "conicity.h"
@@ -19,5 +20,7 @@
 #include "twopar.h"
 #include "profile.h"
 #include "contact.h"
+#include "geometry.h"
+#include "life.h"
 
 #endif

@@ -2,6 +2,7 @@
  * point (the first fold of the cycle branch next to it) or from a fold of a
  * computed cycle branch, and continued in two parameters on the collocation
  * discretisation (cycles/lpc.c). */
+#include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -18,35 +19,65 @@
 
 
 /* Continue the fold of special point j of branch b in (p1, p2) towards
- * p2_to, the step in p2 at most about dp2; the points go to c. */
+ * p2_to, the step in p2 at most about dp2; the points go to c, the
+ * continuation steps are added to *steps.  opt: fold-curve options (NULL:
+ * defaults); prog: its callback. */
 static int fold_from_orbit(const char *func, const hunting_system *s, const hunting_cycle_branch *b,
                            size_t j, size_t ip2, double p2_to, double dp2, double p1min, double p1max,
-                           const hunting_cycle_options *opt, hunting_curve *c)
+                           const hunting_options *opt, const struct hx_progress *prog,
+                           hunting_curve *c, long long *steps)
 {
     struct hx_cycle_orbit orb;
     int rc = hx_cycle_special_orbit(b, j, &orb);
     if (rc) return rc;
-    double v[HUNTING_CYCLE_NOPTIONS];
-    hunting_cycle_options *def = NULL;
-    if (!opt) {
-        if ((rc = hunting_cycle_options_create(&def))) return rc;
-        opt = def;
-    }
-    for (int k = 0; k < HUNTING_CYCLE_NOPTIONS; k++) hunting_cycle_options_get(opt, k, &v[k]);
-    hunting_cycle_options_free(def);
-    struct hx_lpc_opts lo = {ip2, p1min, p1max, p2_to, v[HUNTING_CYCLE_PARAM_SCALE], dp2,
-                             0.5, 1e-6, 1.0, (size_t)v[HUNTING_CYCLE_MAX_POINTS] + 1,
-                             (size_t)v[HUNTING_CYCLE_MAX_STEPS], (long)v[HUNTING_CYCLE_MAX_EVALS],
-                             fmax(v[HUNTING_CYCLE_RTOL], 1e-12)};
+    const int an = HUNTING_ANALYSIS_FOLD_CURVE;
+    double ds0 = hx_opt_d(opt, an, HUNTING_FOLD_CURVE_OPT_CURVE_DS);
+    double dsmin = hx_opt_d(opt, an, HUNTING_FOLD_CURVE_OPT_CURVE_DS_MIN);
+    double dsmax = hx_opt_d(opt, an, HUNTING_FOLD_CURVE_OPT_CURVE_DS_MAX);
+    if (!(dsmin <= ds0 && ds0 <= dsmax))
+        return hx_fail(HUNTING_ERANGE, func, "curve_ds_min = %g <= curve_ds = %g <= curve_ds_max = %g fails",
+                       dsmin, ds0, dsmax);
+    struct hx_lpc_opts lo = {ip2, p1min, p1max, p2_to,
+                             hx_opt_d(opt, an, HUNTING_FOLD_CURVE_OPT_PARAM_SCALE), dp2, ds0, dsmin, dsmax,
+                             (size_t)hx_opt_i(opt, an, HUNTING_FOLD_CURVE_OPT_MAX_POINTS) + 1,
+                             (size_t)hx_opt_i(opt, an, HUNTING_FOLD_CURVE_OPT_MAX_STEPS),
+                             (long)hx_opt_i(opt, an, HUNTING_FOLD_CURVE_OPT_MAX_EVALS),
+                             fmax(hx_opt_d(opt, an, HUNTING_FOLD_CURVE_OPT_RTOL),
+                                  hx_opt_d(opt, an, HUNTING_FOLD_CURVE_OPT_CURVE_RTOL_MIN)),
+                             prog};
     long long ev[3] = {0, 0, 0};
-    return hx_lpc_curve(func, s, &orb, &lo, c, ev);
+    rc = hx_lpc_curve(func, s, &orb, &lo, c, ev);
+    *steps += ev[2];
+    return rc;
 }
 
 /* ---- the fold-of-cycles curve from a GH point ------------------------------------------ */
 
-int hunting_fold_curve(const hunting_system *s, size_t ip1, size_t ip2, double p1min, double p1max,
-                       const double *x0, const hunting_curve *hopf_curve, size_t igh, double p2_to,
-                       size_t npts, const hunting_cycle_options *opt, hunting_curve **out)
+/* The cycles' options of the fold curve's branches: the fold-curve options
+ * amplitude_component .. max_evals are cycles options of the same names
+ * (options.c). */
+static int cycle_options_of(const char *func, const hunting_options *opt, double p1min,
+                            double p1max, hunting_options **o)
+{
+    int rc = hunting_options_create(o, HUNTING_ANALYSIS_CYCLES);
+    const int an = HUNTING_ANALYSIS_FOLD_CURVE;
+    /* NULL: the defaults, which are the cycles' defaults */
+    for (size_t k = HUNTING_FOLD_CURVE_OPT_NPTS + 1; opt && !rc && k <= HUNTING_FOLD_CURVE_OPT_MAX_EVALS; k++) {
+        int id, type;
+        if ((rc = hunting_options_id(*o, hunting_options_name(opt, (int)k), &id)) ||
+            (rc = hunting_options_type(opt, (int)k, &type)))
+            break;
+        rc = type == HUNTING_OPTION_INT ? hunting_options_set_int(*o, id, hx_opt_i(opt, an, (int)k))
+                                        : hunting_options_set_double(*o, id, hx_opt_d(opt, an, (int)k));
+    }
+    if (!rc) rc = hunting_options_set_double(*o, HUNTING_CYCLES_OPT_PMIN, p1min);
+    if (!rc) rc = hunting_options_set_double(*o, HUNTING_CYCLES_OPT_PMAX, p1max);
+    if (rc) return hx_fail(rc, func, "the cycles' options: %s", hunting_last_error());
+    return HUNTING_OK;
+}
+
+int hunting_fold_curve(const hunting_system *s, const hunting_curve *hopf_curve, size_t igh,
+                       double p2_to, const hunting_options *opt, hunting_curve **out)
 {
     HX_CHECK_NULL(out);
     *out = NULL;
@@ -54,6 +85,16 @@ int hunting_fold_curve(const hunting_system *s, size_t ip1, size_t ip2, double p
     HX_CHECK_NULL(hopf_curve);
     const char *func = __func__;
     int rc;
+    struct hx_evals ev_mark;
+    hx_evals_now(&ev_mark);
+    if ((rc = hx_options_check(func, opt, HUNTING_ANALYSIS_FOLD_CURVE))) return rc;
+    if (!hopf_curve->is_hopf)
+        return hx_fail(HUNTING_EINVAL, func, "hopf_curve is not a Hopf curve (hunting_hopf_curve)");
+    size_t ip1 = hopf_curve->ip1, ip2 = hopf_curve->ip2;
+    double p1min = hopf_curve->p1min, p1max = hopf_curve->p1max;
+    const double *x0 = hopf_curve->x0;
+    size_t npts = (size_t)hx_opt_i(opt, HUNTING_ANALYSIS_FOLD_CURVE, HUNTING_FOLD_CURVE_OPT_NPTS);
+    struct hx_progress prog = hx_options_progress(opt, HUNTING_ANALYSIS_FOLD_CURVE);
     if (ip1 >= s->np || ip2 >= s->np || ip1 == ip2)
         return hx_fail(HUNTING_EINVAL, func, "parameter indices %zu, %zu must differ and be < %zu",
                        ip1, ip2, s->np);
@@ -73,7 +114,7 @@ int hunting_fold_curve(const hunting_system *s, size_t ip1, size_t ip2, double p
     if ((rc = hx_system_check_param(s, func, ip2, p2_to))) return rc;
 
     hunting_curve *c = hx_curve_new(func);
-    hunting_cycle_options *o = NULL;
+    hunting_options *o = NULL;
     hunting_cycle_branch *b = NULL;
     if (!c) return HUNTING_ENOMEM;
     double *par = malloc(s->np * sizeof *par);
@@ -83,14 +124,7 @@ int hunting_fold_curve(const hunting_system *s, size_t ip1, size_t ip2, double p
     }
     memcpy(par, s->p, s->np * sizeof *par);
     struct hunting_system view = hx_system_view(s, par);
-    if ((rc = hunting_cycle_options_create(&o))) goto fail;
-    for (int k = 0; opt && k < HUNTING_CYCLE_NOPTIONS; k++) {
-        double v;
-        hunting_cycle_options_get(opt, k, &v);
-        hunting_cycle_options_set(o, k, v);
-    }
-    hunting_cycle_options_set(o, HUNTING_CYCLE_PMIN, p1min);
-    hunting_cycle_options_set(o, HUNTING_CYCLE_PMAX, p1max);
+    if ((rc = cycle_options_of(func, opt, p1min, p1max, &o))) goto fail;
     {
         /* the GH point itself: amplitude 0, the frequency of the nearest
          * Hopf-curve point */
@@ -98,13 +132,14 @@ int hunting_fold_curve(const hunting_system *s, size_t ip1, size_t ip2, double p
         size_t k = gh->after < hopf_curve->count ? gh->after : hopf_curve->count - 1;
         pt.omega = hopf_curve->pts[k].omega;
         if ((rc = hx_curve_push(c, &pt))) goto fail;
+        if ((rc = hx_progress_report(func, &prog, 0.0, c->count))) goto done;
     }
     /* the first fold: the cycle branch from the Hopf point at the first
      * step of p2 off the GH point, continued to its first fold */
     double dp2 = (p2_to - gh->p2) / (double)npts, p2 = gh->p2 + dp2;
     hunting_hopf_list *h = NULL;
     par[ip2] = p2;
-    if ((rc = hx_hopf_find_p(func, s, ip1, par, p1min, p1max, x0, 0, &h))) goto fail;
+    if ((rc = hx_hopf_find_p(func, s, ip1, par, p1min, p1max, x0, NULL, &h))) goto fail;
     if (hunting_hopf_count(h) == 0) {
         hunting_hopf_list_free(h);
         goto done; /* no Hopf point: the curve ends at the GH point */
@@ -130,7 +165,13 @@ int hunting_fold_curve(const hunting_system *s, size_t ip1, size_t ip2, double p
     }
     rc = hunting_cycles_from_hopf(&view, ip1, h, best, o, &b);
     hunting_hopf_list_free(h);
-    if (rc == HUNTING_ENOMEM || rc == HUNTING_ECALLBACK || rc == HUNTING_EBUDGET) goto fail;
+    if (b) {
+        long long bs = 0;
+        hunting_cycle_evaluations(b, NULL, NULL, &bs);
+        c->nsteps += bs;
+    }
+    if (rc == HUNTING_ENOMEM) goto fail;
+    if (rc == HUNTING_ECALLBACK || rc == HUNTING_EBUDGET) goto done;
     size_t jf = SIZE_MAX;
     for (size_t j = 0; b && j < hunting_cycle_special_count(b) && jf == SIZE_MAX; j++) {
         int type;
@@ -141,25 +182,26 @@ int hunting_fold_curve(const hunting_system *s, size_t ip1, size_t ip2, double p
         rc = HUNTING_OK;
         goto done; /* no fold on this side of the GH point: the supercritical side */
     }
-    rc = fold_from_orbit(func, s, b, jf, ip2, p2_to, fabs(dp2), p1min, p1max, o, c);
+    rc = fold_from_orbit(func, s, b, jf, ip2, p2_to, fabs(dp2), p1min, p1max, opt, &prog, c, &c->nsteps);
     if (rc == HUNTING_ENOMEM) goto fail;
 done:
     hunting_cycle_branch_free(b);
-    hunting_cycle_options_free(o);
+    hunting_options_free(o);
     free(par);
+    hx_evals_since(&ev_mark, &c->ev);
     *out = c;
     return rc;
 fail:
     hunting_cycle_branch_free(b);
-    hunting_cycle_options_free(o);
+    hunting_options_free(o);
     free(par);
     hunting_curve_free(c);
     return rc;
 }
 
 int hunting_fold_curve_from_cycle(const hunting_system *s, size_t ip2, const hunting_cycle_branch *b,
-                                  size_t ilpc, double p2_to, size_t npts,
-                                  const hunting_cycle_options *opt, hunting_curve **out)
+                                  size_t ilpc, double p2_to, const hunting_options *opt,
+                                  hunting_curve **out)
 {
     HX_CHECK_NULL(out);
     *out = NULL;
@@ -167,6 +209,12 @@ int hunting_fold_curve_from_cycle(const hunting_system *s, size_t ip2, const hun
     HX_CHECK_NULL(b);
     const char *func = __func__;
     int rc;
+    struct hx_evals ev_mark;
+    hx_evals_now(&ev_mark);
+    const int an = HUNTING_ANALYSIS_FOLD_CURVE;
+    if ((rc = hx_options_check(func, opt, an))) return rc;
+    size_t npts = (size_t)hx_opt_i(opt, an, HUNTING_FOLD_CURVE_OPT_NPTS);
+    struct hx_progress prog = hx_options_progress(opt, an);
     const hunting_cycle_branch *vb = b;
     size_t j = ilpc;
     if (ilpc == HUNTING_FOLD_VN) {
@@ -189,19 +237,18 @@ int hunting_fold_curve_from_cycle(const hunting_system *s, size_t ip2, const hun
         return rc;
     if (npts < 2) return hx_fail(HUNTING_ERANGE, func, "npts = %zu must be >= 2", npts);
     if (p2_to == orb.par[ip2]) return hx_fail(HUNTING_ERANGE, func, "p2_to equals the branch's p2");
-    double pmin = -INFINITY, pmax = INFINITY;
-    if (opt) {
-        hunting_cycle_options_get(opt, HUNTING_CYCLE_PMIN, &pmin);
-        hunting_cycle_options_get(opt, HUNTING_CYCLE_PMAX, &pmax);
-    }
+    double pmin = hx_opt_d(opt, an, HUNTING_FOLD_CURVE_OPT_P1_MIN);
+    double pmax = hx_opt_d(opt, an, HUNTING_FOLD_CURVE_OPT_P1_MAX);
+    if (!(pmin < pmax)) return hx_fail(HUNTING_ERANGE, func, "p1_min = %g is not < p1_max = %g", pmin, pmax);
     hunting_curve *c = hx_curve_new(func);
     if (!c) return HUNTING_ENOMEM;
     rc = fold_from_orbit(func, s, vb, j, ip2, p2_to, fabs(p2_to - orb.par[ip2]) / (double)npts, pmin, pmax,
-                         opt, c);
+                         opt, &prog, c, &c->nsteps);
     if (rc == HUNTING_ENOMEM || c->count == 0) {
         hunting_curve_free(c);
         return rc ? rc : hx_fail(HUNTING_ECONVERGE, func, "no fold cycle at the start");
     }
+    hx_evals_since(&ev_mark, &c->ev);
     *out = c;
     return rc;
 }

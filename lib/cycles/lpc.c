@@ -52,6 +52,8 @@ struct lpc {
     /* the curve */
     hunting_curve *c;
     size_t since_adapt;
+    const struct hx_progress *prog;
+    double p2_start;
     int adapt, restart, stop;
     double *ulast, *tlast, ds_last;
     double *ext;
@@ -258,6 +260,8 @@ static double amplitude_at(struct lpc *L, const double *U)
     return fmax(L->ext[n + k] - L->xeq[k], L->xeq[k] - L->ext[k]);
 }
 
+static int report(struct lpc *L, double p2);
+
 static int pr_event(void *ctx, const struct hx_cont_point *pt, double *u_sw, double *t_sw)
 {
     (void)u_sw;
@@ -290,6 +294,7 @@ static int pr_event(void *ctx, const struct hx_cont_point *pt, double *u_sw, dou
                              amplitude_at(L, pt->u)};
     if ((rc = hx_curve_push(L->c, &cp))) return rc;
     L->stop = 1;
+    if ((rc = report(L, pt->u[N]))) return rc;
     return HX_CONT_STOP;
 }
 
@@ -300,6 +305,15 @@ static void set_border(struct lpc *L, const double *w)
     double nn = 0;
     for (size_t k = 0; k < N; k++) nn += (w[k] / L->S[k]) * (w[k] / L->S[k]);
     for (size_t k = 0; k < N; k++) L->cvec[k] = w[k] / (L->S[k] * L->S[k] * nn);
+}
+
+/* the progress callback after a point of the curve at p2 */
+static int report(struct lpc *L, double p2)
+{
+    if (!L->prog) return HUNTING_OK;
+    double span = L->p2_to - L->p2_start;
+    double f = span != 0.0 ? (p2 - L->p2_start) / span : -1.0;
+    return hx_progress_report(L->func, L->prog, f >= 0.0 && f <= 1.0 ? f : -1.0, L->c->count);
 }
 
 static int pr_point(void *ctx, const struct hx_cont_point *pt)
@@ -315,6 +329,7 @@ static int pr_point(void *ctx, const struct hx_cont_point *pt)
                                  amplitude_at(L, pt->u)};
         if ((rc = hx_curve_push(L->c, &cp))) return rc;
         L->since_adapt++;
+        if ((rc = report(L, pt->u[N]))) return rc;
     }
     L->restart = 0;
     if (pt->kind != HX_CONT_PT_START) L->ds_last = pt->ds;
@@ -364,6 +379,8 @@ int hx_lpc_curve(const char *func, const hunting_system *s, const struct hx_cycl
     L.c = c;
     L.max_evals = lo->max_evals;
     L.p2_to = lo->p2_to;
+    L.p2_start = o->par[lo->ip2];
+    L.prog = lo->prog;
     if ((rc = hx_colloc_init(&L.cc[0], s, o->ipar, ntst, o->ncol, o->par))) return rc;
     if ((rc = hx_colloc_init(&L.cc[1], s, o->ipar, ntst, o->ncol, o->par))) {
         hx_colloc_free(&L.cc[0]);

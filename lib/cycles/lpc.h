@@ -35,6 +35,7 @@
 
 #include <stddef.h>
 #include "analyses/curve.h"
+#include "core/options.h"
 #include "hunting/cycles.h"
 
 /* A cycle of a branch at one of its special points, for a restart. */
@@ -67,6 +68,7 @@ struct hx_lpc_opts {
     size_t max_points, max_steps;
     long max_evals;            /* model evaluations (rhs + Jacobians) */
     double rtol;               /* Newton: weighted step <= rtol (1 + |u|) */
+    const struct hx_progress *prog; /* called after every point (NULL: none) */
 };
 
 /* Continue the fold of cycles through orbit o (a fold in parameter o->ipar
@@ -74,7 +76,8 @@ struct hx_lpc_opts {
  * appending the points (p1, p2, omega = 2 pi / T, amplitude) and the
  * codimension-two points (LPPD, LPNS, CPC; and END at p2_to) to c.  evals:
  * rhs, Jacobian evaluations and continuation steps added (3 values).
- * Statuses as hx_cont_run; the points so far are in c whatever the status. */
+ * Statuses as hx_cont_run (HUNTING_ECANCELLED when lo->prog asked to stop);
+ * the points so far are in c whatever the status. */
 int hx_lpc_curve(const char *func, const hunting_system *s, const struct hx_cycle_orbit *o,
                  const struct hx_lpc_opts *lo, hunting_curve *c, long long *evals);
 
