@@ -90,14 +90,14 @@ static double vn_at(hunting_system *sys, size_t ip2, double p2)
     check(hunting_options_wheelset(o), "opt");
     check(hunting_options_set_int(o, HUNTING_CYCLES_OPT_PD_DEPTH, 0), "opt");
     check(hunting_cycles_from_hopf(sys, HUNTING_WHEELSET_V, h, 0, o, &b), "cycles");
-    int found, at_fold;
+    int found, why;
     double vn = NAN;
-    check(hunting_cycle_nonlinear_critical(b, &found, &vn, NULL, &at_fold), "V_N");
+    check(hunting_cycle_nonlinear_critical(b, &found, &vn, NULL, &why, NULL), "V_N");
     hunting_cycle_branch_free(b);
     hunting_options_free(o);
     hunting_hopf_list_free(h);
     check(hunting_system_set_param(sys, ip2, old), "param");
-    return found && at_fold ? vn : NAN;
+    return found && why == HUNTING_VN_FOLD ? vn : NAN;
 }
 
 /* The fold's speed where a curve from the V_N fold of b ends: at p2. */
@@ -192,14 +192,14 @@ int main(int argc, char **argv)
             check(hunting_cycles_from_hopf(sys, HUNTING_WHEELSET_V, h, 0, o, &b), "cycles");
             double t = cpu() - t0;
             total[r] += t;
-            int found, at_fold;
+            int found, why;
             double vn;
             long long nrhs, njac;
-            check(hunting_cycle_nonlinear_critical(b, &found, &vn, NULL, &at_fold), "V_N");
+            check(hunting_cycle_nonlinear_critical(b, &found, &vn, NULL, &why, NULL), "V_N");
             check(hunting_cycle_evaluations(b, &nrhs, &njac, NULL), "evaluations");
             char settings[40], vns[32];
             snprintf(settings, sizeof settings, "NTST %d, NCOL 5", (int)ntst[r]);
-            if (found) snprintf(vns, sizeof vns, "%.10f%s", vn, at_fold ? "" : "*");
+            if (found) snprintf(vns, sizeof vns, "%.10f%s", vn, why == HUNTING_VN_FOLD ? "" : "*");
             else snprintf(vns, sizeof vns, "none");
             /* the points and special points of the period-2 branches included */
             size_t np = hunting_cycle_count(b), nsp = hunting_cycle_special_count(b);

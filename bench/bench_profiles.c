@@ -148,7 +148,7 @@ int main(void)
                 hunting_hopf_lyapunov(h, 0, &l1, NULL);
                 if (check(hunting_cycles_from_hopf(s, HUNTING_WHEELSET_V, h, 0, co, &b), "cycles") ==
                     HUNTING_OK)
-                    hunting_cycle_nonlinear_critical(b, &found, &vn, NULL, NULL);
+                    hunting_cycle_nonlinear_critical(b, &found, &vn, NULL, NULL, NULL);
             }
             double t3 = cpu();
             hunting_geometry_smoothing(g, &eps);

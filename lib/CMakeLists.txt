@@ -31,6 +31,7 @@ set(HUNTING_SOURCES
   cycles/cycles.c
   cycles/cyclestate.c
   cycles/lpc.c
+  report/report.c
   analyses/lyapunov2.c
   analyses/curve.c
   analyses/hcpoint.c

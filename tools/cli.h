@@ -191,7 +191,7 @@ void json_hopf_array(const struct hopf_row *rows, size_t n);
 int run_hopf(const struct cli_options *o);
 int run_eig(const struct cli_options *o);
 int run_cycles(const struct cli_options *o);     /* cli_cycles.c */
-/* The cycles command's V_H (first Hopf point), l1, type and V_N of sys. */
+/* The cycles command's V_H (the report's critical Hopf point), l1, type and V_N of sys. */
 struct cycles_summary {
     int have_hopf, type, vn_found, failed;
     double vh, l1, vn;

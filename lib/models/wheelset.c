@@ -233,3 +233,8 @@ int hunting_wheelset_create_geometry(hunting_system **out, const hunting_vehicle
     if (way == HUNTING_WAY_PAPER) dr = td = NULL;
     return ws_create(out, vehicle, lam, dr, td, flange, speed, __func__);
 }
+
+int hx_system_is_wheelset(const hunting_system *s)
+{
+    return s != NULL && s->ops == &ws_ops;
+}
