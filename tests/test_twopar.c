@@ -71,6 +71,21 @@ static void test_bautin_gh(void **state)
     }
 }
 
+/* The Bautin system's Hopf curve in (beta1, beta2) over beta2 in [-0.3,
+ * 0.4] and the index of its GH point. */
+static size_t bautin_hopf_curve(const hunting_system *s, hunting_curve **hc)
+{
+    assert_ok(hopf_curve_sc(s, 0, 1, -1.0, 1.0, NULL, -0.3, 0.4, 1.0, 1.0, 0, hc));
+    size_t igh = 99;
+    for (size_t j = 0; j < hunting_curve_special_count(*hc); j++) {
+        int type;
+        assert_ok(hunting_curve_special(*hc, j, &type, NULL, NULL, NULL, NULL, NULL));
+        if (type == HUNTING_CURVE_GH) igh = j;
+    }
+    assert_true(igh != 99);
+    return igh;
+}
+
 /* Bautin: the fold-of-cycles curve from the GH point is beta1 = beta2^2/(4 s)
  * with |w|^2 = -beta2 / (2 s) (docs/model.md). */
 static void test_bautin_fold_curve(void **state)
@@ -80,14 +95,7 @@ static void test_bautin_fold_curve(void **state)
     hunting_system *s;
     assert_ok(oracle_make(&s, ORACLE_BAUTIN, 3, pv));
     hunting_curve *hc, *fc;
-    assert_ok(hopf_curve_sc(s, 0, 1, -1.0, 1.0, NULL, -0.3, 0.4, 1.0, 1.0, 0, &hc));
-    size_t igh = 99;
-    for (size_t j = 0; j < hunting_curve_special_count(hc); j++) {
-        int type;
-        assert_ok(hunting_curve_special(hc, j, &type, NULL, NULL, NULL, NULL, NULL));
-        if (type == HUNTING_CURVE_GH) igh = j;
-    }
-    assert_true(igh != 99);
+    size_t igh = bautin_hopf_curve(s, &hc);
     hunting_options *o;
     assert_ok(hunting_options_create(&o, HUNTING_ANALYSIS_CYCLES));
     assert_ok(hunting_options_set_double(o, HUNTING_CYCLES_OPT_RTOL, 1e-12));
@@ -239,14 +247,7 @@ static void test_fold_curve_progress_and_evaluations(void **state)
     assert_ok(hunting_system_set_d2(s, bautin_d2));
     assert_ok(hunting_system_set_d3(s, bautin_d3));
     hunting_curve *hc, *fc = NULL;
-    assert_ok(hopf_curve_sc(s, 0, 1, -1.0, 1.0, NULL, -0.3, 0.4, 1.0, 1.0, 0, &hc));
-    size_t igh = 99;
-    for (size_t j = 0; j < hunting_curve_special_count(hc); j++) {
-        int type;
-        assert_ok(hunting_curve_special(hc, j, &type, NULL, NULL, NULL, NULL, NULL));
-        if (type == HUNTING_CURVE_GH) igh = j;
-    }
-    assert_true(igh != 99);
+    size_t igh = bautin_hopf_curve(s, &hc);
     hunting_options *co, *o;
     assert_ok(hunting_options_create(&co, HUNTING_ANALYSIS_CYCLES));
     assert_ok(hunting_options_set_double(co, HUNTING_CYCLES_OPT_RTOL, 1e-12));
