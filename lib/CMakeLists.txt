@@ -32,6 +32,7 @@ set(HUNTING_SOURCES
   cycles/colloc.c
   cycles/cycles.c
   cycles/cyclestate.c
+  cycles/lpc.c
   report/report.c
   analyses/lyapunov2.c
   analyses/curve.c

@@ -10,6 +10,10 @@
 #include "cycle_helpers.h"
 #include "hunting/hunting.h"
 
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
 static hunting_cycle_branch *wheelset_branch(hunting_system *s, double pmax, double ntst, double ncol)
 {
     hunting_options *o = options(5.0, pmax);
@@ -269,6 +273,22 @@ static void test_50k_period_two(void **state)
     assert_ok(hunting_cycle_special(sub, ns - 1, &type, &p, NULL, NULL, NULL));
     assert_int_equal(type, HUNTING_CYCLE_PD);
     assert_true(p == p_other);
+    /* the parameter turns where the branch meets its parent (a pitchfork of
+     * the doubled system): no fold of cycles is reported in that step, and
+     * no window of zero width or beyond the junction appears (0.3.0 had
+     * "LPC 52.4403" and a window [52.4403 (range), 52.4403 (PD)]) */
+    if (ns >= 2) {
+        double pp;
+        assert_ok(hunting_cycle_special(sub, ns - 2, &type, &pp, NULL, NULL, NULL));
+        assert_false(type == HUNTING_CYCLE_LPC && fabs(pp - p_other) < 1e-4);
+    }
+    for (size_t j = 0; j < hunting_cycle_window_count(sub); j++) {
+        double lo, hi;
+        int ft, tt;
+        assert_ok(hunting_cycle_window(sub, j, &lo, &hi, &ft, &tt));
+        assert_true(hi > lo);
+        assert_false(ft == HUNTING_CYCLE_RANGE || tt == HUNTING_CYCLE_RANGE);
+    }
     /* a stable period-2 cycle in simulation: the middle of the widest stable window */
     double wbest = 0, wlo = 0, whi = 0;
     for (size_t j = 0; j < hunting_cycle_window_count(sub); j++) {
@@ -323,6 +343,84 @@ static void test_50k_period_two(void **state)
     hunting_system_free(s);
 }
 
+/* The fold-of-cycles curve of lma-100k in (v, lam_scale), continued from
+ * the V_N fold at lam_scale = 1, passes through the V_N of one-parameter
+ * branches computed independently at three other values of lam_scale (the
+ * curve ends exactly on each value: one curve per value). */
+static void test_fold_curve_through_vn(void **state)
+{
+    (void)state;
+    hunting_system *s = wheelset_preset("lma-100k");
+    size_t ip2 = HUNTING_WHEELSET_LAM_SCALE;
+    hunting_cycle_branch *b0 = wheelset_branch(s, 200.0, 60, 5);
+    hunting_options *o = options(5.0, 200.0);
+    assert_ok(hunting_options_wheelset(o));
+    assert_ok(hunting_options_set_int(o, HUNTING_CYCLES_OPT_PD_DEPTH, 0));
+    const double lam[3] = {0.95, 0.9, 0.82};
+    for (int k = 0; k < 3; k++) {
+        hunting_curve *c = NULL;
+        assert_ok(fold_from_cycle_n(s, ip2, b0, HUNTING_FOLD_VN, lam[k], 10, o, &c));
+        size_t nc = hunting_curve_count(c);
+        assert_true(nc >= 11);
+        double v1, p2, w, amp;
+        assert_ok(hunting_curve_point(c, nc - 1, &v1, &p2, NULL, &w, NULL, NULL));
+        assert_ok(hunting_curve_amplitude(c, nc - 1, &amp));
+        assert_true(p2 == lam[k]);
+        /* the independent computation at lam_scale = lam[k] */
+        assert_ok(hunting_system_set_param(s, ip2, lam[k]));
+        hunting_cycle_branch *b = wheelset_branch(s, 200.0, 60, 5);
+        int found, why;
+        double vn, avn;
+        assert_ok(hunting_cycle_nonlinear_critical(b, &found, &vn, &avn, &why, NULL));
+        assert_true(found && why == HUNTING_VN_FOLD);
+        double T = NAN;
+        for (size_t j = 0; j < hunting_cycle_special_count(b); j++) {
+            int type;
+            double p, Tj;
+            assert_ok(hunting_cycle_special(b, j, &type, &p, &Tj, NULL, NULL));
+            if (type == HUNTING_CYCLE_LPC && p == vn) T = Tj;
+        }
+        print_message("lam_scale = %.2f: fold curve v = %.10f m/s (T %.10f s, %.6f mm), one-parameter V_N = "
+                      "%.10f m/s (T %.10f s, %.6f mm)\n", lam[k], v1, 2 * M_PI / w, 1e3 * amp, vn, T, 1e3 * avn);
+        assert_close(v1, vn, 1e-6);
+        assert_close(2 * M_PI / w, T, 1e-6);
+        assert_close(amp, avn, 1e-5);
+        hunting_cycle_branch_free(b);
+        hunting_curve_free(c);
+        assert_ok(hunting_system_set_param(s, ip2, 1.0));
+    }
+    /* a fold that is not V_N, asked for by its index: the upper fold */
+    {
+        size_t jup = SIZE_MAX;
+        int found, why;
+        double vn;
+        assert_ok(hunting_cycle_nonlinear_critical(b0, &found, &vn, NULL, &why, NULL));
+        for (size_t j = 0; j < hunting_cycle_special_count(b0); j++) {
+            int type;
+            double p;
+            assert_ok(hunting_cycle_special(b0, j, &type, &p, NULL, NULL, NULL));
+            if (type == HUNTING_CYCLE_LPC && p != vn) jup = j;
+        }
+        hunting_curve *c = NULL;
+        if (jup != SIZE_MAX) {
+            assert_ok(fold_from_cycle_n(s, ip2, b0, jup, 0.95, 5, o, &c));
+            double v1;
+            assert_ok(hunting_curve_point(c, 0, &v1, NULL, NULL, NULL, NULL, NULL));
+            assert_true(v1 > vn);
+            hunting_curve_free(c);
+        }
+        /* not a fold */
+        assert_status(fold_from_cycle_n(s, ip2, b0, hunting_cycle_special_count(b0), 0.95, 5, o, &c),
+                      HUNTING_EINVAL);
+        assert_null(c);
+        assert_status(fold_from_cycle_n(s, HUNTING_WHEELSET_V, b0, HUNTING_FOLD_VN, 0.95, 5, o, &c),
+                      HUNTING_EINVAL);
+    }
+    hunting_options_free(o);
+    hunting_cycle_branch_free(b0);
+    hunting_system_free(s);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -331,6 +429,7 @@ int main(void)
         cmocka_unit_test(test_50k_stable_window),
         cmocka_unit_test(test_50k_period_two),
         cmocka_unit_test(D8_stiff_flange_budget),
+        cmocka_unit_test(test_fold_curve_through_vn),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -470,6 +470,9 @@ static void test_hopf_cycles(void **state)
     NUL(hunting_fold_curve(NULL, cv, 0, 2.0, NULL, &c2));
     NUL(hunting_fold_curve(s, NULL, 0, 2.0, NULL, &c2));
     NUL(hunting_fold_curve(s, cv, 0, 2.0, NULL, NULL));
+    NUL(hunting_fold_curve_from_cycle(NULL, 1, NULL, HUNTING_FOLD_VN, 2.0, NULL, &c2));
+    NUL(hunting_fold_curve_from_cycle(s, 1, NULL, HUNTING_FOLD_VN, 2.0, NULL, &c2));
+    NUL(hunting_fold_curve_from_cycle(s, 1, NULL, HUNTING_FOLD_VN, 2.0, NULL, NULL));
     NUL(hunting_curve_amplitude(NULL, 0, &p));
     NUL(hunting_curve_amplitude(cv, 0, NULL));
     hunting_curve_free(NULL);

@@ -137,6 +137,12 @@ static void test_enums_match_names(void **state)
         {HUNTING_ANALYSIS_FOLD_CURVE, HUNTING_FOLD_CURVE_OPT_NCOL, "ncol"},
         {HUNTING_ANALYSIS_FOLD_CURVE, HUNTING_FOLD_CURVE_OPT_MAX_STEPS, "max_steps"},
         {HUNTING_ANALYSIS_FOLD_CURVE, HUNTING_FOLD_CURVE_OPT_MAX_EVALS, "max_evals"},
+        {HUNTING_ANALYSIS_FOLD_CURVE, HUNTING_FOLD_CURVE_OPT_CURVE_DS, "curve_ds"},
+        {HUNTING_ANALYSIS_FOLD_CURVE, HUNTING_FOLD_CURVE_OPT_CURVE_DS_MIN, "curve_ds_min"},
+        {HUNTING_ANALYSIS_FOLD_CURVE, HUNTING_FOLD_CURVE_OPT_CURVE_DS_MAX, "curve_ds_max"},
+        {HUNTING_ANALYSIS_FOLD_CURVE, HUNTING_FOLD_CURVE_OPT_CURVE_RTOL_MIN, "curve_rtol_min"},
+        {HUNTING_ANALYSIS_FOLD_CURVE, HUNTING_FOLD_CURVE_OPT_P1_MIN, "p1_min"},
+        {HUNTING_ANALYSIS_FOLD_CURVE, HUNTING_FOLD_CURVE_OPT_P1_MAX, "p1_max"},
         {HUNTING_ANALYSIS_MAP, HUNTING_MAP_OPT_P2_MIN, "p2_min"},
         {HUNTING_ANALYSIS_MAP, HUNTING_MAP_OPT_P2_MAX, "p2_max"},
         {HUNTING_ANALYSIS_MAP, HUNTING_MAP_OPT_N2, "n2"},
@@ -454,34 +460,6 @@ static void test_evaluation_counters(void **state)
 }
 
 /* ---- progress and cancel ----------------------------------------------------------- */
-
-struct prog {
-    int analysis;
-    size_t stop_at;   /* cancel when told of this many points (0: never) */
-    size_t calls, last;
-    int monotonic, fraction_ok;
-    double last_fraction;
-};
-
-static int progress(int analysis, double fraction, size_t points, void *user)
-{
-    struct prog *p = user;
-    if (analysis != p->analysis) p->fraction_ok = 0;
-    if (!(fraction == -1.0 || (fraction >= 0.0 && fraction <= 1.0))) p->fraction_ok = 0;
-    if (points < p->last) p->monotonic = 0;
-    p->calls++;
-    p->last = points;
-    p->last_fraction = fraction;
-    return p->stop_at && points >= p->stop_at ? 7 : 0;
-}
-
-static void prog_init(struct prog *p, int analysis, size_t stop_at)
-{
-    memset(p, 0, sizeof *p);
-    p->analysis = analysis;
-    p->stop_at = stop_at;
-    p->monotonic = p->fraction_ok = 1;
-}
 
 static void test_cancel_cycles(void **state)
 {

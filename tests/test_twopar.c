@@ -71,6 +71,21 @@ static void test_bautin_gh(void **state)
     }
 }
 
+/* The Bautin system's Hopf curve in (beta1, beta2) over beta2 in [-0.3,
+ * 0.4] and the index of its GH point. */
+static size_t bautin_hopf_curve(const hunting_system *s, hunting_curve **hc)
+{
+    assert_ok(hopf_curve_sc(s, 0, 1, -1.0, 1.0, NULL, -0.3, 0.4, 1.0, 1.0, 0, hc));
+    size_t igh = 99;
+    for (size_t j = 0; j < hunting_curve_special_count(*hc); j++) {
+        int type;
+        assert_ok(hunting_curve_special(*hc, j, &type, NULL, NULL, NULL, NULL, NULL));
+        if (type == HUNTING_CURVE_GH) igh = j;
+    }
+    assert_true(igh != 99);
+    return igh;
+}
+
 /* Bautin: the fold-of-cycles curve from the GH point is beta1 = beta2^2/(4 s)
  * with |w|^2 = -beta2 / (2 s) (docs/model.md). */
 static void test_bautin_fold_curve(void **state)
@@ -80,20 +95,16 @@ static void test_bautin_fold_curve(void **state)
     hunting_system *s;
     assert_ok(oracle_make(&s, ORACLE_BAUTIN, 3, pv));
     hunting_curve *hc, *fc;
-    assert_ok(hopf_curve_sc(s, 0, 1, -1.0, 1.0, NULL, -0.3, 0.4, 1.0, 1.0, 0, &hc));
-    size_t igh = 99;
-    for (size_t j = 0; j < hunting_curve_special_count(hc); j++) {
-        int type;
-        assert_ok(hunting_curve_special(hc, j, &type, NULL, NULL, NULL, NULL, NULL));
-        if (type == HUNTING_CURVE_GH) igh = j;
-    }
-    assert_true(igh != 99);
+    size_t igh = bautin_hopf_curve(s, &hc);
     hunting_options *o;
     assert_ok(hunting_options_create(&o, HUNTING_ANALYSIS_CYCLES));
     assert_ok(hunting_options_set_double(o, HUNTING_CYCLES_OPT_RTOL, 1e-12));
     assert_ok(fold_curve_n(s, hc, igh, 0.5, 5, o, &fc));
-    assert_int_equal(hunting_curve_count(fc), 6);
-    for (size_t i = 0; i < 6; i++) {
+    size_t nfc = hunting_curve_count(fc);
+    /* continued in p2 with steps of at most 0.1: at least 6 points, the last
+     * exactly at p2 = 0.5 (an END point) */
+    assert_true(nfc >= 6);
+    for (size_t i = 0; i < nfc; i++) {
         double b1, b2, amp, w;
         assert_ok(hunting_curve_point(fc, i, &b1, &b2, NULL, &w, NULL, NULL));
         assert_ok(hunting_curve_amplitude(fc, i, &amp));
@@ -102,9 +113,18 @@ static void test_bautin_fold_curve(void **state)
             assert_near(b2, 0.0, 1e-10);
             continue;
         }
+        if (i + 1 == nfc) assert_true(b2 == 0.5);
         assert_close(b1, b2 * b2 / (4 * pv[2]), 1e-8);
         assert_close(amp, sqrt(-b2 / (2 * pv[2])), 1e-6);
         assert_close(w, 1.0, 1e-8);
+    }
+    assert_int_equal(hunting_curve_special_count(fc), 1);
+    {
+        int type;
+        size_t after;
+        assert_ok(hunting_curve_special(fc, 0, &type, NULL, NULL, NULL, NULL, &after));
+        assert_int_equal(type, HUNTING_CURVE_END);
+        assert_int_equal(after, nfc - 1);
     }
     /* towards the supercritical side there is no fold: the curve ends at once */
     hunting_curve_free(fc);
@@ -114,6 +134,235 @@ static void test_bautin_fold_curve(void **state)
     assert_status(fold_curve_n(s, hc, 99, 0.5, 3, o, &fc), HUNTING_EINVAL);
     hunting_options_free(o);
     hunting_curve_free(hc);
+    hunting_system_free(s);
+}
+
+/* A cusp of cycles: x' = x g - y, y' = x + y g, g = b1 + b2 rho + c rho^2 -
+ * rho^3, rho = x^2 + y^2.  Cycles: g(rho) = 0, period 2 pi; folds where
+ * also g'(rho) = 0: b2 = 3 rho^2 - 2 c rho, b1 = c rho^2 - 2 rho^3; two
+ * folds meet at the cusp rho = c/3, (b1, b2) = (c^3/27, -c^2/3), where b2
+ * is least along the fold curve. */
+static int cusp_rhs(const double *x, const double *p, double *f, void *user)
+{
+    (void)user;
+    double rho = x[0] * x[0] + x[1] * x[1];
+    double g = p[0] + p[1] * rho + p[2] * rho * rho - rho * rho * rho;
+    f[0] = x[0] * g - x[1];
+    f[1] = x[1] * g + x[0];
+    return 0;
+}
+
+static void test_fold_curve_cusp(void **state)
+{
+    (void)state;
+    const char *names[3] = {"b1", "b2", "c"};
+    double pv[3] = {-0.05, -0.2, 1.0}, x0[2] = {0, 0};
+    hunting_system *s;
+    assert_ok(hunting_system_create(&s, 2, 3, names, pv, cusp_rhs, NULL));
+    hunting_options *o;
+    assert_ok(hunting_options_create(&o, HUNTING_ANALYSIS_CYCLES));
+    assert_ok(hunting_options_set_double(o, HUNTING_CYCLES_OPT_PMIN, -0.1));
+    assert_ok(hunting_options_set_double(o, HUNTING_CYCLES_OPT_PMAX, 0.1));
+    assert_ok(hunting_options_set_double(o, HUNTING_CYCLES_OPT_MAX_AMPLITUDE, 1.0));
+    assert_ok(hunting_options_set_double(o, HUNTING_CYCLES_OPT_RTOL, 1e-12));
+    assert_ok(hunting_options_set_double(o, HUNTING_CYCLES_OPT_DS_MAX, 0.1));
+    hunting_hopf_list *h;
+    hunting_cycle_branch *b;
+    assert_ok(hunting_hopf_find(s, 0, -0.1, 0.1, x0, 0, &h));
+    assert_int_equal(hunting_hopf_count(h), 1);
+    assert_ok(hunting_cycles_from_hopf(s, 0, h, 0, o, &b));
+    /* the first fold (rho = 0.1225 at b2 = -0.2) */
+    size_t j0 = SIZE_MAX, nlpc = 0;
+    for (size_t j = 0; j < hunting_cycle_special_count(b); j++) {
+        int type;
+        assert_ok(hunting_cycle_special(b, j, &type, NULL, NULL, NULL, NULL));
+        if (type != HUNTING_CYCLE_LPC) continue;
+        if (j0 == SIZE_MAX) j0 = j;
+        nlpc++;
+    }
+    assert_int_equal(nlpc, 2);
+    hunting_curve *c = NULL;
+    assert_ok(fold_from_cycle_n(s, 1, b, j0, -0.5, 10, o, &c));
+    size_t nc = hunting_curve_count(c);
+    for (size_t i = 0; i < nc; i++) {
+        double b1, b2, w, amp;
+        assert_ok(hunting_curve_point(c, i, &b1, &b2, NULL, &w, NULL, NULL));
+        assert_ok(hunting_curve_amplitude(c, i, &amp));
+        double rho = amp * amp;
+        assert_close(b2, 3 * rho * rho - 2 * rho, 1e-8);
+        assert_close(b1, rho * rho - 2 * rho * rho * rho, 1e-8);
+        assert_close(w, 1.0, 1e-9);
+    }
+    /* it ends at the cusp, reported as CPC, before p2 = -0.5 */
+    assert_int_equal(hunting_curve_special_count(c), 1);
+    int type;
+    double b1, b2;
+    size_t after;
+    assert_ok(hunting_curve_special(c, 0, &type, &b1, &b2, NULL, NULL, &after));
+    assert_int_equal(type, HUNTING_CURVE_CPC);
+    assert_string_equal(hunting_curve_special_name(type), "CPC");
+    assert_int_equal(after, nc - 1);
+    print_message("cusp of cycles at b1 = %.12f, b2 = %.12f (closed form %.12f, %.12f), %zu points\n", b1, b2,
+                  1.0 / 27, -1.0 / 3, nc);
+    assert_close(b1, 1.0 / 27.0, 1e-8);
+    assert_close(b2, -1.0 / 3.0, 1e-8);
+    hunting_curve_free(c);
+    hunting_cycle_branch_free(b);
+    hunting_hopf_list_free(h);
+    hunting_options_free(o);
+    hunting_system_free(s);
+}
+
+/* The fold curves' progress callback (after every point, cancel keeps
+ * exactly those points) and evaluation counters (equal to what counting
+ * callbacks saw), on the Bautin fold curve (closed form above) from its GH
+ * point and on the cusp of cycles from a fold of a branch. */
+static long long n_rhs, n_jac;
+static int counting_bautin_rhs(const double *x, const double *p, double *f, void *user)
+{
+    (void)user;
+    n_rhs++;
+    return bautin_rhs(x, p, f, NULL);
+}
+static int counting_bautin_jac(const double *x, const double *p, double *J, void *user)
+{
+    (void)user;
+    n_jac++;
+    return bautin_jac(x, p, J, NULL);
+}
+static int counting_cusp_rhs(const double *x, const double *p, double *f, void *user)
+{
+    n_rhs++;
+    return cusp_rhs(x, p, f, user);
+}
+
+static void test_fold_curve_progress_and_evaluations(void **state)
+{
+    (void)state;
+    static const char *const names[3] = {"beta1", "beta2", "s"};
+    double pv[3] = {0.0, -0.3, -1.0};
+    hunting_system *s;
+    assert_ok(hunting_system_create(&s, 2, 3, names, pv, counting_bautin_rhs, NULL));
+    assert_ok(hunting_system_set_jacobian(s, counting_bautin_jac));
+    assert_ok(hunting_system_set_d2(s, bautin_d2));
+    assert_ok(hunting_system_set_d3(s, bautin_d3));
+    hunting_curve *hc, *fc = NULL;
+    size_t igh = bautin_hopf_curve(s, &hc);
+    hunting_options *co, *o;
+    assert_ok(hunting_options_create(&co, HUNTING_ANALYSIS_CYCLES));
+    assert_ok(hunting_options_set_double(co, HUNTING_CYCLES_OPT_RTOL, 1e-12));
+    assert_ok(fold_options_n(5, co, &o));
+    struct prog p;
+    prog_init(&p, HUNTING_ANALYSIS_FOLD_CURVE, 0);
+    assert_ok(hunting_options_set_progress(o, progress, &p));
+    n_rhs = n_jac = 0;
+    assert_ok(hunting_fold_curve(s, hc, igh, 0.5, o, &fc));
+    size_t full = hunting_curve_count(fc);
+    assert_true(full >= 6);
+    /* told after every point, the GH point included, the last at p2_to */
+    assert_int_equal(p.last, full);
+    assert_int_equal(p.calls, full);
+    assert_true(p.monotonic && p.fraction_ok);
+    assert_true(p.last_fraction == 1.0);
+    long long rhs, jac, steps;
+    assert_ok(hunting_curve_evaluations(fc, &rhs, &jac, &steps));
+    print_message("fold curve from GH: %zu points, %lld rhs, %lld Jacobians, %lld steps\n", full, rhs, jac,
+                  steps);
+    assert_true(rhs > 0 && rhs == n_rhs);
+    assert_true(jac > 0 && jac == n_jac);
+    assert_true(steps >= (long long)full - 1);
+    hunting_curve_free(fc);
+    /* cancelled when told of k points (the GH point, then folds): HUNTING_ECANCELLED, those points */
+    for (size_t k = 1; k <= 3; k += 2) {
+        prog_init(&p, HUNTING_ANALYSIS_FOLD_CURVE, k);
+        fc = NULL;
+        n_rhs = n_jac = 0;
+        assert_status(hunting_fold_curve(s, hc, igh, 0.5, o, &fc), HUNTING_ECANCELLED);
+        assert_non_null(fc);
+        assert_int_equal(hunting_curve_count(fc), k);
+        assert_int_equal(hunting_last_callback_status(), 7);
+        for (size_t i = 1; i < k; i++) {
+            double b1, b2, amp;
+            assert_ok(hunting_curve_point(fc, i, &b1, &b2, NULL, NULL, NULL, NULL));
+            assert_ok(hunting_curve_amplitude(fc, i, &amp));
+            assert_close(b1, b2 * b2 / (4 * pv[2]), 1e-8);
+            assert_close(amp, sqrt(-b2 / (2 * pv[2])), 1e-6);
+        }
+        /* the evaluations of the partial curve (none when cancelled at the
+         * GH point, before the Hopf search) */
+        assert_ok(hunting_curve_evaluations(fc, &rhs, &jac, NULL));
+        assert_true(rhs == n_rhs && jac == n_jac);
+        assert_true(k == 1 ? rhs == 0 : rhs > 0);
+        hunting_curve_free(fc);
+    }
+    /* options of another analysis are refused */
+    fc = NULL;
+    assert_status(hunting_fold_curve(s, hc, igh, 0.5, co, &fc), HUNTING_EINVAL);
+    assert_null(fc);
+    hunting_options_free(o);
+    hunting_curve_free(hc);
+    hunting_system_free(s);
+
+    /* the cusp of cycles from the first fold of its branch: no Jacobian, so
+     * the finite differences count as right-hand sides */
+    static const char *const cnames[3] = {"b1", "b2", "c"};
+    double cv[3] = {-0.05, -0.2, 1.0}, x0[2] = {0, 0};
+    assert_ok(hunting_system_create(&s, 2, 3, cnames, cv, counting_cusp_rhs, NULL));
+    assert_ok(hunting_options_set_double(co, HUNTING_CYCLES_OPT_PMIN, -0.1));
+    assert_ok(hunting_options_set_double(co, HUNTING_CYCLES_OPT_PMAX, 0.1));
+    assert_ok(hunting_options_set_double(co, HUNTING_CYCLES_OPT_MAX_AMPLITUDE, 1.0));
+    assert_ok(hunting_options_set_double(co, HUNTING_CYCLES_OPT_DS_MAX, 0.1));
+    hunting_hopf_list *h;
+    hunting_cycle_branch *b;
+    assert_ok(hunting_hopf_find(s, 0, -0.1, 0.1, x0, NULL, &h));
+    assert_ok(hunting_cycles_from_hopf(s, 0, h, 0, co, &b));
+    size_t j0 = SIZE_MAX;
+    for (size_t j = 0; j < hunting_cycle_special_count(b) && j0 == SIZE_MAX; j++) {
+        int type;
+        assert_ok(hunting_cycle_special(b, j, &type, NULL, NULL, NULL, NULL));
+        if (type == HUNTING_CYCLE_LPC) j0 = j;
+    }
+    assert_true(j0 != SIZE_MAX);
+    assert_ok(fold_options_n(10, co, &o));
+    prog_init(&p, HUNTING_ANALYSIS_FOLD_CURVE, 0);
+    assert_ok(hunting_options_set_progress(o, progress, &p));
+    n_rhs = n_jac = 0;
+    assert_ok(hunting_fold_curve_from_cycle(s, 1, b, j0, -0.5, o, &fc));
+    full = hunting_curve_count(fc);
+    assert_true(full > 4);
+    /* every point told; the curve ends at the cusp (CPC), before p2_to */
+    assert_int_equal(p.last, full);
+    assert_true(p.monotonic && p.fraction_ok);
+    assert_true(p.last_fraction > 0.0 && p.last_fraction < 1.0);
+    assert_ok(hunting_curve_evaluations(fc, &rhs, &jac, &steps));
+    assert_true(rhs > 0 && rhs == n_rhs);
+    assert_true(jac == 0 && n_jac == 0);
+    assert_true(steps >= (long long)full - 1);
+    hunting_curve_free(fc);
+    prog_init(&p, HUNTING_ANALYSIS_FOLD_CURVE, 4);
+    fc = NULL;
+    assert_status(hunting_fold_curve_from_cycle(s, 1, b, j0, -0.5, o, &fc), HUNTING_ECANCELLED);
+    assert_non_null(fc);
+    assert_int_equal(hunting_curve_count(fc), 4);
+    assert_int_equal(hunting_curve_special_count(fc), 0);
+    assert_int_equal(hunting_last_callback_status(), 7);
+    for (size_t i = 0; i < 4; i++) {
+        double b1, b2, amp;
+        assert_ok(hunting_curve_point(fc, i, &b1, &b2, NULL, NULL, NULL, NULL));
+        assert_ok(hunting_curve_amplitude(fc, i, &amp));
+        double rho = amp * amp;
+        assert_close(b2, 3 * rho * rho - 2 * rho, 1e-8);
+        assert_close(b1, rho * rho - 2 * rho * rho * rho, 1e-8);
+    }
+    hunting_curve_free(fc);
+    /* the curve's own tuning: curve_ds must lie in [curve_ds_min, curve_ds_max] */
+    assert_ok(hunting_options_set_double(o, HUNTING_FOLD_CURVE_OPT_CURVE_DS_MAX, 0.2));
+    assert_status(hunting_fold_curve_from_cycle(s, 1, b, j0, -0.5, o, &fc), HUNTING_ERANGE);
+    assert_null(fc);
+    hunting_options_free(o);
+    hunting_options_free(co);
+    hunting_cycle_branch_free(b);
+    hunting_hopf_list_free(h);
     hunting_system_free(s);
 }
 
@@ -700,6 +949,8 @@ int main(void)
         cmocka_unit_test(test_bt_start_one_ulp_off),
         cmocka_unit_test(test_bautin_gh),
         cmocka_unit_test(test_bautin_fold_curve),
+        cmocka_unit_test(test_fold_curve_cusp),
+        cmocka_unit_test(test_fold_curve_progress_and_evaluations),
         cmocka_unit_test(test_codim2_detection),
         cmocka_unit_test(test_wheelset_hopf_curve),
         cmocka_unit_test(test_critical_line),

@@ -143,7 +143,19 @@ enum hunting_fold_curve_option {
     HUNTING_FOLD_CURVE_OPT_NTST = 9,
     HUNTING_FOLD_CURVE_OPT_NCOL = 10,
     HUNTING_FOLD_CURVE_OPT_MAX_STEPS = 11,
-    HUNTING_FOLD_CURVE_OPT_MAX_EVALS = 12
+    HUNTING_FOLD_CURVE_OPT_MAX_EVALS = 12,
+    /* the continuation of the fold curve itself (twopar.h), its arclength
+       weighted so that p2 moves by about |p2_to - p2_start| / npts per unit */
+    HUNTING_FOLD_CURVE_OPT_CURVE_DS = 13,       /* "curve_ds", (0, 1], default 0.5: first step */
+    HUNTING_FOLD_CURVE_OPT_CURVE_DS_MIN = 14,   /* "curve_ds_min", (0, 1], default 1e-6: a step
+                                                   failing there ends it (HUNTING_ECONVERGE) */
+    HUNTING_FOLD_CURVE_OPT_CURVE_DS_MAX = 15,   /* "curve_ds_max", (0, 1], default 1: largest */
+    HUNTING_FOLD_CURVE_OPT_CURVE_RTOL_MIN = 16, /* "curve_rtol_min", 1e-15..1e-4, default 1e-12:
+                                                   the curve's corrector tolerance is
+                                                   max(rtol, curve_rtol_min) */
+    HUNTING_FOLD_CURVE_OPT_P1_MIN = 17,         /* "p1_min" [p], default -inf (wheelset 5 m/s):
+                                                   bound of p1 of hunting_fold_curve_from_cycle */
+    HUNTING_FOLD_CURVE_OPT_P1_MAX = 18          /* "p1_max" [p], default +inf (wheelset 200 m/s) */
 };
 
 /* hunting_map: the grid over (p2, p3) and the threads */

@@ -783,7 +783,8 @@ class System(_Handle):
         """The curve of folds of cycles (hunting_fold_curve) from generalised
         Hopf point ``gh`` (its number among the GH points) of ``hopf_curve``
         (a Curve from this system's hopf_curve) towards p2_to (default: the
-        Hopf curve's p2_to); options "npts" (values of p2) and the cycle
+        Hopf curve's p2_to); options "npts" (the step in p2 is at most
+        |p2_to - p2_GH| / npts), "curve_ds"... and the cycle
         branches' knobs by name as in cycles(), progress."""
         if hopf_curve.kind != "hopf" or hopf_curve._handle is None:
             raise ValueError("fold_curve needs a Curve returned by hopf_curve()")
