@@ -91,6 +91,12 @@ hunting_cli_add_test(cycles_text 0
 hunting_cli_add_test(cycles_csv 0
   STDOUT "^# branch\nspeed_mps,amplitude_mm,psi_amplitude_mrad,period_s,stable,mu1_re,mu1_im,mu2_re,mu2_im,mu3_re,mu3_im,mu4_re,mu4_im\n45\\.3[78][0-9]*,0,0,0\\.15[0-9]*,[01],.*\n\n# hopf\n.*\n\n# folds\nspeed_mps,amplitude_mm,period_s\n.*\n\n# special\ntype,speed_mps,amplitude_mm,period_s,after\n.*\n\n# stable_windows\nfrom_mps,to_mps,period_multiple,branch,from_type,to_type\n.*\n\n# summary\nhopf_index,nonlinear_critical_speed_mps,"
   ARGS cycles --vmax 60 --format csv)
+# 50k: the rows of the period-2 branch (section "branch 1", period multiple 2
+# in section "branches"); its first row is the PD cycle at 33.8970 m/s
+# traversed twice.
+hunting_cli_add_test(cycles_csv_period_two 0
+  STDOUT "\n# branches\n[^\n]*\n2,PD,33\\.897[^\n]*\n\n# branch 1\nspeed_mps,[^\n]*\n33\\.897[0-9]*,"
+  ARGS cycles --preset lma-50k --format csv)
 # 50k: the period-2 branch of the PD at 33.8970 m/s, joining the PD at 52.4403,
 # and its stable windows (period_multiple 2, branch 1).
 hunting_cli_add_json_check(cycles_json_period_two 0

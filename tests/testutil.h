@@ -9,6 +9,7 @@
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
+#include <string.h>
 #include <cmocka.h>
 
 /* |a - b| <= rtol * max(|a|, |b|) (and both finite). */
@@ -138,18 +139,20 @@ static inline int map_arrays(const hunting_system *s, size_t ip1, size_t ip2, si
     return rc;
 }
 
-/* The fold curve with npts and the knobs of the cycles' options cyc (NULL:
- * defaults), copied by name. */
-static inline int fold_curve_n(const hunting_system *s, const hunting_curve *hc, size_t igh,
-                               double p2_to, size_t npts, const hunting_options *cyc,
-                               hunting_curve **out)
+/* Fold-curve options with npts and the knobs of the cycles' options cyc
+ * (NULL: defaults) copied by name (the cycles' pmin/pmax as p1_min/p1_max;
+ * fold-curve options the cycles do not have keep their defaults). */
+static inline int fold_options_n(size_t npts, const hunting_options *cyc, hunting_options **out)
 {
     hunting_options *o = NULL;
     int rc = hunting_options_create(&o, HUNTING_ANALYSIS_FOLD_CURVE);
     if (!rc) rc = hunting_options_set_int(o, HUNTING_FOLD_CURVE_OPT_NPTS, (long long)npts);
     for (size_t k = 1; !rc && cyc && k < hunting_options_count(o); k++) {
         int id, type;
-        if ((rc = hunting_options_id(cyc, hunting_options_name(o, (int)k), &id))) break;
+        const char *name = hunting_options_name(o, (int)k);
+        if (strcmp(name, "p1_min") == 0) name = "pmin";
+        if (strcmp(name, "p1_max") == 0) name = "pmax";
+        if (hunting_options_id(cyc, name, &id)) continue; /* not a cycles option */
         hunting_options_type(cyc, id, &type);
         if (type == HUNTING_OPTION_INT) {
             long long v;
@@ -161,10 +164,68 @@ static inline int fold_curve_n(const hunting_system *s, const hunting_curve *hc,
             rc = hunting_options_set_double(o, (int)k, v);
         }
     }
+    if (rc) {
+        hunting_options_free(o);
+        o = NULL;
+    }
+    *out = o;
+    return rc;
+}
+
+/* The fold curve from GH point igh with npts and the knobs of cyc. */
+static inline int fold_curve_n(const hunting_system *s, const hunting_curve *hc, size_t igh,
+                               double p2_to, size_t npts, const hunting_options *cyc,
+                               hunting_curve **out)
+{
+    hunting_options *o = NULL;
+    int rc = fold_options_n(npts, cyc, &o);
     if (!rc) rc = hunting_fold_curve(s, hc, igh, p2_to, o, out);
     else *out = NULL;
     hunting_options_free(o);
     return rc;
+}
+
+/* The fold curve from fold ilpc of branch b with npts and the knobs of cyc. */
+static inline int fold_from_cycle_n(const hunting_system *s, size_t ip2, const hunting_cycle_branch *b,
+                                    size_t ilpc, double p2_to, size_t npts, const hunting_options *cyc,
+                                    hunting_curve **out)
+{
+    hunting_options *o = NULL;
+    int rc = fold_options_n(npts, cyc, &o);
+    if (!rc) rc = hunting_fold_curve_from_cycle(s, ip2, b, ilpc, p2_to, o, out);
+    else *out = NULL;
+    hunting_options_free(o);
+    return rc;
+}
+
+/* A progress callback that records what it is told and asks to stop (7)
+ * when told of stop_at points (0: never). */
+struct prog {
+    int analysis;
+    size_t stop_at;   /* cancel when told of this many points (0: never) */
+    size_t calls, last;
+    int monotonic, fraction_ok;
+    double last_fraction;
+};
+
+static inline int progress(int analysis, double fraction, size_t points, void *user)
+{
+    struct prog *p = user;
+    if (analysis != p->analysis) p->fraction_ok = 0;
+    if (!(fraction == -1.0 || (fraction >= 0.0 && fraction <= 1.0))) p->fraction_ok = 0;
+    if (points < p->last) p->monotonic = 0;
+    p->calls++;
+    p->last = points;
+    p->last_fraction = fraction;
+    return p->stop_at && points >= p->stop_at ? 7 : 0;
+}
+
+static inline void prog_init(struct prog *p, int analysis, size_t stop_at)
+{
+    memset(p, 0, sizeof *p);
+    p->analysis = analysis;
+    p->stop_at = stop_at;
+    p->monotonic = p->fraction_ok = 1;
 }
 
 #endif

@@ -842,7 +842,38 @@ static int cycles_plot(FILE *out, const struct cli_options *o, const struct cycl
     p.xmin = o->vmin;
     p.fix_xmax = o->vmax_given;
     p.xmax = o->vmax;
-    rc = cli_plot_bifurcation(out, &o->page, &p);
+    /* the period-doubled branches, as computed (the first CLI_PLOT_MAX_EXTRA) */
+    {
+        struct cli_plot_extra_branch extra[CLI_PLOT_MAX_EXTRA];
+        double *ex[CLI_PLOT_MAX_EXTRA] = {NULL};
+        int *es[CLI_PLOT_MAX_EXTRA] = {NULL};
+        size_t q, ne = r->nsubs < CLI_PLOT_MAX_EXTRA ? r->nsubs : CLI_PLOT_MAX_EXTRA;
+        rc = 0;
+        for (q = 0; q < ne; q++) {
+            const struct cycle_result *sb = &r->subs[q];
+            ex[q] = malloc((2 * sb->n + 1) * sizeof *ex[q]);
+            es[q] = malloc((sb->n + 1) * sizeof *es[q]);
+            if (ex[q] == NULL || es[q] == NULL) {
+                rc = -1;
+                break;
+            }
+            for (i = 0; i < sb->n; i++) {
+                ex[q][i] = sb->rows[i].speed;
+                ex[q][sb->n + i] = sb->rows[i].amp_mm;
+                es[q][i] = sb->rows[i].stable;
+            }
+            extra[q] = (struct cli_plot_extra_branch){ex[q], ex[q] + sb->n, es[q], sb->n};
+        }
+        p.extra = extra;
+        p.nextra = ne;
+        if (rc == 0) {
+            rc = cli_plot_bifurcation(out, &o->page, &p);
+        }
+        for (q = 0; q < ne; q++) {
+            free(ex[q]);
+            free(es[q]);
+        }
+    }
     free_each((void *const[]){x, y, stable, marks}, 4);
     return rc;
 }

@@ -9,7 +9,7 @@
 #include "core/options.h"
 #include "core/status.h"
 
-#define HX_OPT_MAX 16 /* options of the largest analysis */
+#define HX_OPT_MAX 20 /* options of the largest analysis */
 
 struct hx_option_def {
     const char *name;
@@ -104,8 +104,20 @@ static const struct hx_option_def critical_line_defs[] = {
 };
 
 static const struct hx_option_def fold_curve_defs[] = {
-    {"npts", I, "1", 2, 1e5, 10, 0, 0, "values of p2 after the generalised Hopf point"},
+    {"npts", I, "1", 2, 1e5, 10, 0, 0,
+     "the fold curve's step in p2 is at most |p2_to - p2_start| / npts"},
     CYCLE_KNOBS,
+    {"curve_ds", D, "s", POS, 1.0, 0.5, 0, 0,
+     "first step of the fold curve (1: |p2_to - p2_start| / npts in p2)"},
+    {"curve_ds_min", D, "s", POS, 1.0, 1e-6, 0, 0,
+     "smallest step of the fold curve: a step that fails there ends it (HUNTING_ECONVERGE)"},
+    {"curve_ds_max", D, "s", POS, 1.0, 1.0, 0, 0, "largest step of the fold curve (>= curve_ds)"},
+    {"curve_rtol_min", D, "1", 1e-15, 1e-4, 1e-12, 0, 0,
+     "the fold curve's corrector tolerance is max(rtol, curve_rtol_min)"},
+    {"p1_min", D, "p", -INFINITY, INFINITY, -INFINITY, 1, 5.0,
+     "hunting_fold_curve_from_cycle: the curve stops below this p1"},
+    {"p1_max", D, "p", -INFINITY, INFINITY, INFINITY, 1, 200.0,
+     "hunting_fold_curve_from_cycle: the curve stops above this p1"},
 };
 
 static const struct hx_option_def map_defs[] = {

@@ -12,6 +12,7 @@
 #include "core/options.h"
 #include "core/status.h"
 #include "cycles/colloc.h"
+#include "cycles/lpc.h"
 #include "hunting/cycles.h"
 #include "hunting/wheelset.h"
 
@@ -74,6 +75,10 @@ struct hunting_cycle_branch {
     size_t multiple, parent, depth;
     int start_type;
     double start_p;
+    /* the continuation parameter, the parameter vector of the computation
+     * (np values) and NCOL, for the fold-of-cycles curve */
+    size_t ipar, np, ncol;
+    double *par;
     /* the primary branch owns every secondary branch, in the order followed */
     hunting_cycle_branch **sub;
     size_t nsub, capsub;
@@ -88,6 +93,7 @@ void hunting_cycle_branch_free(hunting_cycle_branch *b)
     for (size_t k = 0; k < b->nsub; k++) hunting_cycle_branch_free(b->sub[k]);
     free(b->sub);
     free(b->sigma);
+    free(b->par);
     free(b->spec);
     free(b->win);
     free(b->xeq);
@@ -207,6 +213,20 @@ static size_t parent_pd(const struct runner *r, double p, double tol)
  * special point. */
 static int add_junction(struct runner *r, size_t jb, struct special_pt *sp)
 {
+    /* a period-2 branch meets its parent at a pitchfork of the doubled
+     * system: the parameter turns there (p - p_PD ~ a^2 in the half-period
+     * difference a), so a fold located in the junction step is the junction
+     * itself, not a fold of cycles */
+    hunting_cycle_branch *b = r->b;
+    size_t keep = 0;
+    for (size_t j = 0; j < b->nspec; j++) {
+        if (b->spec[j].type == HUNTING_CYCLE_LPC && b->spec[j].after == sp->after) {
+            free(b->spec[j].u);
+            continue;
+        }
+        b->spec[keep++] = b->spec[j];
+    }
+    b->nspec = keep;
     if (jb != SIZE_MAX) {
         /* the parent's located PD: the exact junction */
         r->parent->spec[jb].joined = 1;
@@ -312,59 +332,6 @@ static int floquet_at(struct runner *r, const double *u)
     return HUNTING_OK;
 }
 
-static int is_real(double arg) { return arg == 0.0 || fabs(arg) == M_PI; }
-
-static double modulus(double lm) { return exp(fmin(lm, 700.0)); }
-
-/* PD: prod over the non-trivial multipliers of (1 + mu) / (1 + |mu|) (real
- * ones) and |1 + mu| / (1 + |mu|) (complex ones): zero exactly when a real
- * multiplier is -1, bounded whatever the spread of the moduli. */
-static double test_pd(const struct hx_floquet *fl, size_t n)
-{
-    double g = 1.0;
-    for (size_t i = 0; i < n; i++) {
-        if (i == fl->trivial) continue;
-        double m = modulus(fl->logmod[i]);
-        if (is_real(fl->arg[i])) g *= (1.0 + (fl->arg[i] == 0 ? m : -m)) / (1.0 + m);
-        else g *= hypot(1.0 + m * cos(fl->arg[i]), m * sin(fl->arg[i])) / (1.0 + m);
-    }
-    return g;
-}
-
-/* NS: Re prod over pairs of non-trivial multipliers of (mu_i mu_j - 1) /
- * (1 + |mu_i mu_j|): zero when a complex pair is on the unit circle (and at
- * neutral saddles, mu_i mu_j = 1 for real ones, which the event filters). */
-static double test_ns(const struct hx_floquet *fl, size_t n)
-{
-    double complex g = 1.0;
-    for (size_t i = 0; i < n; i++) {
-        if (i == fl->trivial) continue;
-        for (size_t j = i + 1; j < n; j++) {
-            if (j == fl->trivial) continue;
-            double lm = fl->logmod[i] + fl->logmod[j], a = fl->arg[i] + fl->arg[j];
-            double m = modulus(lm);
-            double complex t = lm > 40 ? cexp(I * a) : (m * cexp(I * a) - 1.0) / (1.0 + m);
-            g *= t;
-        }
-    }
-    return creal(g);
-}
-
-/* BP: prod over the non-trivial multipliers of (mu - 1) / (1 + |mu|) (real
- * ones) and |mu - 1| / (1 + |mu|) (complex ones): zero when a real
- * multiplier is +1 (at a fold too: pr_event tells them apart). */
-static double test_bp(const struct hx_floquet *fl, size_t n)
-{
-    double g = 1.0;
-    for (size_t i = 0; i < n; i++) {
-        if (i == fl->trivial) continue;
-        double m = modulus(fl->logmod[i]);
-        if (is_real(fl->arg[i])) g *= ((fl->arg[i] == 0 ? m : -m) - 1.0) / (1.0 + m);
-        else g *= hypot(m * cos(fl->arg[i]) - 1.0, m * sin(fl->arg[i])) / (1.0 + m);
-    }
-    return g;
-}
-
 /* Floquet data are resolved when the trivial multiplier is within this of 1 */
 #define FLOQUET_RESOLVED 1e-3
 
@@ -375,9 +342,9 @@ static int pr_test(void *ctx, const double *u, const double *t, double *tau)
     if (rc) return recoverable(rc);
     tau[0] = t[r->c.N - 1];
     if (r->fl.triv_err <= FLOQUET_RESOLVED) {
-        r->tau_ok[0] = test_pd(&r->fl, r->c.n);
-        r->tau_ok[1] = test_ns(&r->fl, r->c.n);
-        r->tau_ok[2] = test_bp(&r->fl, r->c.n);
+        r->tau_ok[0] = hx_floquet_test_pd(&r->fl, r->c.n, SIZE_MAX);
+        r->tau_ok[1] = hx_floquet_test_ns(&r->fl, r->c.n, SIZE_MAX);
+        r->tau_ok[2] = hx_floquet_test_bp(&r->fl, r->c.n);
     }
     /* unresolved multipliers: the last resolved values, so no event */
     tau[1] = r->tau_ok[0];
@@ -395,10 +362,10 @@ static size_t crossing(const struct hx_floquet *fl, size_t n, int target)
         if (i == fl->trivial) continue;
         double d;
         if (target == 0) {
-            if (is_real(fl->arg[i])) continue;
+            if (hx_floquet_real(fl->arg[i])) continue;
             d = fabs(fl->logmod[i]);
         } else {
-            if (!is_real(fl->arg[i])) continue;
+            if (!hx_floquet_real(fl->arg[i])) continue;
             d = fabs(fl->logmod[i]) + ((fl->arg[i] == 0) == (target > 0) ? 0.0 : 10.0);
         }
         if (d < bd) bd = d, best = i;
@@ -434,8 +401,9 @@ static int pr_event(void *ctx, const struct hx_cont_point *pt, double *u_sw, dou
     }
     hx_colloc_extent(&r->c, pt->u, r->ext, r->ext + n);
     sp.amp = amplitude_of(r->b, r->ext, r->ext + n);
-    if (type == HUNTING_CYCLE_PD) {
-        /* the cycle and its mesh: the start of the period-2 branch */
+    if (type == HUNTING_CYCLE_PD || type == HUNTING_CYCLE_LPC) {
+        /* the cycle and its mesh: the start of the period-2 branch (PD) or
+         * of the fold-of-cycles curve (LPC, lpc.c) */
         size_t ntst = r->c.ntst;
         if (!(sp.u = malloc((N + ntst + 1) * sizeof *sp.u)))
             return hx_fail(HUNTING_ENOMEM, r->func, "out of memory");
@@ -459,7 +427,7 @@ static int detect_bp(struct runner *r, const struct hx_cont_point *pt)
      * the core's root finder (the corrector is singular at a branch point):
      * detected between two accepted points, placed by linear interpolation
      * of its test function */
-    double bp = r->fl.triv_err <= FLOQUET_RESOLVED ? test_bp(&r->fl, n) : r->bp_prev;
+    double bp = r->fl.triv_err <= FLOQUET_RESOLVED ? hx_floquet_test_bp(&r->fl, n) : r->bp_prev;
     if (pt->kind != HX_CONT_PT_START && r->bp_prev != 0 && bp != 0 && (bp < 0) != (r->bp_prev < 0)) {
         int fold = 0;
         for (size_t j = 0; j < b->nspec; j++)
@@ -609,6 +577,11 @@ static int build_windows(hunting_cycle_branch *b)
     }
     for (size_t g = 0; g < nseg; g++) {
         if (cnt[g] != 0) continue;
+        /* no segment after the last special point when no computed point
+         * lies beyond it: a branch that stopped at it (joined its parent, or
+         * ended in the step of the special point) */
+        if (g == ns && ns > 0 && (b->stop == HUNTING_CYCLE_STOP_JOINED || b->spec[ns - 1].after >= b->count))
+            continue;
         /* the ends of the segment and the points inside */
         double pa, pb, aa, ab;
         int ta, tb;
@@ -628,6 +601,9 @@ static int build_windows(hunting_cycle_branch *b)
             if (cp->p < w.lo) w.lo = cp->p, w.lo_type = HUNTING_CYCLE_RANGE, w.lo_amp = amplitude_of(b, cp->xmin, cp->xmax);
             if (cp->p > w.hi) w.hi = cp->p, w.hi_type = HUNTING_CYCLE_RANGE;
         }
+        /* a window of zero width is no window (two special points at the
+         * same parameter value) */
+        if (!(w.hi - w.lo > 1e-12 * (1.0 + fabs(w.lo)))) continue;
         b->win[b->nwin++] = w;
     }
     free(cnt);
@@ -720,6 +696,15 @@ static int run(const hunting_system *s, size_t ipar, const struct hopf_data *hd,
     for (size_t i = 0; i < n; i++) r.Z[i + n * i] = 1.0;
     b->n = n;
     b->comp = comp;
+    b->ipar = ipar;
+    b->np = s->np;
+    b->ncol = m;
+    if (!(b->par = malloc((s->np ? s->np : 1) * sizeof *b->par))) {
+        rc = hx_fail(HUNTING_ENOMEM, func, "out of memory");
+        goto out;
+    }
+    memcpy(b->par, r.c.par, s->np * sizeof *b->par);
+    b->par[ipar] = p0;
     b->p_hopf = hd ? hd->p : pd->parent->p_hopf;
     b->stop = HUNTING_CYCLE_STOP_FAILED;
     b->multiple = pd ? 2 * pd->parent->multiple : 1;
@@ -885,7 +870,7 @@ static int run(const hunting_system *s, size_t ipar, const struct hopf_data *hd,
         memcpy(tsave, r.tlast, N * sizeof *tsave);
         memcpy(msave, r.c.mesh, (ntst + 1) * sizeof *msave);
         size_t count0 = b->count;
-        if (adapt && (rc = hx_colloc_adapt(&r.c, r.ulast, r.tlast, sigma))) break;
+        if (adapt && (rc = hx_colloc_adapt(&r.c, r.ulast, r.tlast, NULL, sigma))) break;
         for (int tries = 0; tries < (adapt ? 2 : 1); tries++) {
             hx_colloc_set_reference(&r.c, r.ulast);
             r.have_fl = 0;
@@ -1550,4 +1535,56 @@ int hunting_cycle_nonlinear_critical(const hunting_cycle_branch *b, int *found, 
     if (reason) *reason = best ? vn_reason_of_edge(best->lo_type) : HUNTING_VN_NO_STABLE_CYCLE;
     if (branch) *branch = best ? bb : 0;
     return HUNTING_OK;
+}
+
+/* ---- the cycles the fold-of-cycles curve starts from (lpc.h) --------------------- */
+
+int hx_cycle_special_orbit(const hunting_cycle_branch *b, size_t j, struct hx_cycle_orbit *o)
+{
+    const char *func = "hunting_fold_curve";
+    if (!b || j >= b->nspec)
+        return hx_fail(HUNTING_EINVAL, func, "special point %zu out of range (%zu special points)", j,
+                       b ? b->nspec : 0);
+    const struct special_pt *sp = &b->spec[j];
+    if (!sp->u || !b->par)
+        return hx_fail(HUNTING_EINVAL, func, "special point %zu (%s) is not a fold of cycles", j,
+                       hunting_cycle_special_name(sp->type));
+    o->u = sp->u;
+    o->mesh = sp->mesh;
+    o->ntst = sp->ntst;
+    o->ncol = b->ncol;
+    o->N = b->n * (sp->ntst * b->ncol + 1) + 2;
+    o->sigma = b->sigma;
+    o->xeq = b->xeq;
+    o->par = b->par;
+    o->comp = b->comp;
+    o->ipar = b->ipar;
+    o->np = b->np;
+    o->multiple = b->multiple;
+    o->p = sp->p;
+    o->T = sp->T;
+    o->amp = sp->amp;
+    return HUNTING_OK;
+}
+
+int hx_cycle_vn_fold(const char *func, const hunting_cycle_branch *b, const hunting_cycle_branch **vb,
+                     size_t *j)
+{
+    int found = 0, reason = HUNTING_VN_NO_STABLE_CYCLE;
+    double p = NAN;
+    size_t k = 0;
+    hunting_cycle_nonlinear_critical(b, &found, &p, NULL, &reason, &k);
+    int at_fold = reason == HUNTING_VN_FOLD;
+    if (!found) return hx_fail(HUNTING_EINVAL, func, "the branch has no V_N (no stable cycle below the Hopf point)");
+    if (!at_fold)
+        return hx_fail(HUNTING_EINVAL, func, "V_N = %g is not a fold of cycles (a period doubling, "
+                       "torus point or the end of the computed branch)", p);
+    const hunting_cycle_branch *c = k == 0 ? b : b->sub[k - 1];
+    for (size_t i = 0; i < c->nspec; i++)
+        if (c->spec[i].type == HUNTING_CYCLE_LPC && c->spec[i].p == p) {
+            *vb = c;
+            *j = i;
+            return HUNTING_OK;
+        }
+    return hx_fail(HUNTING_EINVAL, func, "V_N = %g is not a located fold of cycles", p);
 }

@@ -38,7 +38,11 @@ def test_bautin_fold_curve_closed_form(bautin_system):
     # a coarser mesh than the default (60 x 5) keeps the Python callbacks few:
     # the collocation error stays far below the tolerances (measured 2e-11)
     fc = bautin_system.fold_curve(hc, gh=0, p2_to=0.5, npts=5, rtol=1e-12, ntst=20, ncol=4)
-    assert fc.kind == "fold" and len(fc) == 6
+    # npts bounds the step in p2 (at most 0.5 / 5): at least 6 points, the
+    # last one exactly at p2_to (since the fold curve is a continuation)
+    assert fc.kind == "fold" and len(fc) >= 6
+    assert fc.p2[-1] == pytest.approx(0.5, abs=1e-12)
+    assert np.all(np.diff(fc.p2) <= (0.5 - fc.p2[0]) / 5 * (1 + 1e-12))
     assert abs(fc.p1[0]) < 1e-10 and abs(fc.p2[0]) < 1e-8 and fc.amplitude[0] == 0
     b2 = fc.p2[1:]
     np.testing.assert_allclose(fc.p1[1:], b2 ** 2 / (4 * S), rtol=1e-8)
