@@ -117,20 +117,26 @@ hunting_cli_add_test(cycles_ntst_range 2 STDERR "--ntst: NTST = 3 must be a whol
   ARGS cycles --ntst 3)
 hunting_cli_add_test(cycles_pd_depth_range 2 STDERR "--pd-depth: PD_DEPTH = 9 must be"
   ARGS cycles --pd-depth 9)
-hunting_cli_add_test(cycles_budget 1
-  STDOUT "\"nonlinear_critical_speed\": null,.*\"nonlinear_critical_note\": \"not known: the continuation stopped early.*\"stop_reason\": \"budget\",\n  \"nonlinear_critical_reason\": null,"
+hunting_cli_add_json_check(cycles_budget 1
+  CHECKS "d['nonlinear_critical_speed'] is None"
+         "d['nonlinear_critical_note'].startswith('not known: the continuation stopped early')"
+         "d['stop_reason'] == 'budget'" "d['nonlinear_critical_reason'] is None"
+         "len(d['branch']) > 0"
   ARGS cycles --max-evals 5000 --format json)
-hunting_cli_add_test(cycles_pd_depth_zero 0 STDOUT "\"branches\": ..,.*\"nonlinear_critical_speed\": 33\\.8815"
+hunting_cli_add_json_check(cycles_pd_depth_zero 0
+  CHECKS "d['branches'] == []" "33.8815 <= d['nonlinear_critical_speed'] < 33.8816"
   ARGS cycles --preset lma-50k --ntst 40 --ncol 5 --max-steps 5000 --pd-depth 0 --format json)
 # No Hopf point in range: no cycles, not an error; the reason from the report
 # layer (hunting_vn_reason_name).
-hunting_cli_add_test(cycles_none 0
-  STDOUT "\"hopf\": \\[\\],.*\"branch\": \\[\\],.*\"nonlinear_critical_speed\": null,.*\"stop_reason\": null,\n  \"nonlinear_critical_reason\": \"no-hopf\""
+hunting_cli_add_json_check(cycles_none 0
+  CHECKS "d['hopf'] == []" "d['branch'] == []" "d['nonlinear_critical_speed'] is None"
+         "d['stop_reason'] is None" "d['nonlinear_critical_reason'] == 'no-hopf'"
   ARGS cycles --vmin 5 --vmax 20 --format json)
 # 100k: V_N is the fold of cycles below V_H (reason "fold", the primary
 # branch), the critical Hopf point is the first (hopf_index 0).
-hunting_cli_add_test(cycles_vn_reason 0
-  STDOUT "\"hopf_index\": 0,.*\"nonlinear_critical_at_fold\": true,.*\"nonlinear_critical_reason\": \"fold\",\n  \"nonlinear_critical_branch\": 0,"
+hunting_cli_add_json_check(cycles_vn_reason 0
+  CHECKS "d['hopf_index'] == 0" "d['nonlinear_critical_at_fold'] is True"
+         "d['nonlinear_critical_reason'] == 'fold'" "d['nonlinear_critical_branch'] == 0"
   ARGS cycles --preset lma-100k --pd-depth 0 --format json)
 
 # simulate: a time integration at one speed.
