@@ -179,6 +179,8 @@ void param_label(char *buf, size_t size, const char *name);
 /* JSON values (json.h; the caller owns the result). */
 json_t *json_model_value(const struct cli_options *o, const hunting_system *sys);
 json_t *json_range_value(const struct cli_options *o);
+/* root + "range" + "model", printed and released; returns an exit code. */
+int json_print_result(json_t *root, const struct cli_options *o, const hunting_system *sys);
 json_t *json_pair(const double *r);
 void csv_field(double v);
 /* cli_hopf.c: "above", "below" or "none" (the side of hunting_hopf_amplitude). */

@@ -613,9 +613,7 @@ static int cycles_print_json(const struct cli_options *o, const hunting_system *
                  r->vn_found ? json_integer((json_int_t)r->vn_branch) : json_null());
     cli_json_put_text(root, "continuation_error", r->failed ? r->failure : NULL);
     cli_json_put_real(root, "max_amplitude_mm", o->max_amplitude_mm);
-    cli_json_put(root, "range", json_range_value(o));
-    cli_json_put(root, "model", json_model_value(o, sys));
-    return cli_json_print(stdout, root) == 0 ? CLI_EXIT_OK : CLI_EXIT_NUMERIC;
+    return json_print_result(root, o, sys);
 }
 
 /* The CSV table of a branch's points (branch index bi, 0 the primary). */

@@ -229,9 +229,7 @@ static int fold_print_json(const struct cli_options *o, const hunting_system *sy
     cli_json_put(root, "special", sp);
     cli_json_put_text(root, "note", r->note);
     cli_json_put_text(root, "continuation_error", r->failed ? r->failure : NULL);
-    cli_json_put(root, "range", json_range_value(o));
-    cli_json_put(root, "model", json_model_value(o, sys));
-    return cli_json_print(stdout, root) == 0 ? CLI_EXIT_OK : CLI_EXIT_NUMERIC;
+    return json_print_result(root, o, sys);
 }
 
 /* The CSV of the JSON (tools/csv.c sections): points, special, summary,

@@ -82,9 +82,7 @@ static int hopf_print_json(const struct cli_options *o, const hunting_system *sy
     json_t *root = cli_json_object();
 
     cli_json_put(root, "hopf", json_hopf_points(rows, n));
-    cli_json_put(root, "range", json_range_value(o));
-    cli_json_put(root, "model", json_model_value(o, sys));
-    return cli_json_print(stdout, root) == 0 ? CLI_EXIT_OK : CLI_EXIT_NUMERIC;
+    return json_print_result(root, o, sys);
 }
 
 /* The CSV table of Hopf points (header with units; no section line). */

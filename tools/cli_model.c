@@ -551,6 +551,15 @@ json_t *json_model_value(const struct cli_options *o, const hunting_system *sys)
     return model;
 }
 
+/* A model command's JSON document: root with its "range" and "model"
+ * members appended, printed (and released).  Returns an exit code. */
+int json_print_result(json_t *root, const struct cli_options *o, const hunting_system *sys)
+{
+    cli_json_put(root, "range", json_range_value(o));
+    cli_json_put(root, "model", json_model_value(o, sys));
+    return cli_json_print(stdout, root) == 0 ? CLI_EXIT_OK : CLI_EXIT_NUMERIC;
+}
+
 /* The "range" object: the speed range. */
 json_t *json_range_value(const struct cli_options *o)
 {

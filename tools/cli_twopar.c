@@ -270,9 +270,7 @@ static int hcurve_print_json(const struct cli_options *o, const hunting_system *
     cli_json_put(root, "special", special);
     cli_json_put_text(root, "note", r->note);
     cli_json_put_text(root, "continuation_error", r->failed ? r->failure : NULL);
-    cli_json_put(root, "range", json_range_value(o));
-    cli_json_put(root, "model", json_model_value(o, sys));
-    return cli_json_print(stdout, root) == 0 ? CLI_EXIT_OK : CLI_EXIT_NUMERIC;
+    return json_print_result(root, o, sys);
 }
 
 /* Sections: points, gh, special, summary, range, model, parameters. */
@@ -834,9 +832,7 @@ static int cline_print_json(const struct cli_options *o, const hunting_system *s
     cli_json_put(root, "supercritical_side", cline_json_side(o, r));
     cli_json_put_int(root, "points_outside_speed_range", (long long)r->dropped);
     cli_json_put_text(root, "note", r->note);
-    cli_json_put(root, "range", json_range_value(o));
-    cli_json_put(root, "model", json_model_value(o, sys));
-    return cli_json_print(stdout, root) == 0 ? CLI_EXIT_OK : CLI_EXIT_NUMERIC;
+    return json_print_result(root, o, sys);
 }
 
 /* The points of a critical line (section name given). */
@@ -1312,9 +1308,7 @@ static int map_print_json(const struct cli_options *o, const hunting_system *sys
         cli_json_put_text(line, "note", m->line.note);
         cli_json_put(root, "critical_line", line);
     }
-    cli_json_put(root, "range", json_range_value(o));
-    cli_json_put(root, "model", json_model_value(o, sys));
-    return cli_json_print(stdout, root) == 0 ? CLI_EXIT_OK : CLI_EXIT_NUMERIC;
+    return json_print_result(root, o, sys);
 }
 
 /* Sections: points, counts, critical_line and critical_line_summary (with
