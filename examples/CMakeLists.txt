@@ -9,6 +9,7 @@ set(HUNTING_EXAMPLES
   cycles
   hysteresis
   planes
+  readme
 )
 
 foreach(name ${HUNTING_EXAMPLES})

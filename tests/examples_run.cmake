@@ -34,3 +34,10 @@ hunting_example_test(planes_bad_option example_planes 2 STDERR "^Usage: .*planes
 hunting_example_test(lyapunov_help example_lyapunov 0 STDOUT "^Usage: .*lyapunov .PRESET." ARGS --help)
 hunting_example_test(lyapunov_text example_lyapunov 0 STDOUT "continued: tutorial 6 .\\./cycles. does it"
   ARGS lma-100k)
+# The README's snippet (examples/readme.c) prints what the README says it
+# prints; the numbers are the golden ones (tests/golden: V_H 45.37626627...,
+# l1 -3.8157e-05, V_N 43.08201158).
+if(TARGET example_readme)
+  hunting_example_test(readme example_readme 0
+    STDOUT "^V_H = 45\\.3763 m/s, l1 = -3\\.816e-05 \\(supercritical\\)\nV_N = 43\\.0820 m/s \\(fold, cycle amplitude 11\\.73 mm\\)\n$")
+endif()
