@@ -3,6 +3,11 @@
 # (the consumer_install prefix) with pkg-config and run it.
 # Variables: PREFIX, PCDIR, SOURCE_DIR, WORK_DIR, C_COMPILER, PKG_CONFIG,
 # EXTRA_FLAGS, LIBDIR.
+# PCDIR is empty in a first configure (cmake/install.cmake defines
+# HUNTING_INSTALL_PKGCONFIGDIR after tests/): the default then, as in run.cmake.
+if(NOT PCDIR AND LIBDIR)
+  set(PCDIR "${LIBDIR}/pkgconfig")
+endif()
 foreach(var PREFIX PCDIR SOURCE_DIR WORK_DIR C_COMPILER PKG_CONFIG LIBDIR)
   if(NOT DEFINED ${var} OR "${${var}}" STREQUAL "")
     message(FATAL_ERROR "options.cmake: ${var} is not set")
