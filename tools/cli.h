@@ -257,6 +257,11 @@ struct cli_progress {
 int cli_progress_attach(const struct cli_options *o, hunting_options *opt,
                         struct cli_progress *p);
 void cli_progress_done(struct cli_progress *p);
+/* cli_cycles.c: the progress report and --ntst, --ncol, --max-steps,
+ * --max-evals, --pd-depth into a cycles options handle.  Returns an exit
+ * code. */
+int cycles_engine_options(const struct cli_options *o, hunting_options *opts,
+                          struct cli_progress *progress);
 /* cli_lambda.c: conicity --lambda (lambda(y), d lambda / dy, --overlay). */
 int run_conicity_lambda(const struct cli_options *o);
 void print_lambda_help(FILE *out);
@@ -284,6 +289,7 @@ const char *param_unit(const char *name);
 int run_user_hopf(const struct cli_options *o);
 int run_user_eig(const struct cli_options *o);
 int run_user_simulate(const struct cli_options *o);
+int run_user_cycles(const struct cli_options *o);
 /* Parameter names of sys, space-separated, all but index skip. */
 void print_param_names(FILE *out, const hunting_system *sys, size_t skip);
 /* cli_conicity.c: its help, its defaults and one of its options (name

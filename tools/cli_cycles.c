@@ -267,32 +267,18 @@ static int read_vn(const struct cli_options *o, const hunting_report *rep, struc
     return CLI_EXIT_OK;
 }
 
-/* The report: the Hopf points, the critical one, its cycles and V_N.
- * Returns an exit code; r->failed is set (and the code is CLI_EXIT_OK) when
- * the continuation failed but left a branch. */
-static int compute_cycles(const struct cli_options *o, const hunting_system *sys,
-                          struct cycle_result *r)
+/* The progress report (cli_progress_attach) and the engine options of the
+ * command line (--ntst, --ncol, --max-steps, --max-evals, --pd-depth) into
+ * opts (HUNTING_ANALYSIS_CYCLES), named and bounded by the library's table.
+ * Returns an exit code. */
+int cycles_engine_options(const struct cli_options *o, hunting_options *opts,
+                          struct cli_progress *progress)
 {
-    hunting_report *rep = NULL;
-    const hunting_hopf_list *list = NULL;
-    const hunting_cycle_branch *branch = NULL;
-    hunting_options *opts = NULL;
-    struct cli_progress progress = {NULL, 0.0, 0.0, 0};
-    int rc = CLI_EXIT_OK, st;
+    int st;
 
-    r->stop = -1;
-    /* Options: the wheelset's, with the speed range and the amplitude limit
-     * of the command line. */
-    if ((st = hunting_options_create(&opts, HUNTING_ANALYSIS_CYCLES)) != HUNTING_OK ||
-        (st = hunting_options_wheelset(opts)) != HUNTING_OK ||
-        (st = hunting_options_set_double(opts, HUNTING_CYCLES_OPT_PMIN, o->vmin)) != HUNTING_OK ||
-        (st = hunting_options_set_double(opts, HUNTING_CYCLES_OPT_PMAX, o->vmax)) != HUNTING_OK ||
-        (st = hunting_options_set_double(opts, HUNTING_CYCLES_OPT_MAX_AMPLITUDE,
-                                        o->max_amplitude_mm * 1e-3)) != HUNTING_OK ||
-        (st = cli_progress_attach(o, opts, &progress)) != HUNTING_OK) {
+    if ((st = cli_progress_attach(o, opts, progress)) != HUNTING_OK) {
         report_library_error("cycles: continuation options", st);
-        rc = CLI_EXIT_NUMERIC;
-        goto done;
+        return CLI_EXIT_NUMERIC;
     }
     {
         /* the engine options, named and bounded by the library's table
@@ -331,17 +317,48 @@ static int compute_cycles(const struct cli_options *o, const hunting_system *sys
             if ((st = hunting_options_id(opts, name, &id)) != HUNTING_OK ||
                 (st = hunting_options_bounds(opts, id, &lo, &hi)) != HUNTING_OK) {
                 report_library_error("cycles: continuation options", st);
-                rc = CLI_EXIT_NUMERIC;
-                goto done;
+                return CLI_EXIT_NUMERIC;
             }
             if (!(v >= lo && v <= hi && v == floor(v)) ||
                 (st = hunting_options_set_int(opts, id, (long long)v)) != HUNTING_OK) {
                 fprintf(stderr, "hunting: %s: %s = %g must be a whole number in %g..%g\n",
                         eng[k].flag, upper, v, lo, hi);
-                rc = CLI_EXIT_USAGE;
-                goto done;
+                return CLI_EXIT_USAGE;
             }
         }
+    }
+
+    return CLI_EXIT_OK;
+}
+
+/* The report: the Hopf points, the critical one, its cycles and V_N.
+ * Returns an exit code; r->failed is set (and the code is CLI_EXIT_OK) when
+ * the continuation failed but left a branch. */
+static int compute_cycles(const struct cli_options *o, const hunting_system *sys,
+                          struct cycle_result *r)
+{
+    hunting_report *rep = NULL;
+    const hunting_hopf_list *list = NULL;
+    const hunting_cycle_branch *branch = NULL;
+    hunting_options *opts = NULL;
+    struct cli_progress progress = {NULL, 0.0, 0.0, 0};
+    int rc = CLI_EXIT_OK, st;
+
+    r->stop = -1;
+    /* Options: the wheelset's, with the speed range and the amplitude limit
+     * of the command line. */
+    if ((st = hunting_options_create(&opts, HUNTING_ANALYSIS_CYCLES)) != HUNTING_OK ||
+        (st = hunting_options_wheelset(opts)) != HUNTING_OK ||
+        (st = hunting_options_set_double(opts, HUNTING_CYCLES_OPT_PMIN, o->vmin)) != HUNTING_OK ||
+        (st = hunting_options_set_double(opts, HUNTING_CYCLES_OPT_PMAX, o->vmax)) != HUNTING_OK ||
+        (st = hunting_options_set_double(opts, HUNTING_CYCLES_OPT_MAX_AMPLITUDE,
+                                        o->max_amplitude_mm * 1e-3)) != HUNTING_OK) {
+        report_library_error("cycles: continuation options", st);
+        rc = CLI_EXIT_NUMERIC;
+        goto done;
+    }
+    if ((rc = cycles_engine_options(o, opts, &progress)) != CLI_EXIT_OK) {
+        goto done;
     }
 
     st = hunting_report_run(sys, HUNTING_WHEELSET_V, o->vmin, o->vmax, NULL, NULL, opts, &rep);

@@ -1,5 +1,5 @@
 /* hunting CLI: the commands on a user model loaded with --system PATH.so[:ARGS]
- * (plugin.c): hopf, eig and simulate.  The continuation parameter is named
+ * (plugin.c): hopf, eig, cycles and simulate.  The continuation parameter is named
  * by --primary with its range --pmin/--pmax, the starting equilibrium by
  * --x0, other parameters by --set; values are in the model's own units.
  * In JSON a point carries the primary value under "param" (the document has
@@ -480,6 +480,327 @@ done:
     free(x0);
     free(x);
     hunting_trajectory_free(tr);
+    free_user_system(sys);
+    return rc;
+}
+
+/* The amplitude of branch point i in state units: max |x_k - x_eq,k| over
+ * the cycle (k = comp), x_eq the equilibrium at the Hopf point, which is
+ * point 0 (as hunting_cycle_special measures it). */
+static int user_cycle_amplitude(const hunting_cycle_branch *b, size_t i, size_t comp,
+                                double *amp)
+{
+    double e0, e1, lo, hi;
+    int st;
+
+    if ((st = hunting_cycle_extent(b, 0, comp, &e0, &e1)) != HUNTING_OK ||
+        (st = hunting_cycle_extent(b, i, comp, &lo, &hi)) != HUNTING_OK) {
+        return st;
+    }
+    e0 = 0.5 * (e0 + e1);
+    *amp = fmax(hi - e0, e0 - lo);
+    return HUNTING_OK;
+}
+
+/* The primary branch of a user system's report: text, JSON or CSV rows of
+ * its points, special points and stable windows.  Returns an exit code. */
+static int user_cycles_branch(const struct cli_options *o, const hunting_cycle_branch *b,
+                              json_t *root)
+{
+    size_t i, n = hunting_cycle_count(b), ns = hunting_cycle_special_count(b);
+    size_t nw = hunting_cycle_window_count(b), comp = o->component;
+    json_t *pts = cli_json_array(), *spec = cli_json_array(), *win = cli_json_array();
+    int st = HUNTING_OK, stop = -1;
+
+    if (o->format == FMT_TEXT) {
+        printf("\nCycle branch (amplitude: max |x%zu - x%zu_eq| over the cycle):\n"
+               "  %12s  %14s  %14s  stable\n", comp, comp, o->primary, "period [time]",
+               "amplitude [x]");
+    } else if (o->format == FMT_CSV) {
+        csv_section("branch");
+        printf("param,period,stable,amplitude_x%zu\n", comp);
+    }
+    for (i = 0; i < n && st == HUNTING_OK; i++) {
+        double p, T, amp = NAN;
+        int stable;
+        if ((st = hunting_cycle_point(b, i, &p, &T, &stable)) != HUNTING_OK ||
+            (st = user_cycle_amplitude(b, i, comp, &amp)) != HUNTING_OK) {
+            break;
+        }
+        if (o->format == FMT_JSON) {
+            json_t *pt = cli_json_object();
+            cli_json_put_real(pt, "param", p);
+            cli_json_put_real(pt, "period", T);
+            cli_json_put_bool(pt, "stable", stable);
+            cli_json_put_real(pt, "amplitude", amp);
+            cli_json_push(pts, pt);
+        } else if (o->format == FMT_CSV) {
+            cli_csv_number(stdout, p);
+            putchar(',');
+            cli_csv_number(stdout, T);
+            printf(",%d,", stable);
+            cli_csv_number(stdout, amp);
+            putchar('\n');
+        } else {
+            printf("  %12.8g  %14.8g  %14.6g  %s\n", p, T, amp, stable ? "yes" : "no");
+        }
+    }
+    if (st == HUNTING_OK && o->format == FMT_TEXT && ns > 0) {
+        printf("\nSpecial points:\n  type   %12s  %14s  %14s\n", o->primary, "period [time]",
+               "amplitude [x]");
+    } else if (st == HUNTING_OK && o->format == FMT_CSV) {
+        csv_section("special");
+        printf("type,param,period,amplitude_x%zu,after\n", comp);
+    }
+    for (i = 0; i < ns && st == HUNTING_OK; i++) {
+        double p, T, amp;
+        size_t after;
+        int type;
+        const char *tn;
+        if ((st = hunting_cycle_special(b, i, &type, &p, &T, &amp, &after)) != HUNTING_OK) {
+            break;
+        }
+        tn = hunting_cycle_special_name(type);
+        tn = tn != NULL ? tn : "?";
+        if (o->format == FMT_JSON) {
+            json_t *sp = cli_json_object();
+            cli_json_put_text(sp, "type", tn);
+            cli_json_put_real(sp, "param", p);
+            cli_json_put_real(sp, "period", T);
+            cli_json_put_real(sp, "amplitude", amp);
+            cli_json_put_int(sp, "after", (long long)after);
+            cli_json_push(spec, sp);
+        } else if (o->format == FMT_CSV) {
+            printf("%s,", tn);
+            cli_csv_number(stdout, p);
+            putchar(',');
+            cli_csv_number(stdout, T);
+            putchar(',');
+            cli_csv_number(stdout, amp);
+            printf(",%zu\n", after);
+        } else {
+            printf("  %-5s  %12.8g  %14.8g  %14.6g\n", tn, p, T, amp);
+        }
+    }
+    if (st == HUNTING_OK && o->format == FMT_CSV) {
+        csv_section("stable_windows");
+        puts("from,to,from_type,to_type");
+    } else if (st == HUNTING_OK && o->format == FMT_TEXT) {
+        printf(nw == 0 ? "\nNo stable window.\n" : "\nStable windows:\n");
+    }
+    for (i = 0; i < nw && st == HUNTING_OK; i++) {
+        double lo, hi;
+        int tlo, thi;
+        const char *nlo, *nhi;
+        if ((st = hunting_cycle_window(b, i, &lo, &hi, &tlo, &thi)) != HUNTING_OK) {
+            break;
+        }
+        nlo = hunting_cycle_special_name(tlo);
+        nhi = hunting_cycle_special_name(thi);
+        if (o->format == FMT_JSON) {
+            json_t *w = cli_json_object();
+            cli_json_put_real(w, "from", lo);
+            cli_json_put_real(w, "to", hi);
+            cli_json_put_text(w, "from_type", nlo);
+            cli_json_put_text(w, "to_type", nhi);
+            cli_json_push(win, w);
+        } else if (o->format == FMT_CSV) {
+            cli_csv_number(stdout, lo);
+            putchar(',');
+            cli_csv_number(stdout, hi);
+            printf(",%s,%s\n", nlo != NULL ? nlo : "", nhi != NULL ? nhi : "");
+        } else {
+            printf("  [%.8g, %.8g] (%s to %s)\n", lo, hi, nlo != NULL ? nlo : "?",
+                   nhi != NULL ? nhi : "?");
+        }
+    }
+    if (st == HUNTING_OK) {
+        st = hunting_cycle_stop_reason(b, &stop);
+    }
+    if (st != HUNTING_OK) {
+        report_library_error("cycles: reading the cycle branch", st);
+        json_decref(pts);
+        json_decref(spec);
+        json_decref(win);
+        return CLI_EXIT_NUMERIC;
+    }
+    if (o->format == FMT_JSON) {
+        cli_json_put(root, "branch", pts);
+        cli_json_put(root, "special", spec);
+        cli_json_put(root, "stable_windows", win);
+        cli_json_put_text(root, "stop_reason", hunting_cycle_stop_name(stop));
+    } else {
+        json_decref(pts);
+        json_decref(spec);
+        json_decref(win);
+        if (o->format == FMT_TEXT) {
+            printf("Branch stop: %s\n", hunting_cycle_stop_name(stop));
+        } else {
+            csv_section("stop");
+            printf("stop_reason\n%s\n", hunting_cycle_stop_name(stop));
+        }
+    }
+    return CLI_EXIT_OK;
+}
+
+int run_user_cycles(const struct cli_options *o)
+{
+    hunting_system *sys = NULL;
+    hunting_report *rep = NULL;
+    hunting_options *opts = NULL;
+    const hunting_cycle_branch *branch = NULL;
+    struct cli_progress progress = {NULL, 0.0, 0.0, 0};
+    double *x0 = NULL, vh = NAN, om = NAN, l1 = NAN, vn = NAN, vn_amp = NAN;
+    size_t ip, ihopf = 0, vn_branch = 0;
+    int rc, st, critical = 0, type = 0, vn_found = 0, vn_reason = -1;
+    json_t *root = NULL;
+
+    if (o->plot != NULL) {
+        fprintf(stderr, "hunting cycles: --plot is not available for a user system (--system) "
+                        "in this version: use --format json or csv\n");
+        return CLI_EXIT_USAGE;
+    }
+    if ((rc = build_user_system(o, &sys)) != CLI_EXIT_OK) {
+        return rc;
+    }
+    if ((rc = user_primary(o, sys, &ip)) != CLI_EXIT_OK || (x0 = user_x0(o, sys)) == NULL) {
+        rc = rc != CLI_EXIT_OK ? rc : CLI_EXIT_NUMERIC;
+        goto done;
+    }
+    /* generic cycle options (the report narrows pmin/pmax to the range) */
+    if ((st = hunting_system_set_param(sys, ip, o->vmin)) != HUNTING_OK ||
+        (st = hunting_options_create(&opts, HUNTING_ANALYSIS_CYCLES)) != HUNTING_OK ||
+        (st = hunting_options_set_int(opts, HUNTING_CYCLES_OPT_AMPLITUDE_COMPONENT,
+                                      (long long)o->component)) != HUNTING_OK) {
+        report_library_error("cycles: continuation options", st);
+        rc = CLI_EXIT_NUMERIC;
+        goto done;
+    }
+    if ((rc = cycles_engine_options(o, opts, &progress)) != CLI_EXIT_OK) {
+        goto done;
+    }
+    st = hunting_report_run(sys, ip, o->vmin, o->vmax, x0, NULL, opts, &rep);
+    cli_progress_done(&progress);
+    if (st != HUNTING_OK) {
+        report_library_error(rep == NULL ? "cycles: Hopf point search failed"
+                                         : "cycles: limit-cycle continuation failed", st);
+        rc = CLI_EXIT_NUMERIC;
+        goto done;
+    }
+    if ((st = hunting_report_critical(rep, &critical, &ihopf)) != HUNTING_OK ||
+        (critical && (st = hunting_report_critical_point(rep, &vh, &om, &l1, &type)) !=
+                         HUNTING_OK) ||
+        (st = hunting_report_nonlinear_critical(rep, &vn_found, &vn, &vn_amp, &vn_reason,
+                                                &vn_branch)) != HUNTING_OK) {
+        report_library_error("cycles: reading the report", st);
+        rc = CLI_EXIT_NUMERIC;
+        goto done;
+    }
+    if (o->format == FMT_JSON) {
+        root = cli_json_object();
+        cli_json_put_text(root, "param_name", o->primary);
+        cli_json_put_int(root, "amplitude_component", (long long)o->component);
+    }
+    if (critical) {
+        const char *tn = hunting_hopf_type_name(type);
+        tn = tn != NULL ? tn : "unknown";
+        if (o->format == FMT_JSON) {
+            json_t *h = cli_json_object();
+            cli_json_put_real(h, "param", vh);
+            cli_json_put_real(h, "omega", om);
+            cli_json_put_real(h, "l1", l1);
+            cli_json_put_text(h, "type", tn);
+            cli_json_put_int(h, "index", (long long)ihopf);
+            cli_json_put(root, "hopf", h);
+        } else if (o->format == FMT_CSV) {
+            csv_section("hopf");
+            puts("param,omega,l1,type,index");
+            cli_csv_number(stdout, vh);
+            putchar(',');
+            cli_csv_number(stdout, om);
+            putchar(',');
+            cli_csv_number(stdout, l1);
+            printf(",%s,%zu\n", tn, ihopf);
+        } else {
+            printf("Limit cycles of %s: %s in [%g, %g]\n\n", o->system_spec, o->primary,
+                   o->vmin, o->vmax);
+            printf("Critical Hopf point: %s = %.12g, omega = %.8g rad/time, l1 = %.6g (%s)\n",
+                   o->primary, vh, om, l1, tn);
+        }
+        if ((st = hunting_report_branch(rep, &branch)) != HUNTING_OK) {
+            report_library_error("cycles: reading the cycle branch", st);
+            rc = CLI_EXIT_NUMERIC;
+            goto done;
+        }
+        if ((rc = user_cycles_branch(o, branch, root)) != CLI_EXIT_OK) {
+            goto done;
+        }
+    } else if (o->format == FMT_JSON) {
+        cli_json_put(root, "hopf", json_null());
+        cli_json_put(root, "branch", cli_json_array());
+        cli_json_put(root, "special", cli_json_array());
+        cli_json_put(root, "stable_windows", cli_json_array());
+        cli_json_put(root, "stop_reason", json_null());
+    } else if (o->format == FMT_TEXT) {
+        printf("Limit cycles of %s: %s in [%g, %g]\n\nNo critical Hopf point in range.\n",
+               o->system_spec, o->primary, o->vmin, o->vmax);
+    }
+    if (o->format == FMT_JSON) {
+        json_t *range = cli_json_object();
+        cli_json_put(root, "nonlinear_critical_param", vn_found ? cli_json_real(vn) : json_null());
+        cli_json_put(root, "nonlinear_critical_amplitude",
+                     vn_found ? cli_json_real(vn_amp) : json_null());
+        cli_json_put_text(root, "nonlinear_critical_reason", hunting_vn_reason_name(vn_reason));
+        cli_json_put(root, "nonlinear_critical_branch",
+                     vn_found ? json_integer((json_int_t)vn_branch) : json_null());
+        cli_json_put_text(range, "parameter", o->primary);
+        cli_json_put_real(range, "min", o->vmin);
+        cli_json_put_real(range, "max", o->vmax);
+        cli_json_put(root, "range", range);
+        cli_json_put(root, "x0", cli_json_reals(x0, hunting_system_dim(sys)));
+        cli_json_put(root, "system", json_user_system(o, sys));
+        if (cli_json_print(stdout, root) != 0) {
+            rc = CLI_EXIT_NUMERIC;
+        }
+        root = NULL;
+    } else if (o->format == FMT_CSV) {
+        csv_section("amplitude");
+        printf("component\n%zu\n", o->component);
+        csv_section("nonlinear_critical");
+        puts("param,amplitude,reason,branch");
+        if (vn_found) {
+            cli_csv_number(stdout, vn);
+            putchar(',');
+            cli_csv_number(stdout, vn_amp);
+            printf(",%s,%zu\n", hunting_vn_reason_name(vn_reason), vn_branch);
+        } else {
+            printf(",,%s,\n", hunting_vn_reason_name(vn_reason));
+        }
+        csv_section("range");
+        puts("parameter,min,max");
+        csv_text(o->primary);
+        putchar(',');
+        cli_csv_number(stdout, o->vmin);
+        putchar(',');
+        cli_csv_number(stdout, o->vmax);
+        putchar('\n');
+        csv_state("x0", x0, hunting_system_dim(sys));
+        csv_user_system(o, sys);
+    } else {
+        if (vn_found) {
+            printf("\nNonlinear critical %s: %.10g (%s)\n", o->primary, vn,
+                   hunting_vn_reason_name(vn_reason));
+        } else {
+            printf("\nNonlinear critical %s: none (%s)\n", o->primary,
+                   hunting_vn_reason_name(vn_reason));
+        }
+    }
+
+done:
+    json_decref(root);
+    free(x0);
+    hunting_options_free(opts);
+    hunting_report_free(rep);
     free_user_system(sys);
     return rc;
 }

@@ -131,7 +131,7 @@ static void print_model_help(FILE *out)
           "                            \"# NAME\" line before each table, units in the\n"
           "                            headers)\n"
           "\n"
-          "User models (hopf, eig and simulate):\n"
+          "User models (hopf, eig, cycles and simulate):\n"
           "  --system PATH.so[:ARGS]   a model from a shared object exporting\n"
           "                            int hunting_user_system(hunting_system **out,\n"
           "                            const char *args) (ARGS passed verbatim);\n"
@@ -140,7 +140,8 @@ static void print_model_help(FILE *out)
           "  --pmin A, --pmax B        its range (for the wheelset: --vmin, --vmax)\n"
           "  --x0 V1,V2,...            the starting equilibrium (eig: the state;\n"
           "                            simulate: the initial state; default 0)\n"
-          "  --component K             the state whose amplitude hopf predicts (default 0)\n"
+          "  --component K             the state whose amplitude hopf predicts and\n"
+          "                            cycles reports (default 0)\n"
           "  --set NAME=VALUE          any parameter of the model\n",
           out);
 }
@@ -546,7 +547,7 @@ static const struct cli_option_def cli_option_table[] = {
     OPT("--system", OPT_ID_SYSTEM, 1, OPT_ALL),
     OPT("--primary", OPT_ID_PRIMARY, 1, OPT_HOPF | OPT_CYCLES | OPT_TWOPAR),
     OPT("--x0", OPT_ID_X0, 1, OPT_ALL),
-    OPT("--component", OPT_ID_COMPONENT, 1, OPT_HOPF),
+    OPT("--component", OPT_ID_COMPONENT, 1, OPT_HOPF | OPT_CYCLES),
     OPT_NUM("--vmin", OPT_HOPF | OPT_CYCLES | OPT_LIFE | OPT_TWOPAR | OPT_FCURVE, vmin, GIVEN(vmin_given), NULL),
     OPT_NUM("--vmax", OPT_HOPF | OPT_CYCLES | OPT_LIFE | OPT_TWOPAR | OPT_FCURVE, vmax, GIVEN(vmax_given), NULL),
     OPT_NUM("--pmin", OPT_HOPF | OPT_CYCLES | OPT_TWOPAR, vmin, GIVEN(pmin_given), NULL),
@@ -999,9 +1000,10 @@ static int run_command(const struct cli_command_def *cmd, struct cli_options *o)
         case CMD_HOPF: return run_user_hopf(o);
         case CMD_EIG: return run_user_eig(o);
         case CMD_SIMULATE: return run_user_simulate(o);
+        case CMD_CYCLES: return run_user_cycles(o);
         default:
             fprintf(stderr, "hunting %s: not available for a user system (--system) in this "
-                            "version: hopf, eig and simulate are\n", o->command_name);
+                            "version: hopf, eig, cycles and simulate are\n", o->command_name);
             return CLI_EXIT_USAGE;
         }
     }
