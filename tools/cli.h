@@ -266,7 +266,6 @@ int cycles_engine_options(const struct cli_options *o, hunting_options *opts,
 int run_conicity_lambda(const struct cli_options *o);
 void print_lambda_help(FILE *out);
 /* hunting.c: the help of the picture options. */
-void print_picture_help(FILE *out);
 /* The model's conicity lam(y) from o's conicity source (a geometry's lam for
  * delta-r: and profiles:, after prepare_geometry).  Returns an exit code. */
 int build_conicity(const struct cli_options *o, hunting_conicity **con);

@@ -45,3 +45,19 @@ void cli_csv_number(FILE *out, double v)
 {
     fprintf(out, "%.17g", v);
 }
+
+/* The picture options of every command's help (hunting.c and cli_lambda.c). */
+void print_picture_help(FILE *out)
+{
+    fputs("                            (.svg, .png or .pdf, by the extension; DejaVu Sans)\n"
+          "  --size WxH                picture size in mm or px: 160x0mm (default; H 0 or\n"
+          "                            left out: from the width), 85x70mm, 1200x800px\n"
+          "                            (a PNG in px has exactly that many pixels; else\n"
+          "                            200 dpi)\n"
+          "  --font-size PT            base font size [pt] (default 9, 4 to 30)\n"
+          "  --journal                 one journal column: 85 mm wide, 8 pt text (--size\n"
+          "                            and --font-size override)\n"
+          "  --plot-layout FILE        also write the picture's layout as CSV: label and\n"
+          "                            marker boxes, curve and leader segments [pt]\n",
+          out);
+}

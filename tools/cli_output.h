@@ -13,4 +13,7 @@ size_t cli_utf8_sequence_length(const unsigned char *s);
 /* Write a double at full precision for CSV ("nan"/"inf" as printed by C). */
 void cli_csv_number(FILE *out, double v);
 
+/* The picture options of every command's help (--plot, --size, --font-size, ...). */
+void print_picture_help(FILE *out);
+
 #endif

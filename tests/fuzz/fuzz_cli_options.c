@@ -73,7 +73,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             size_t len = strlen(sets[0].name);
             FUZZ_CHECK(len > 0 && len < sizeof sets[0].name);
             FUZZ_CHECK(strchr(sets[0].name, '=') == NULL);
-            FUZZ_CHECK(strcmp(sets[0].name, "v") != 0);
+            /* "v" is accepted here since 1.0 (a user system may have a
+             * parameter v); the wheelset's speed is refused later, by the
+             * model check of hunting.c */
             FUZZ_CHECK(isfinite(sets[0].value));
             FUZZ_CHECK(sets[0].text == text);
         } else {
