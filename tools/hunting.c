@@ -629,6 +629,19 @@ static int set_number_option(const struct cli_option_def *def, const char *value
 
 /* One option with its value (NULL when it takes none) into o.  Returns 0 to
  * go on, -1 for a usage error, 1 when help was printed. */
+/* A string option that must not be empty: *out = value, or a message naming
+ * what is missing ("parameter name", "file name (PATH.so[:ARGS])"). */
+static int take_nonempty(const char *option, const char *value, const char *what,
+                         const char **out)
+{
+    if (value[0] == '\0') {
+        fprintf(stderr, "hunting: %s: empty %s\n", option, what);
+        return -1;
+    }
+    *out = value;
+    return 0;
+}
+
 static int apply_option(const struct cli_option_def *def, const char *value,
                         struct cli_options *o)
 {
@@ -703,12 +716,7 @@ static int apply_option(const struct cli_option_def *def, const char *value,
     case OPT_ID_FOLD:
         return parse_whole("--fold", value, 1, "1", 1e6, &o->fold_pick);
     case OPT_ID_PARAM:
-        if (value[0] == '\0') {
-            fprintf(stderr, "hunting: --param: empty parameter name\n");
-            return -1;
-        }
-        o->param = value;
-        return 0;
+        return take_nonempty("--param", value, "parameter name", &o->param);
     case OPT_ID_PARAMS:
         return parse_params(o, value);
     case OPT_ID_RANGE1:
@@ -733,31 +741,16 @@ static int apply_option(const struct cli_option_def *def, const char *value,
         o->con_opts[o->ncon_opts++] = value;
         return 0;
     case OPT_ID_SYSTEM:
-        if (value[0] == '\0') {
-            fprintf(stderr, "hunting: --system: empty file name (PATH.so[:ARGS])\n");
-            return -1;
-        }
-        o->system_spec = value;
-        return 0;
+        return take_nonempty("--system", value, "file name (PATH.so[:ARGS])", &o->system_spec);
     case OPT_ID_PRIMARY:
-        if (value[0] == '\0') {
-            fprintf(stderr, "hunting: --primary: empty parameter name\n");
-            return -1;
-        }
-        o->primary = value;
-        return 0;
+        return take_nonempty("--primary", value, "parameter name", &o->primary);
     case OPT_ID_X0:
         return parse_x0(o, value);
     case OPT_ID_COMPONENT:
         o->component_given = 1;
         return parse_whole("--component", value, 0, "0", 1e6, &o->component);
     case OPT_ID_MODEL:
-        if (value[0] == '\0') {
-            fprintf(stderr, "hunting: --model: empty file name\n");
-            return -1;
-        }
-        o->model_file = value;
-        return 0;
+        return take_nonempty("--model", value, "file name", &o->model_file);
     case OPT_ID_DUMP:
         o->dump = 1;
         return 0;
